@@ -1,0 +1,38 @@
+include(GoogleTest)
+# Where the tests find models, worlds and fixtures.
+set(HMP_TEST_DEFS HMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HMP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cc)
+add_library(hmp_test_support STATIC ${SUPPORT_SOURCES})
+target_include_directories(hmp_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hmp_test_support PUBLIC hmp_sim GTest::gtest)
+target_compile_definitions(hmp_test_support PUBLIC ${HMP_TEST_DEFS})
+
+# One executable per label folder; every test in it carries that label.
+# unit: no MuJoCo (links only planner/controllers); sim, render, slow: MuJoCo.
+function(hmp_test_folder label)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${label}/*_test.cc)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(hmp_${label}_tests ${sources})
+  target_compile_definitions(hmp_${label}_tests PRIVATE ${HMP_TEST_DEFS})
+  if(label STREQUAL "unit")
+    target_link_libraries(hmp_${label}_tests PRIVATE hmp_controllers hmp_planner GTest::gtest_main)
+  else()
+    target_link_libraries(hmp_${label}_tests PRIVATE hmp_test_support GTest::gtest_main)
+  endif()
+  gtest_discover_tests(hmp_${label}_tests
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES LABELS ${label}
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(label unit sim render slow)
+  hmp_test_folder(${label})
+endforeach()
+
+# CLI tests: bad input must give a message and exit 2 (see tests/cli/cli_test.sh).
+add_test(NAME cli_bad_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_bad_input PROPERTIES LABELS sim)
