@@ -139,8 +139,9 @@ class Reader {
   }
 
   static std::string TypeOf(const json& value) {
-    if (value.is_null())
+    if (value.is_null()) {
       return "null (JSON has no NaN or infinity; was the writer's value finite?)";
+    }
     return value.type_name();
   }
 
@@ -176,8 +177,9 @@ class Reader {
       for (const char* key : allowed_keys) known = known || item.key() == key;
       if (!known) {
         std::string expected;
-        for (const char* key : allowed_keys)
+        for (const char* key : allowed_keys) {
           expected += (expected.empty() ? "" : ", ") + std::string(key);
+        }
         Fail(Child(where, item.key()), "unknown field; expected one of: " + expected);
       }
     }
