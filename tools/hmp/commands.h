@@ -1,0 +1,16 @@
+#pragma once
+// Subcommands of the hmp CLI. Each registers its options on the app and returns the callback
+// that runs it; the callback returns the process exit code (0 ok, 1 no plan / failed, 2 bad input).
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace hmp::cli {
+
+using Command = std::function<int()>;
+
+Command AddInfoCommand(CLI::App& app);
+Command AddRenderCommand(CLI::App& app);
+Command AddSimCommand(CLI::App& app);
+
+}  // namespace hmp::cli
