@@ -256,6 +256,21 @@ TEST(WorldLoaderTest, EveryWorldLoadsWithFreeFloorAtTheOrigin) {
     EXPECT_NEAR(*height, 0.0, kTol);
     EXPECT_FALSE(world.InCrawlZone(0.0, 0.0));
     for (double z = 0.05; z < 1.8; z += 0.25) EXPECT_FALSE(world.InObstacle({0, 0, z}, 0.4));
+    // Every robot keyframe (stand, crawl) at the origin touches nothing but the floor.
+    const int floor = mj_name2id(model.get(), mjOBJ_GEOM, "floor");
+    std::unique_ptr<mjData, decltype(&mj_deleteData)> data(mj_makeData(model.get()),
+                                                           &mj_deleteData);
+    for (int key = 0; key < model->nkey; ++key) {
+      mj_resetDataKeyframe(model.get(), data.get(), key);
+      mj_forward(model.get(), data.get());
+      for (int c = 0; c < data->ncon; ++c) {
+        const auto& con = data->contact[c];
+        EXPECT_TRUE(con.geom1 == floor || con.geom2 == floor)
+            << "keyframe " << mj_id2name(model.get(), mjOBJ_KEY, key) << ": "
+            << mj_id2name(model.get(), mjOBJ_GEOM, con.geom1) << " touches "
+            << mj_id2name(model.get(), mjOBJ_GEOM, con.geom2);
+      }
+    }
   }
   EXPECT_EQ(worlds, 5);
 }

@@ -11,7 +11,6 @@
   <size nuser_geom="1"/>
   <visual>
     <headlight ambient="0.25 0.25 0.25" diffuse="0.45 0.45 0.45" specular="0.1 0.1 0.1"/>
-    <map znear="0.01" zfar="80"/>
   </visual>
   <asset>
     <texture name="world_sky" type="skybox" builtin="gradient" rgb1="0.55 0.7 0.9" rgb2="0.08 0.1 0.15"
