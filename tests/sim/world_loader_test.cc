@@ -26,6 +26,12 @@ struct ModelDeleter {
 };
 using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 
+// An object's name, or "#id" for unnamed ones (mj_id2name returns null for those).
+std::string Name(const mjModel* m, mjtObj type, int id) {
+  const char* name = mj_id2name(m, type, id);
+  return name != nullptr ? name : "#" + std::to_string(id);
+}
+
 std::string WorldPath(const std::string& file) {
   return std::string(HMP_SOURCE_DIR) + "/worlds/" + file;
 }
@@ -194,8 +200,8 @@ TEST_F(FacilityTest, StandKeyframeTouchesOnlyTheFloor) {
   for (int c = 0; c < data->ncon; ++c) {
     const auto& con = data->contact[c];
     EXPECT_TRUE(con.geom1 == floor || con.geom2 == floor)
-        << mj_id2name(model_, mjOBJ_GEOM, con.geom1) << " touches "
-        << mj_id2name(model_, mjOBJ_GEOM, con.geom2);
+        << Name(model_, mjOBJ_GEOM, con.geom1) << " touches "
+        << Name(model_, mjOBJ_GEOM, con.geom2);
   }
 }
 
@@ -266,9 +272,9 @@ TEST(WorldLoaderTest, EveryWorldLoadsWithFreeFloorAtTheOrigin) {
       for (int c = 0; c < data->ncon; ++c) {
         const auto& con = data->contact[c];
         EXPECT_TRUE(con.geom1 == floor || con.geom2 == floor)
-            << "keyframe " << mj_id2name(model.get(), mjOBJ_KEY, key) << ": "
-            << mj_id2name(model.get(), mjOBJ_GEOM, con.geom1) << " touches "
-            << mj_id2name(model.get(), mjOBJ_GEOM, con.geom2);
+            << "keyframe " << Name(model.get(), mjOBJ_KEY, key) << ": "
+            << Name(model.get(), mjOBJ_GEOM, con.geom1) << " touches "
+            << Name(model.get(), mjOBJ_GEOM, con.geom2);
       }
     }
   }
