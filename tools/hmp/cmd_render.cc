@@ -4,13 +4,14 @@
 
 #include "sim/renderer.h"
 #include "sim/simulation.h"
+#include "tools/hmp/cli_checks.h"
 #include "tools/hmp/commands.h"
 
 namespace hmp::cli {
 
 Command AddRenderCommand(CLI::App& app) {
   struct Args {
-    std::string world, out, camera = "tracking", keyframe = "stand";
+    std::string world, out, camera = "track", keyframe = "stand";
     int width = 640, height = 480;
   };
   auto a = std::make_shared<Args>();
@@ -20,7 +21,7 @@ Command AddRenderCommand(CLI::App& app) {
   cmd->add_option("--width", a->width, "pixels")->capture_default_str()->check(CLI::Range(16, 8192));
   cmd->add_option("--height", a->height, "pixels")->capture_default_str()->check(CLI::Range(16, 8192));
   cmd->add_option("--camera", a->camera,
-                  "'tracking' (follows the torso), 'free', or a camera name of the world")
+                  "'track' (follows the torso), 'track:BODY', 'free', or a camera name of the world")
       ->capture_default_str();
   cmd->add_option("--keyframe", a->keyframe, "robot posture")->capture_default_str();
   return [a]() {
@@ -30,10 +31,7 @@ Command AddRenderCommand(CLI::App& app) {
     options.width = a->width;
     options.height = a->height;
     const sim::CameraSpec camera = sim::CameraSpec::Parse(a->camera);
-    if (camera.mode == sim::CameraMode::kFixed &&
-        mj_name2id(simulation.model(), mjOBJ_CAMERA, camera.target.c_str()) < 0) {
-      throw sim::InputError("world " + a->world + " has no camera named '" + camera.target + "'");
-    }
+    RequireCamera(simulation.model(), camera, a->world);
     sim::Renderer renderer(simulation.model(), options);
     sim::WritePng(renderer.Render(simulation.data(), camera), a->out);
     spdlog::info("wrote {} ({}x{})", a->out, a->width, a->height);

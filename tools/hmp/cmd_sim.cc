@@ -5,13 +5,14 @@
 
 #include "sim/mujoco_model.h"
 #include "sim/sim_run.h"
+#include "tools/hmp/cli_checks.h"
 #include "tools/hmp/commands.h"
 
 namespace hmp::cli {
 
 Command AddSimCommand(CLI::App& app) {
   struct Args {
-    std::string world, keyframe = "stand", video, metrics, camera = "tracking", controller_config;
+    std::string world, keyframe = "stand", video, metrics, camera = "track", controller_config;
     double duration = 10.0, fps = 30.0;
     int width = 640, height = 480, crf = 23;
   };
@@ -27,7 +28,7 @@ Command AddSimCommand(CLI::App& app) {
   cmd->add_option("--width", a->width, "video width")->capture_default_str()->check(CLI::Range(16, 4096));
   cmd->add_option("--height", a->height, "video height")->capture_default_str()->check(CLI::Range(16, 4096));
   cmd->add_option("--crf", a->crf, "x264 quality (lower is better)")->capture_default_str()->check(CLI::Range(0, 51));
-  cmd->add_option("--camera", a->camera, "'tracking', 'free' or a world camera name")->capture_default_str();
+  cmd->add_option("--camera", a->camera, "'track', 'track:BODY', 'free' or a world camera name")->capture_default_str();
   cmd->add_option("--metrics", a->metrics, "write metrics JSON here (also printed)");
   cmd->add_option("--controller-config", a->controller_config, "YAML (controllers/config/stand.yaml)");
   return [a]() {
@@ -50,6 +51,7 @@ Command AddSimCommand(CLI::App& app) {
       rec.render.width = a->width;
       rec.render.height = a->height;
       rec.camera = sim::CameraSpec::Parse(a->camera);
+      RequireCamera(sim::LoadModel(a->world).get(), rec.camera, a->world);
       options.recording = rec;
     }
     const sim::SimRunResult result = sim::RunSim(options);
