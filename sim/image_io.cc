@@ -40,12 +40,11 @@ void WritePng(const Image& image, const std::string& path) {
   }
   FilePtr file(std::fopen(path.c_str(), "wb"));
   if (!file) {
-    throw ImageIoError("WritePng: cannot open '" + path + "' for writing: " +
-                       std::strerror(errno));
+    throw ImageIoError("WritePng: cannot open '" + path + "' for writing: " + std::strerror(errno));
   }
   PngErrorState state;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, OnPngError,
-                                            OnPngWarning);
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, OnPngError, OnPngWarning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (png == nullptr || info == nullptr) {
     png_destroy_write_struct(&png, nullptr);
@@ -87,8 +86,7 @@ Image ReadPng(const std::string& path) {
     throw ImageIoError("ReadPng(" + path + "): not a PNG file");
   }
   PngErrorState state;
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state, OnPngError,
-                                           OnPngWarning);
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state, OnPngError, OnPngWarning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (png == nullptr || info == nullptr) {
     png_destroy_read_struct(&png, nullptr, nullptr);

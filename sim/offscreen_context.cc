@@ -49,8 +49,7 @@ void OffscreenContext::MakeCurrent() {
   if (OSMesaGetCurrentContext() == context) return;
   if (!OSMesaMakeCurrent(context, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
     throw OffscreenContextError("OffscreenContext: OSMesaMakeCurrent failed for a " +
-                                std::to_string(width_) + "x" + std::to_string(height_) +
-                                " buffer");
+                                std::to_string(width_) + "x" + std::to_string(height_) + " buffer");
   }
 }
 

@@ -77,7 +77,14 @@ Renderer::Renderer(const mjModel* model, const RenderOptions& options)
   visual.vis.global.offheight = options_.height;
   visual.vis.quality.shadowsize = options_.shadow_size;
   visual.vis.quality.offsamples = options_.multisamples;
-  mjr_makeContext(&visual, &gl_context_, mjFONTSCALE_100);
+  try {
+    // mju_error inside MuJoCo throws if the process installed a throwing handler (sim does).
+    mjr_makeContext(&visual, &gl_context_, mjFONTSCALE_100);
+  } catch (...) {
+    mjr_freeContext(&gl_context_);
+    mjv_freeScene(&scene_);
+    throw;
+  }
 
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_context_);
   if (gl_context_.currentBuffer != mjFB_OFFSCREEN) {
@@ -138,10 +145,9 @@ mjvCamera Renderer::MakeCamera(const CameraSpec& spec) const {
     case CameraMode::kFixed: {
       const int id = mj_name2id(model_, mjOBJ_CAMERA, spec.target.c_str());
       if (id < 0) {
-        throw RenderError("Renderer: no camera named '" + spec.target +
-                          "' in the model; cameras: " +
-                          NameList(model_, mjOBJ_CAMERA, model_->ncam) +
-                          " (or use --camera track / free)");
+        throw RenderError(
+            "Renderer: no camera named '" + spec.target + "' in the model; cameras: " +
+            NameList(model_, mjOBJ_CAMERA, model_->ncam) + " (or use --camera track / free)");
       }
       camera.type = mjCAMERA_FIXED;
       camera.fixedcamid = id;
@@ -204,6 +210,7 @@ double BenchRender(const mjModel* model, const RenderOptions& options, int frame
   if (frames < 1) throw RenderError("BenchRender: frames must be >= 1");
   std::unique_ptr<mjData, void (*)(mjData*)> data(mj_makeData(model), mj_deleteData);
   if (!data) throw RenderError("BenchRender: mj_makeData failed");
+  if (model->nkey > 0) mj_resetDataKeyframe(model, data.get(), 0);  // E.g. the robot standing.
   mj_forward(model, data.get());
 
   Renderer renderer(model, options);

@@ -23,11 +23,11 @@ class RenderError : public std::runtime_error {
 // machine (see BenchRender): no multisampling and no reflections. Shadows are on with a 1024 map;
 // turning them off roughly doubles the frame rate.
 struct RenderOptions {
-  int width = 640;   // Pixels; must be even for the MP4 path (yuv420p).
-  int height = 480;  // Pixels; must be even for the MP4 path (yuv420p).
-  int shadow_size = 1024;  // Shadow map texture size (pixels per side); the main speed knob.
-  int multisamples = 0;    // Off-screen MSAA samples; 4 looks smoother and costs ~2x.
-  bool shadows = true;     // mjRND_SHADOW.
+  int width = 640;           // Pixels; must be even for the MP4 path (yuv420p).
+  int height = 480;          // Pixels; must be even for the MP4 path (yuv420p).
+  int shadow_size = 1024;    // Shadow map texture size (pixels per side); the main speed knob.
+  int multisamples = 0;      // Off-screen MSAA samples; 4 looks smoother and costs ~2x.
+  bool shadows = true;       // mjRND_SHADOW.
   bool reflections = false;  // mjRND_REFLECTION (reflective floors render the scene twice).
   bool skybox = true;        // mjRND_SKYBOX, when the model has a skybox texture.
   int max_geoms = 10000;     // Capacity of the abstract scene.
@@ -111,10 +111,10 @@ class Renderer {
   std::vector<unsigned char> bottom_up_;  // mjr_readPixels output before the row flip.
 };
 
-// Renders `frames` frames of `model` in its initial state (after mj_forward) from `camera` after a
-// short warm-up and returns frames per second of wall time (scene update + render + read-back +
-// flip; no encoding). If `camera` is tracking a body the model lacks, falls back to the free
-// camera so that any model can be benchmarked.
+// Renders `frames` frames of `model` (in keyframe 0 if it has one, else qpos0) from `camera` after
+// a short warm-up and returns frames per second of wall time: scene update, render, read-back and
+// row flip, no encoding. If `camera` tracks a body the model lacks, the free camera is used, so
+// that any model can be benchmarked. Wall time: other load on the machine lowers the figure.
 double BenchRender(const mjModel* model, const RenderOptions& options, int frames,
                    const CameraSpec& camera = {});
 

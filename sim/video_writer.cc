@@ -87,11 +87,14 @@ VideoWriter::VideoWriter(const std::string& path, const VideoOptions& options)
   const std::string size = std::to_string(options_.width) + "x" + std::to_string(options_.height);
   const std::string fps = FormatFps(options_.fps);
   const std::string crf = std::to_string(options_.crf);
-  std::vector<std::string> args = {options_.ffmpeg, "-hide_banner", "-nostats", "-loglevel",
-                                   "error", "-y", "-f", "rawvideo", "-pixel_format", "rgb24",
-                                   "-video_size", size, "-framerate", fps, "-i", "-",
-                                   "-c:v", "libx264", "-preset", options_.preset, "-crf", crf,
-                                   "-pix_fmt", "yuv420p", "-movflags", "+faststart", path_};
+  // clang-format off
+  std::vector<std::string> args = {
+      options_.ffmpeg, "-hide_banner", "-nostats", "-loglevel", "error", "-y",
+      "-f", "rawvideo", "-pixel_format", "rgb24", "-video_size", size, "-framerate", fps, "-i", "-",
+      "-c:v", "libx264", "-preset", options_.preset, "-crf", crf, "-pix_fmt", "yuv420p",
+      "-movflags", "+faststart",  // Index first: the video plays while still downloading.
+      path_};
+  // clang-format on
   std::vector<char*> argv;
   for (std::string& arg : args) argv.push_back(arg.data());
   argv.push_back(nullptr);
@@ -132,9 +135,9 @@ VideoWriter::VideoWriter(const std::string& path, const VideoOptions& options)
   if (n == static_cast<ssize_t>(sizeof(exec_error))) {
     Finish();
     std::remove(log_path_.c_str());
-    throw VideoError(where + "cannot run '" + options_.ffmpeg + "': " +
-                     std::strerror(exec_error) +
-                     (exec_error == ENOENT ? " (install ffmpeg, e.g. apt-get install ffmpeg)" : ""));
+    throw VideoError(
+        where + "cannot run '" + options_.ffmpeg + "': " + std::strerror(exec_error) +
+        (exec_error == ENOENT ? " (install ffmpeg, e.g. apt-get install ffmpeg)" : ""));
   }
 }
 
@@ -167,8 +170,7 @@ void VideoWriter::Close() {
   const std::string reason = Finish();
   if (!reason.empty()) throw VideoError("VideoWriter(" + path_ + "): " + reason);
   if (frames_written_ == 0) {
-    throw VideoError("VideoWriter(" + path_ + "): no frames were written; the file is not a "
-                     "valid video");
+    throw VideoError("VideoWriter(" + path_ + "): no frames were written; no valid video");
   }
 }
 

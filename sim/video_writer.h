@@ -1,8 +1,9 @@
 #pragma once
 
+#include <sys/types.h>
+
 #include <stdexcept>
 #include <string>
-#include <sys/types.h>
 
 #include "sim/image_io.h"
 
@@ -16,18 +17,20 @@ class VideoError : public std::runtime_error {
 };
 
 struct VideoOptions {
-  int width = 640;   // Pixels; must be even (yuv420p halves chroma in both directions).
-  int height = 480;  // Pixels; must be even.
-  double fps = 30.0;                 // Frames per second of the output video.
-  int crf = 23;                      // x264 constant rate factor 0..51: lower = better, larger.
-  std::string preset = "veryfast";   // x264 preset: encoding speed versus size.
-  std::string ffmpeg = "ffmpeg";     // Executable, looked up on PATH.
+  int width = 640;    // Pixels; must be even (yuv420p halves chroma in both directions).
+  int height = 480;   // Pixels; must be even.
+  double fps = 30.0;  // Frames per second of the output video.
+  int crf = 23;       // x264 constant rate factor 0..51: lower = better, larger.
+  std::string preset = "veryfast";  // x264 preset: encoding speed versus size.
+  std::string ffmpeg = "ffmpeg";    // Executable, looked up on PATH.
 };
 
 // Encodes RGB8 frames to an MP4 file (H.264, yuv420p, plays everywhere) through an ffmpeg
 // subprocess fed over a pipe:
 //   ffmpeg -y -f rawvideo -pixel_format rgb24 -video_size WxH -framerate F -i -
-//          -c:v libx264 -preset P -crf Q -pix_fmt yuv420p OUT
+//          -c:v libx264 -preset P -crf Q -pix_fmt yuv420p -movflags +faststart OUT
+// (plus -loglevel error; ffmpeg's messages go to a temporary file quoted in errors). Frames must
+// be top-down rows, as Renderer returns them.
 // Frame sizes must be even and equal to the options' size: odd sizes are refused at construction
 // rather than padded, so that the video shows exactly the rendered pixels.
 //

@@ -227,6 +227,23 @@ TEST_F(RendererTest, GlContextExistsOnlyWhileRendering) {
   EXPECT_EQ(OffscreenContext::LiveCount(), 0);
 }
 
+TEST_F(RendererTest, RenderingDoesNotChangeThePhysics) {
+  Data plain(mj_makeData(model_.get()));
+  mj_forward(model_.get(), plain.get());
+  RenderOptions options;
+  options.width = 160;
+  options.height = 120;
+  Renderer renderer(model_.get(), options);
+  for (int step = 0; step < 200; ++step) {  // The body falls and hits the floor: contacts.
+    if (step % 10 == 0) renderer.Render(data_.get());
+    mj_step(model_.get(), data_.get());
+    mj_step(model_.get(), plain.get());
+  }
+  for (int i = 0; i < model_->nq; ++i) EXPECT_EQ(data_->qpos[i], plain->qpos[i]) << i;
+  for (int i = 0; i < model_->nv; ++i) EXPECT_EQ(data_->qvel[i], plain->qvel[i]) << i;
+  EXPECT_EQ(data_->time, plain->time);
+}
+
 TEST_F(RendererTest, BenchRenderReportsFramesPerSecond) {
   RenderOptions options;
   options.width = 320;
