@@ -12,11 +12,14 @@
 //      Z-X-Y Euler angles of R_hip and the ankle angles the Y-X-Z Euler angles of
 //      (R_hip Ry(knee))^T R_target — exact, so the pose residual is rounding only (~1e-15);
 //   4. phi is either given (IkOptions::swivel) or chosen: the in-limit phi whose joints are nearest
-//      the seed (the seed's own swivel, a 72-sample sweep, then golden-section refinement).
+//      the seed (its own swivel if in limits, else the best of a 72-sample sweep; then golden
+//      section around it).
 // Targets that constrain fewer than 6 DoF (hook position only; sole position + yaw only) leave
 // 3-4 redundant DoF and are solved by damped least squares (Levenberg-Marquardt with adaptive
 // damping), joints clamped to their limits with limit-blocked joints removed from the step,
 // from the seed and then from a few fixed nominal seeds (deterministic).
+// Sole position + yaw first tries the exact solver with the seed's sole tilt (then flat), and
+// after a failed DLS sweeps the tilt on a 20-degree grid with the exact solver.
 // Every solver returns a status (never a bare bool), a message, the best joints found (always
 // within limits) and their residual; kOutOfReach when the target is farther than the limb can
 // reach (the joints then point the limb at it), kJointLimits when reachable by the geometry but
