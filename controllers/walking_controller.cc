@@ -1,0 +1,535 @@
+#include "controllers/walking_controller.h"
+
+#include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "planner/kinematics/inverse_kinematics.h"
+
+namespace hmp::controllers {
+namespace {
+
+using planner::FootPose;
+using planner::FootstepWaypoint;
+
+constexpr int kHipRoll = 1, kHipPitch = 2, kAnklePitch = 4, kAnkleRoll = 5;
+constexpr std::array<Limb, 2> kLegs = {Limb::kLeftLeg, Limb::kRightLeg};
+constexpr double kLegMass = 21.0;  // kg, one limb (models/mhi_humanoid.xml)
+
+void ReadIfPresent(const YAML::Node& node, const char* key, double* value) {
+  if (node[key]) *value = node[key].as<double>();
+}
+
+double WrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+// Minimum-jerk blend 0..1 over u in [0, 1]: zero velocity and acceleration at both ends.
+double Blend(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+}
+
+double HeadingOf(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
+
+Eigen::Matrix2d Rot2(double yaw) {
+  Eigen::Matrix2d r;
+  r << std::cos(yaw), -std::sin(yaw), std::sin(yaw), std::cos(yaw);
+  return r;
+}
+
+bool Finite(const FootPose& f) {
+  return std::isfinite(f.x) && std::isfinite(f.y) && std::isfinite(f.z) && std::isfinite(f.yaw);
+}
+
+// Torso lean in its own heading frame: forward lean positive pitch, lean to the right (top
+// towards -y) positive roll (same convention as the stand controller).
+void TorsoLean(const Eigen::Quaterniond& q, double* pitch, double* roll) {
+  const Eigen::Matrix3d r = q.toRotationMatrix();
+  const double heading = HeadingOf(r);
+  const Eigen::Vector3d up = Eigen::AngleAxisd(-heading, Eigen::Vector3d::UnitZ()) * r.col(2);
+  *pitch = std::atan2(up.x(), up.z());
+  *roll = std::atan2(-up.y(), up.z());
+}
+
+std::string Where(int index) { return "waypoint " + std::to_string(index); }
+
+}  // namespace
+
+WalkingConfig WalkingConfig::FromYamlFile(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("cannot read walking controller config " + path + ": " + e.what());
+  }
+  const YAML::Node n = root["walking"] ? root["walking"] : root;
+  WalkingConfig c;
+  try {
+    ReadIfPresent(n, "torso_height", &c.torso_height);
+    ReadIfPresent(n, "lift_height", &c.lift_height);
+    ReadIfPresent(n, "lower_time", &c.lower_time);
+    ReadIfPresent(n, "shift_time", &c.shift_time);
+    ReadIfPresent(n, "hold_time", &c.hold_time);
+    ReadIfPresent(n, "swing_time", &c.swing_time);
+    ReadIfPresent(n, "land_time", &c.land_time);
+    ReadIfPresent(n, "final_time", &c.final_time);
+    ReadIfPresent(n, "final_hold_time", &c.final_hold_time);
+    ReadIfPresent(n, "com_inward_offset", &c.com_inward_offset);
+    ReadIfPresent(n, "com_kp", &c.com_kp);
+    ReadIfPresent(n, "com_ki", &c.com_ki);
+    ReadIfPresent(n, "com_kd", &c.com_kd);
+    ReadIfPresent(n, "max_com_correction", &c.max_com_correction);
+    ReadIfPresent(n, "ankle_kp", &c.ankle_kp);
+    ReadIfPresent(n, "ankle_kd", &c.ankle_kd);
+    ReadIfPresent(n, "hip_kp", &c.hip_kp);
+    ReadIfPresent(n, "hip_kd", &c.hip_kd);
+    ReadIfPresent(n, "max_tilt_correction", &c.max_tilt_correction);
+    if (n["sag_feedforward"]) c.sag_feedforward = n["sag_feedforward"].as<bool>();
+    if (n["servo_kp"]) {
+      const auto kp = n["servo_kp"].as<std::vector<double>>();
+      if (kp.size() != c.servo_kp.size()) {
+        throw std::runtime_error(path + ": walking.servo_kp needs 7 values (one per limb joint)");
+      }
+      std::copy(kp.begin(), kp.end(), c.servo_kp.begin());
+    }
+    ReadIfPresent(n, "max_feedforward", &c.max_feedforward);
+    ReadIfPresent(n, "nominal_width", &c.nominal_width);
+    ReadIfPresent(n, "max_step_length", &c.max_step_length);
+    ReadIfPresent(n, "min_foot_separation", &c.min_foot_separation);
+    ReadIfPresent(n, "max_foot_separation", &c.max_foot_separation);
+    ReadIfPresent(n, "max_relative_yaw", &c.max_relative_yaw);
+    ReadIfPresent(n, "max_swing_yaw", &c.max_swing_yaw);
+    ReadIfPresent(n, "max_step_height", &c.max_step_height);
+    ReadIfPresent(n, "pivot_tolerance", &c.pivot_tolerance);
+    ReadIfPresent(n, "goal_tolerance", &c.goal_tolerance);
+    ReadIfPresent(n, "fall_tilt", &c.fall_tilt);
+    ReadIfPresent(n, "fall_height", &c.fall_height);
+    ReadIfPresent(n, "timeout_factor", &c.timeout_factor);
+    ReadIfPresent(n, "timeout_margin", &c.timeout_margin);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("bad value in walking controller config " + path + ": " + e.what());
+  }
+  return c;
+}
+
+WalkingController::WalkingController(WalkingConfig config, const planner::RobotModel& model)
+    : config_(config), model_(model), kin_(model) {}
+
+Eigen::Vector2d WalkingController::GoalTorsoXY() const {
+  return {0.5 * (last_.left.x + last_.right.x), 0.5 * (last_.left.y + last_.right.y)};
+}
+
+bool WalkingController::CheckWaypoint(const FootstepWaypoint& w, const Foot& left,
+                                      const Foot& right, int index,
+                                      ControllerResult* failure) const {
+  if (!Finite(w.left) || !Finite(w.right)) {
+    *failure = ControllerResult::Failed(reason::kInvalidSegment, Where(index) + ": non-finite foot pose");
+    return false;
+  }
+  const bool pivot_left = w.pivot == planner::Foot::kLeft;
+  const FootPose& pivot = pivot_left ? w.left : w.right;
+  const FootPose& active = pivot_left ? w.right : w.left;
+  const Foot& pivot_before = pivot_left ? left : right;
+  const Foot& active_before = pivot_left ? right : left;
+  auto unreachable = [&](const std::string& why) {
+    *failure = ControllerResult::Failed(reason::kWaypointUnreachable, Where(index) + ": " + why);
+    return false;
+  };
+  const double pivot_moved = std::hypot(pivot.x - pivot_before.p.x(), pivot.y - pivot_before.p.y());
+  if (pivot_moved > config_.pivot_tolerance ||
+      std::abs(WrapAngle(pivot.yaw - pivot_before.yaw)) > 0.1) {
+    return unreachable("the pivot foot must stay put but is " + std::to_string(pivot_moved) +
+                       " m from where that foot is (one foot moves per waypoint)");
+  }
+  const double side = pivot_left ? -1.0 : 1.0;  // active foot's side of the pivot
+  const Eigen::Vector2d d =
+      Rot2(-pivot.yaw) * Eigen::Vector2d(active.x - pivot.x, active.y - pivot.y);
+  const double lateral = side * d.y();
+  const double step = (d - Eigen::Vector2d(0.0, side * config_.nominal_width)).norm();
+  if (step > config_.max_step_length) {
+    return unreachable("step of " + std::to_string(step) + " m from the nominal stance exceeds " +
+                       std::to_string(config_.max_step_length) + " m");
+  }
+  if (lateral < config_.min_foot_separation || lateral > config_.max_foot_separation) {
+    return unreachable("feet " + std::to_string(lateral) + " m apart sideways, allowed [" +
+                       std::to_string(config_.min_foot_separation) + ", " +
+                       std::to_string(config_.max_foot_separation) + "]");
+  }
+  const double relative_yaw = std::abs(WrapAngle(active.yaw - pivot.yaw));
+  if (relative_yaw > config_.max_relative_yaw + 1e-9) {
+    return unreachable("feet headings differ by " + std::to_string(relative_yaw) +
+                       " rad, allowed " + std::to_string(config_.max_relative_yaw));
+  }
+  const double swing_yaw = std::abs(WrapAngle(active.yaw - active_before.yaw));
+  if (swing_yaw > config_.max_swing_yaw + 1e-9) {
+    return unreachable("swing foot turns " + std::to_string(swing_yaw) + " rad, allowed " +
+                       std::to_string(config_.max_swing_yaw));
+  }
+  if (std::abs(active.z - pivot.z) > config_.max_step_height ||
+      std::abs(pivot.z - pivot_before.p.z()) > config_.max_step_height) {
+    return unreachable("height change beyond " + std::to_string(config_.max_step_height) +
+                       " m: the walking controller is for even terrain");
+  }
+  return true;
+}
+
+ControllerResult WalkingController::Accept(const planner::Segment& segment,
+                                           const RobotState& state) {
+  if (!segment.Holds<FootstepWaypoint>()) {
+    return ControllerResult::Failed(
+        reason::kInvalidSegment,
+        std::string("walking controller takes biped segments, got ") +
+            planner::ToString(segment.representation()));
+  }
+  if (!segment.executable) {
+    return ControllerResult::Failed(reason::kInvalidSegment,
+                                    "biped segment is not executable (needs full-body motion)");
+  }
+  const auto& list = segment.As<FootstepWaypoint>();
+  if (list.empty()) return ControllerResult::Failed(reason::kInvalidSegment, "empty segment");
+  if (!state.q.allFinite() || !state.torso_position.allFinite()) {
+    return ControllerResult::Failed(reason::kInvalidSegment, "robot state is not finite");
+  }
+  Measure(state);
+  std::array<Foot, 2> feet;
+  for (int i = 0; i < 2; ++i) {
+    feet[i].p = sole_measured_[i].translation();
+    feet[i].yaw = HeadingOf(sole_measured_[i].linear());
+  }
+  Foot left = feet[0], right = feet[1];
+  ControllerResult failure;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (!CheckWaypoint(list[i], left, right, static_cast<int>(i), &failure)) return failure;
+    left = {Eigen::Vector3d(list[i].left.x, list[i].left.y, list[i].left.z), list[i].left.yaw};
+    right = {Eigen::Vector3d(list[i].right.x, list[i].right.y, list[i].right.z), list[i].right.yaw};
+  }
+  // Accepted: nothing has moved yet; set up from the measured state.
+  queue_.assign(list.begin(), list.end());
+  last_ = list.back();
+  last_left_ = left;
+  last_right_ = right;
+  has_waypoints_ = true;
+  feet_ = feet;
+  nominal_ = state.q;
+  swing_ = -1;
+  landed_ = -1;
+  const double yaw = HeadingOf(state.torso_orientation.toRotationMatrix());
+  const Eigen::Vector2d com_xy = com_measured_.head<2>();
+  com_offset_ = Rot2(-yaw) * (com_xy - state.torso_position.head<2>());
+  com_from_ = com_to_ = com_desired_ = com_xy;
+  com_integral_.setZero();
+  yaw_from_ = yaw_to_ = yaw;
+  const double ground = 0.5 * (feet[0].p.z() + feet[1].p.z());
+  height_from_ = state.torso_position.z() - ground;
+  height_to_ = config_.torso_height;
+  phase_ = Phase::kLower;
+  clock_started_ = false;
+  allowed_time_ = config_.timeout_factor * PlannedTime() + config_.timeout_margin;
+  return ControllerResult::Running();
+}
+
+ControllerResult WalkingController::Append(const planner::Segment& more) {
+  if (!has_waypoints_) {
+    return ControllerResult::Failed(reason::kInvalidSegment, "Append before Accept");
+  }
+  if (!more.Holds<FootstepWaypoint>() || !more.executable) {
+    return ControllerResult::Failed(reason::kInvalidSegment,
+                                    "appended waypoints must be executable biped footsteps");
+  }
+  const auto& list = more.As<FootstepWaypoint>();
+  Foot left = last_left_, right = last_right_;
+  ControllerResult failure;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (!CheckWaypoint(list[i], left, right, static_cast<int>(i), &failure)) return failure;
+    left = {Eigen::Vector3d(list[i].left.x, list[i].left.y, list[i].left.z), list[i].left.yaw};
+    right = {Eigen::Vector3d(list[i].right.x, list[i].right.y, list[i].right.z), list[i].right.yaw};
+  }
+  if (list.empty()) return ControllerResult::Running();
+  queue_.insert(queue_.end(), list.begin(), list.end());
+  last_ = list.back();
+  last_left_ = left;
+  last_right_ = right;
+  allowed_time_ += config_.timeout_factor * static_cast<double>(list.size()) *
+                   (config_.shift_time + config_.hold_time + config_.swing_time + config_.land_time);
+  if (phase_ == Phase::kDone) phase_ = Phase::kFinalHold;  // resumes stepping on the next tick
+  return ControllerResult::Running();
+}
+
+double WalkingController::PlannedTime() const {
+  return config_.lower_time + config_.final_time + config_.final_hold_time +
+         static_cast<double>(queue_.size()) *
+             (config_.shift_time + config_.hold_time + config_.swing_time + config_.land_time);
+}
+
+double WalkingController::PhaseDuration(Phase phase) const {
+  switch (phase) {
+    case Phase::kLower: return config_.lower_time;
+    case Phase::kShift: return config_.shift_time;
+    case Phase::kHold: return config_.hold_time;
+    case Phase::kSwing: return config_.swing_time;
+    case Phase::kLand: return config_.land_time;
+    case Phase::kFinal: return config_.final_time;
+    case Phase::kFinalHold: return config_.final_hold_time;
+    default: return 0.0;
+  }
+}
+
+void WalkingController::StartPhase(Phase phase, double now) {
+  phase_ = phase;
+  phase_start_ = now;
+}
+
+void WalkingController::AdvancePhases(double now) {
+  for (int guard = 0; guard < 8; ++guard) {
+    const bool waiting = phase_ == Phase::kFinal || phase_ == Phase::kFinalHold ||
+                         phase_ == Phase::kDone;
+    if (waiting && !queue_.empty()) {
+      // Appended waypoints: step on from wherever the COM is.
+    } else if (now - phase_start_ < PhaseDuration(phase_) || phase_ == Phase::kFinalHold ||
+               phase_ == Phase::kDone) {
+      return;
+    }
+    const double end = waiting ? now : phase_start_ + PhaseDuration(phase_);
+    switch (phase_) {
+      case Phase::kShift:
+        StartPhase(Phase::kHold, end);
+        break;
+      case Phase::kHold: {
+        const FootstepWaypoint& w = queue_.front();
+        const bool pivot_left = w.pivot == planner::Foot::kLeft;
+        swing_ = pivot_left ? 1 : 0;
+        const FootPose& target = pivot_left ? w.right : w.left;
+        swing_from_ = feet_[swing_];
+        swing_to_ = {Eigen::Vector3d(target.x, target.y, target.z), target.yaw};
+        yaw_from_ = yaw_to_;
+        const double pivot_yaw = feet_[1 - swing_].yaw;
+        yaw_to_ = pivot_yaw + 0.5 * WrapAngle(swing_to_.yaw - pivot_yaw);
+        queue_.pop_front();
+        StartPhase(Phase::kSwing, end);
+        break;
+      }
+      case Phase::kFinal:
+        StartPhase(Phase::kFinalHold, end);
+        break;
+      case Phase::kSwing:
+        feet_[swing_] = swing_to_;  // down where planned; re-anchored to the measure below
+        landed_ = swing_;
+        swing_ = -1;
+        StartPhase(Phase::kLand, end);
+        break;
+      default: {  // kLower, kLand, or waiting with new waypoints: plan the next weight shift
+        if (landed_ >= 0) {
+          // Re-anchor the landed foot where it really is, so both stance feet are consistent.
+          feet_[landed_].p = sole_measured_[landed_].translation();
+          feet_[landed_].yaw = HeadingOf(sole_measured_[landed_].linear());
+          landed_ = -1;
+        }
+        com_from_ = com_desired_;
+        com_integral_ *= 0.5;  // what held the last stance is only partly right for the next
+        if (!queue_.empty()) {
+          const FootstepWaypoint& w = queue_.front();
+          const int pivot = w.pivot == planner::Foot::kLeft ? 0 : 1;
+          const Foot& f = feet_[pivot];
+          const double inward = (pivot == 0 ? -1.0 : 1.0) * config_.com_inward_offset;
+          com_to_ = f.p.head<2>() + Rot2(f.yaw) * Eigen::Vector2d(0.0, inward);
+          StartPhase(Phase::kShift, end);
+        } else {
+          const Eigen::Vector2d mid = 0.5 * (feet_[0].p.head<2>() + feet_[1].p.head<2>());
+          com_to_ = mid + Rot2(yaw_to_) * com_offset_;
+          StartPhase(Phase::kFinal, end);
+        }
+        break;
+      }
+    }
+  }
+}
+
+void WalkingController::Measure(const RobotState& s) {
+  planner::ForwardKinematics(model_, s.torso_position, s.torso_orientation, s.q, &kin_);
+  com_measured_ = kin_.com;
+  sole_measured_[0] = kin_.SolePose(Limb::kLeftLeg);
+  sole_measured_[1] = kin_.SolePose(Limb::kRightLeg);
+}
+
+JointVector WalkingController::ComputeCommand(const RobotState& s, double dt) {
+  const double elapsed = s.time - phase_start_;
+  const double duration = std::max(1e-6, PhaseDuration(phase_));
+  const double u = std::clamp(elapsed / duration, 0.0, 1.0);
+  const double blend = Blend(u);
+
+  // Planned COM, heading and height.
+  const Eigen::Vector2d com_before = com_desired_;
+  if (phase_ == Phase::kShift || phase_ == Phase::kFinal) {
+    com_desired_ = com_from_ + blend * (com_to_ - com_from_);
+  } else {
+    com_desired_ = com_to_;
+  }
+  const double yaw = phase_ == Phase::kSwing ? yaw_from_ + blend * (yaw_to_ - yaw_from_) : yaw_to_;
+  const double height =
+      phase_ == Phase::kLower ? height_from_ + blend * (height_to_ - height_from_) : height_to_;
+
+  // Sole targets: stance feet hold; the swing foot lifts, travels, turns and lands flat.
+  std::array<Foot, 2> feet = feet_;
+  if (phase_ == Phase::kSwing && swing_ >= 0) {
+    const double travel = Blend((u - 0.2) / 0.6);
+    const double up = u < 0.25 ? Blend(u / 0.25) : (u > 0.75 ? Blend((1.0 - u) / 0.25) : 1.0);
+    Foot& f = feet[swing_];
+    f.p = swing_from_.p + travel * (swing_to_.p - swing_from_.p);
+    f.p.z() += config_.lift_height * up;
+    f.yaw = swing_from_.yaw + travel * WrapAngle(swing_to_.yaw - swing_from_.yaw);
+  }
+
+  // COM feedback: PI on the measured COM moves the commanded torso.
+  // The D term damps the body's sway on the compliant servos (torso velocity ~ COM velocity).
+  const Eigen::Vector2d error = com_desired_ - com_measured_.head<2>();
+  const Eigen::Vector2d velocity_error =
+      (com_desired_ - com_before) / std::max(dt, 1e-4) - s.torso_linear_velocity.head<2>();
+  const double limit = config_.max_com_correction;
+  com_integral_ += config_.com_ki * dt * error;
+  com_integral_ = com_integral_.cwiseMax(-limit).cwiseMin(limit);
+  const Eigen::Vector2d correction =
+      (config_.com_kp * error + config_.com_kd * velocity_error + com_integral_)
+          .cwiseMax(-limit)
+          .cwiseMin(limit);
+  const Eigen::Vector2d torso_xy = com_desired_ - Rot2(yaw) * com_offset_ + correction;
+  // Height: the same PI on the measured torso height above the stance soles, so that the
+  // servo sag (and its feedforward's modelling error) does not move the swing foot's ground.
+  double ground = 0.5 * (feet_[0].p.z() + feet_[1].p.z());
+  if (swing_ >= 0) ground = feet_[1 - swing_].p.z();
+  const double height_error = ground + height - s.torso_position.z();
+  height_integral_ = std::clamp(height_integral_ + config_.com_ki * dt * height_error, -0.04, 0.04);
+  const double height_correction =
+      std::clamp(config_.com_kp * height_error + height_integral_, -0.04, 0.04);
+  Eigen::Isometry3d torso = Eigen::Isometry3d::Identity();
+  torso.translation() << torso_xy.x(), torso_xy.y(), ground + height + height_correction;
+  torso.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+
+  JointVector command = nominal_;
+  const Eigen::Isometry3d torso_inv = torso.inverse();
+  for (int i = 0; i < 2; ++i) {
+    Eigen::Isometry3d sole = Eigen::Isometry3d::Identity();
+    sole.translation() = feet[i].p;
+    sole.linear() = Eigen::AngleAxisd(feet[i].yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const planner::LimbJoints seed = planner::LimbSegment(nominal_, kLegs[i]);
+    const planner::IkResult ik = planner::SolveLimbPose(model_, kLegs[i], torso_inv * sole, seed);
+    planner::LimbSegment(command, kLegs[i]) = ik.q;
+    planner::LimbSegment(nominal_, kLegs[i]) = ik.q;  // next tick's seed: continuity of the swivel
+  }
+
+  // Tilt feedback on the legs that carry weight (ankles) and at the hips.
+  double pitch = 0.0, roll = 0.0;
+  TorsoLean(s.torso_orientation, &pitch, &roll);
+  const double c = config_.max_tilt_correction;
+  auto clamp = [c](double v) { return std::clamp(v, -c, c); };
+  const double pitch_rate = s.torso_angular_velocity.y(), roll_rate = s.torso_angular_velocity.x();
+  const double ankle_pitch = clamp(config_.ankle_kp * pitch + config_.ankle_kd * pitch_rate);
+  const double ankle_roll = clamp(config_.ankle_kp * roll + config_.ankle_kd * roll_rate);
+  const double hip_pitch = clamp(config_.hip_kp * pitch + config_.hip_kd * pitch_rate);
+  const double hip_roll = clamp(config_.hip_kp * roll + config_.hip_kd * roll_rate);
+  for (int i = 0; i < 2; ++i) {
+    if (i == swing_) continue;
+    const int base = LimbIndex(kLegs[i]) * kJointsPerLimb;
+    command[base + kAnklePitch] += ankle_pitch;
+    command[base + kAnkleRoll] += ankle_roll;
+    command[base + kHipPitch] += hip_pitch;
+    command[base + kHipRoll] += hip_roll;
+  }
+
+  // Servo sag feedforward: a position servo needs an offset of tau/kp to hold a static load;
+  // tau = -J^T F with F the share of the robot's weight that the sole carries (from the planned
+  // COM between the soles: all of it on the stance sole in single support). A model-based load,
+  // not the measured contact force: that one rings with the sole impacts and would feed back.
+  if (config_.sag_feedforward) {
+    std::array<double, 2> share = {0.5, 0.5};
+    if (swing_ >= 0) {
+      share[swing_] = 0.0;
+      share[1 - swing_] = 1.0;
+    } else {
+      const Eigen::Vector2d a = feet[1].p.head<2>(), b = feet[0].p.head<2>();
+      const double len2 = std::max(1e-6, (b - a).squaredNorm());
+      share[0] = std::clamp((com_desired_ - a).dot(b - a) / len2, 0.0, 1.0);
+      share[1] = 1.0 - share[0];
+    }
+    // The swing leg hangs from its own hip: the stance sole carries the rest.
+    const double weight = (model_.total_mass() - (swing_ >= 0 ? kLegMass : 0.0)) * 9.81;
+    for (int i = 0; i < 2; ++i) {
+      if (share[i] <= 0.0) continue;
+      const Eigen::Vector3d force =
+          torso.linear().transpose() * Eigen::Vector3d(0.0, 0.0, share[i] * weight);
+      const planner::LimbJoints q = planner::LimbSegment(command, kLegs[i]);
+      const Eigen::Isometry3d sole0 = planner::LimbFk(model_, kLegs[i], q);
+      // Where the load acts: in single support the centre of pressure lies under the COM (that
+      // is what loads the ankle), in double support take the sole centre.
+      Eigen::Vector3d point = Eigen::Vector3d::Zero();
+      if (swing_ >= 0) {
+        const Eigen::Vector3d cop_world(com_desired_.x(), com_desired_.y(), feet[i].p.z());
+        point = sole0.inverse() * (torso_inv * cop_world);
+      }
+      const Eigen::Vector3d p0 = sole0 * point;
+      const int base = LimbIndex(kLegs[i]) * kJointsPerLimb;
+      for (int j = 0; j < kJointsPerLimb; ++j) {
+        constexpr double kEps = 1e-6;
+        planner::LimbJoints qe = q;
+        qe[j] += kEps;
+        const Eigen::Vector3d column = (planner::LimbFk(model_, kLegs[i], qe) * point - p0) / kEps;
+        const double tau = -column.dot(force);
+        command[base + j] += std::clamp(tau / config_.servo_kp[j], -config_.max_feedforward,
+                                        config_.max_feedforward);
+      }
+    }
+  }
+  return command;
+}
+
+ControllerResult WalkingController::Tick(RobotInterface& robot) {
+  const RobotState& s = robot.State();
+  if (phase_ == Phase::kIdle) {
+    return ControllerResult::Failed(reason::kInvalidSegment, "Tick before a segment was accepted");
+  }
+  if (!clock_started_) {
+    clock_started_ = true;
+    segment_start_ = s.time;
+    last_time_ = s.time;
+    StartPhase(Phase::kLower, s.time);
+  }
+  const double dt = s.time > last_time_ ? s.time - last_time_ : robot.ControlPeriod();
+  last_time_ = s.time;
+  Measure(s);
+
+  const Eigen::Matrix3d r = s.torso_orientation.toRotationMatrix();
+  const double tilt = std::acos(std::clamp(r(2, 2), -1.0, 1.0));
+  const double lowest_sole =
+      std::min(sole_measured_[0].translation().z(), sole_measured_[1].translation().z());
+  if (tilt > config_.fall_tilt || s.torso_position.z() - lowest_sole < config_.fall_height) {
+    return ControllerResult::Failed(reason::kFell,
+                                    "torso tilt " + std::to_string(tilt) + " rad, height " +
+                                        std::to_string(s.torso_position.z() - lowest_sole) + " m");
+  }
+  if (s.time - segment_start_ > allowed_time_) {
+    return ControllerResult::Failed(reason::kTimeout,
+                                    std::to_string(queue_.size()) + " waypoints left after " +
+                                        std::to_string(s.time - segment_start_) + " s");
+  }
+  AdvancePhases(s.time);
+  const JointVector command = ComputeCommand(s, dt);
+  robot.CommandJointPositions(command);
+
+  if (phase_ == Phase::kFinalHold || phase_ == Phase::kDone) {
+    const double held = s.time - phase_start_;
+    const double error = (s.torso_position.head<2>() - GoalTorsoXY()).norm();
+    if (phase_ == Phase::kDone || (held >= config_.final_hold_time && error <= config_.goal_tolerance)) {
+      phase_ = Phase::kDone;
+      return ControllerResult::Succeeded();
+    }
+    if (held >= config_.final_hold_time + 3.0) {
+      return ControllerResult::Failed(reason::kTrackingError,
+                                      "torso settled " + std::to_string(error) +
+                                          " m from the last waypoint's mid-point");
+    }
+  }
+  return ControllerResult::Running();
+}
+
+}  // namespace hmp::controllers

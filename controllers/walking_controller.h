@@ -1,0 +1,162 @@
+#pragma once
+// Walking: executes executable biped segments (FootstepWaypoint lists) on even terrain.
+//
+// Choice of gait: quasi-static weight shifting, not ZMP preview control. The robot is 150 kg on
+// position servos (kp 600-2500 N m/rad) with 0.24 x 0.13 m soles: its joints sag by several
+// hundredths of a radian under load and it has no torque control, so the fast COM motions that a
+// ZMP preview controller relies on (the ZMP leaving the COM's ground projection by centimetres)
+// would be tracked poorly and leave little margin on a 13 cm wide sole. Quasi-statically the COM
+// is moved over the pivot (stance) foot while both feet hold, the other foot then swings slowly
+// (lift ~5 cm, land flat) while the COM stays over the stance sole, so the robot is statically
+// stable at every instant and a pause anywhere is safe. It is slower (about 2.5 s per step); the
+// paper's steps of 2-24 cm and turns in place need no more.
+//
+// Per waypoint (pivot foot stays, the other foot moves to its pose):
+//   shift  COM from where it is to over the pivot sole (slightly inward), both feet down;
+//   hold   a short pause so the servos settle before unloading the swing leg;
+//   swing  the active foot lifts, moves and yaws to its target and lands flat; the torso yaw
+//          turns to the mean heading of the two feet;
+//   land   a short pause with both feet down.
+// After the last waypoint the COM moves so that the torso frame is over the mid-point of the
+// feet, and the controller holds until it has settled, then judges success from the measured
+// torso position (within goal_tolerance of the mid-point of the last waypoint's feet).
+//
+// Closed loop every tick, from the measured state only (RobotState): the measured COM (URDF FK of
+// the measured torso pose and joints) is driven to the planned COM by a PI correction of the
+// commanded torso position; torso tilt feeds ankle (stance legs) and hip corrections as in the
+// stand controller; the measured foot contact forces give a static servo-sag feedforward
+// (q_cmd = q + tau/kp with tau = -J^T F) so the stance leg keeps its planned shape under load.
+// Leg joints come from the analytic per-limb IK of planner/kinematics for the desired torso pose
+// and the world poses of both soles; arms and head hold the posture the segment started in.
+//
+// Construct with WalkingController(WalkingConfig, const planner::RobotModel&); the model must
+// outlive the controller.
+
+#include <array>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "controllers/segment_controller.h"
+#include "planner/kinematics/forward_kinematics.h"
+#include "planner/kinematics/robot_model.h"
+
+namespace hmp::controllers {
+
+struct WalkingConfig {
+  // Posture.
+  double torso_height = 0.86;  // m, torso frame above the soles while walking (stand is 0.931)
+  double lift_height = 0.05;   // m, swing foot clearance
+  // Timing (s).
+  double lower_time = 1.5;         // from the start posture down to torso_height
+  double shift_time = 1.5;         // COM onto the pivot foot
+  double hold_time = 0.3;          // settle before lift-off
+  double swing_time = 1.4;         // lift, move, land
+  double land_time = 0.3;          // both feet down before the next weight shift
+  double final_time = 1.2;         // COM back between the feet
+  double final_hold_time = 1.5;    // settle before judging success
+  double com_inward_offset = 0.01;  // m, COM target in single support, towards the other foot
+  // Balance feedback.
+  double com_kp = 0.3;                // m of torso correction per m of COM error
+  double com_ki = 1.0;                // 1/s, integral of the same
+  double com_kd = 0.3;                // s, m of torso correction per m/s of COM velocity error
+  double max_com_correction = 0.06;   // m, clamp on the torso correction
+  double ankle_kp = 0.8;              // rad of ankle correction per rad of torso tilt
+  double ankle_kd = 0.08;             // rad per rad/s
+  double hip_kp = 0.4;
+  double hip_kd = 0.04;
+  double max_tilt_correction = 0.2;   // rad
+  bool sag_feedforward = true;        // static load compensation from the contact forces
+  std::array<double, 7> servo_kp = {2000, 2500, 2500, 2500, 1500, 1500, 600};  // N m/rad per joint
+  double max_feedforward = 0.25;      // rad, clamp per joint
+  // Reachability (Accept/Append refuse with waypoint_unreachable beyond these).
+  double nominal_width = 0.22;        // m, sole-to-sole distance of the stance posture
+  double max_step_length = 0.30;      // m, active foot from its nominal spot beside the pivot
+  double min_foot_separation = 0.14;  // m, lateral, in the pivot's frame (soles must not touch)
+  double max_foot_separation = 0.40;  // m, lateral
+  double max_relative_yaw = 0.5236;   // rad (30 deg), active foot heading vs the pivot's
+  double max_swing_yaw = 1.0472;      // rad (60 deg), heading change of the swinging foot
+  double max_step_height = 0.03;      // m, |z| difference (even terrain only)
+  double pivot_tolerance = 0.05;      // m, pivot foot vs where that foot is
+  // Judging.
+  double goal_tolerance = 0.05;       // m, torso xy to the mid-point of the last waypoint's feet
+  double fall_tilt = 0.6;             // rad, torso tilt taken as a fall
+  double fall_height = 0.55;          // m, torso frame above the lower sole taken as a fall
+  double timeout_factor = 1.5;        // allowed time = factor * planned time + timeout_margin
+  double timeout_margin = 10.0;       // s
+
+  // Reads the `walking:` map (or the top level) of a YAML file; missing keys keep the defaults.
+  // Throws std::runtime_error naming the file on a parse error.
+  static WalkingConfig FromYamlFile(const std::string& path);
+};
+
+class WalkingController : public SegmentController {
+ public:
+  WalkingController(WalkingConfig config, const planner::RobotModel& model);
+
+  const char* Name() const override { return "walking"; }
+  planner::Representation Handles() const override { return planner::Representation::kBiped; }
+  ControllerResult Accept(const planner::Segment& segment, const RobotState& state) override;
+  ControllerResult Append(const planner::Segment& more) override;
+  ControllerResult Tick(RobotInterface& robot) override;
+
+  // Torso xy target of the segment: the mid-point of the last waypoint's soles (world, m).
+  Eigen::Vector2d GoalTorsoXY() const;
+  const WalkingConfig& config() const { return config_; }
+  // Diagnostics of the last tick (world frame, m): planned and measured COM.
+  Eigen::Vector2d DesiredCom() const { return com_desired_; }
+  Eigen::Vector3d MeasuredCom() const { return com_measured_; }
+  int PhaseIndex() const { return static_cast<int>(phase_); }
+
+ private:
+  enum class Phase { kIdle, kLower, kShift, kHold, kSwing, kLand, kFinal, kFinalHold, kDone };
+  struct Foot {  // a sole pose in the world: position and heading, sole flat
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    double yaw = 0.0;
+  };
+
+  // Checks one waypoint against the previous feet; fills the failure and returns false.
+  bool CheckWaypoint(const planner::FootstepWaypoint& w, const Foot& left, const Foot& right,
+                     int index, ControllerResult* failure) const;
+  void StartPhase(Phase phase, double now);
+  double PhaseDuration(Phase phase) const;
+  void AdvancePhases(double now);
+  void Measure(const RobotState& s);
+  JointVector ComputeCommand(const RobotState& s, double dt);
+  double PlannedTime() const;
+
+  WalkingConfig config_;
+  const planner::RobotModel& model_;
+  planner::KinematicsData kin_;
+
+  std::deque<planner::FootstepWaypoint> queue_;  // waypoints not yet started
+  planner::FootstepWaypoint last_;               // last waypoint accepted (for Append/goal)
+  Foot last_left_, last_right_;                  // feet after the last accepted waypoint
+  bool has_waypoints_ = false;
+
+  Phase phase_ = Phase::kIdle;
+  double phase_start_ = 0.0;
+  double segment_start_ = 0.0;
+  bool clock_started_ = false;
+  double last_time_ = 0.0;
+  double allowed_time_ = 0.0;
+
+  JointVector nominal_ = JointVector::Zero();  // arms/head posture, leg IK seeds
+  std::array<Foot, 2> feet_;                   // commanded sole poses (left, right)
+  int swing_ = -1;                             // 0 left, 1 right, -1 none
+  int landed_ = -1;                            // foot that landed, until re-anchored
+  Foot swing_from_, swing_to_;
+  Eigen::Vector2d com_from_ = Eigen::Vector2d::Zero(), com_to_ = Eigen::Vector2d::Zero();
+  double yaw_from_ = 0.0, yaw_to_ = 0.0;
+  double height_from_ = 0.0, height_to_ = 0.0;
+  Eigen::Vector2d com_offset_ = Eigen::Vector2d::Zero();  // COM - torso, torso heading frame
+  Eigen::Vector2d com_integral_ = Eigen::Vector2d::Zero();
+  double height_integral_ = 0.0;
+  Eigen::Vector2d com_desired_ = Eigen::Vector2d::Zero();
+
+  // Measured this tick.
+  Eigen::Vector3d com_measured_ = Eigen::Vector3d::Zero();
+  std::array<Eigen::Isometry3d, 2> sole_measured_;
+};
+
+}  // namespace hmp::controllers
