@@ -42,6 +42,9 @@ void SimRobotInterface::Refresh() {
     state_.contacts[c.effector_limb].in_contact = true;
     state_.contacts[c.effector_limb].force_world += c.force_world;
   }
+  for (int l = 0; l < kNumLimbs; ++l) {
+    state_.latched[l] = latch_ != nullptr && latch_->latched(static_cast<Limb>(l));
+  }
   (void)m;
 }
 
@@ -56,11 +59,15 @@ void SimRobotInterface::CommandJointPositions(const controllers::JointVector& q_
 }
 
 controllers::LatchResult SimRobotInterface::RequestLatch(Limb limb) {
-  // Worlds without latchable rungs: the hook closes on nothing.
-  return state_.latched[LimbIndex(limb)] ? controllers::LatchResult::kAlreadyLatched
-                                         : controllers::LatchResult::kTooFar;
+  if (latch_ == nullptr) return controllers::LatchResult::kTooFar;  // the hook closes on nothing
+  const controllers::LatchResult r = latch_->Request(limb);
+  state_.latched[LimbIndex(limb)] = latch_->latched(limb);
+  return r;
 }
 
-void SimRobotInterface::RequestRelease(Limb limb) { state_.latched[LimbIndex(limb)] = false; }
+void SimRobotInterface::RequestRelease(Limb limb) {
+  if (latch_ != nullptr) latch_->Release(limb);
+  state_.latched[LimbIndex(limb)] = false;
+}
 
 }  // namespace hmp::sim

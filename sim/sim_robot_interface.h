@@ -4,6 +4,7 @@
 #include <array>
 
 #include "controllers/robot_interface.h"
+#include "sim/hook_latch.h"
 #include "sim/simulation.h"
 
 namespace hmp::sim {
@@ -16,6 +17,12 @@ class SimRobotInterface : public controllers::RobotInterface {
   // Refreshes State() from mjData; call once per control tick before the controller runs.
   void Refresh();
 
+  // The hook latch mechanism (owned by the caller, outliving this); without one every latch
+  // request is refused (kTooFar): the hook closes on nothing.
+  void AttachLatch(HookLatch* latch) { latch_ = latch; }
+  // Joint velocity limits (rad/s) from the URDF twin; MJCF position servos do not carry them.
+  void SetVelocityLimits(const controllers::JointVector& velocity) { limits_.velocity = velocity; }
+
   const controllers::RobotState& State() const override { return state_; }
   const controllers::JointLimits& Limits() const override { return limits_; }
   double ControlPeriod() const override { return control_period_; }
@@ -27,6 +34,7 @@ class SimRobotInterface : public controllers::RobotInterface {
 
  private:
   Simulation* sim_;
+  HookLatch* latch_ = nullptr;
   double control_period_;
   int steps_per_tick_;
   controllers::RobotState state_;

@@ -1,0 +1,17 @@
+# Ladder controller (controllers/ladder_controller.h): the defaults. Units: s, m, rad.
+ladder:
+  release_time: 0.3
+  lift_time: 0.8
+  move_time: 1.5
+  seat_time: 0.8
+  settle_time: 0.5
+  latch_timeout: 1.5
+  torso_time: 1.5
+  clearance: 0.06        # hook above the bar while it moves
+  standoff: 0.08         # hook away from the ladder while it moves
+  torso_back: 0.45       # torso frame behind the mean hook target
+  torso_up: -0.15        # torso frame above the mean hook target
+  reach_tolerance: 0.03
+  max_limb_step: 0.75
+  integral_gain: 2.0
+  max_correction: 0.15

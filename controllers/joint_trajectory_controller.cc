@@ -1,0 +1,331 @@
+#include "controllers/joint_trajectory_controller.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace hmp::controllers {
+namespace {
+
+using planner::FullBodyWaypoint;
+
+// Minimum-jerk profile and its peak-velocity factor.
+double MinJerk(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+}
+constexpr double kMinJerkPeak = 1.875;
+
+JointVector ToJointVector(const FullBodyWaypoint& w, const JointVector& head_from) {
+  JointVector q = head_from;
+  for (int i = 0; i < kNumLimbJoints; ++i) q[i] = w.joints[i];
+  return q;
+}
+
+double AngleBetween(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  return a.angularDistance(b);
+}
+
+}  // namespace
+
+Eigen::Quaterniond RootOrientation(const planner::RootPose& root) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(root.yaw, Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(root.pitch, Eigen::Vector3d::UnitY()) *
+                            Eigen::AngleAxisd(root.roll, Eigen::Vector3d::UnitX()));
+}
+
+JointTrajectoryConfig JointTrajectoryConfig::FromYamlFile(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("cannot read joint trajectory config " + path + ": " + e.what());
+  }
+  const YAML::Node node = root["joint_trajectory"] ? root["joint_trajectory"] : root;
+  JointTrajectoryConfig c;
+  const std::vector<std::pair<const char*, double*>> fields = {
+      {"velocity_fraction", &c.velocity_fraction},
+      {"min_duration", &c.min_duration},
+      {"error_gain", &c.error_gain},
+      {"integral_gain", &c.integral_gain},
+      {"max_correction", &c.max_correction},
+      {"balance_ankle_kp", &c.balance_ankle_kp},
+      {"balance_ankle_kd", &c.balance_ankle_kd},
+      {"balance_hip_kp", &c.balance_hip_kp},
+      {"balance_hip_kd", &c.balance_hip_kd},
+      {"max_balance_correction", &c.max_balance_correction},
+      {"joint_tolerance", &c.joint_tolerance},
+      {"root_position_tolerance", &c.root_position_tolerance},
+      {"root_orientation_tolerance", &c.root_orientation_tolerance},
+      {"settle_velocity", &c.settle_velocity},
+      {"settle_timeout", &c.settle_timeout},
+      {"abort_root_distance", &c.abort_root_distance},
+      {"max_root_step", &c.max_root_step},
+      {"limit_margin", &c.limit_margin}};
+  if (!node.IsMap()) return c;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    auto it = std::find_if(fields.begin(), fields.end(),
+                           [&](const auto& f) { return key == f.first; });
+    if (it == fields.end()) {
+      if (node == root && root["joint_trajectory"]) continue;
+      // A file with sections for other controllers: only complain inside our own section.
+      if (!root["joint_trajectory"] && kv.second.IsMap()) continue;
+      throw std::runtime_error(path + ": joint_trajectory." + key +
+                               " is not a joint trajectory setting");
+    }
+    try {
+      *it->second = kv.second.as<double>();
+    } catch (const YAML::Exception&) {
+      throw std::runtime_error(path + ": joint_trajectory." + key + " must be a number");
+    }
+  }
+  return c;
+}
+
+double JointTrajectoryController::DurationFor(const JointVector& from, const JointVector& to,
+                                              const std::optional<double>& given) const {
+  double needed = 0.0;
+  for (int i = 0; i < kNumLimbJoints; ++i) {
+    const double v = config_.velocity_fraction * limits_.velocity[i];
+    needed = std::max(needed, kMinJerkPeak * std::abs(to[i] - from[i]) / v);
+  }
+  if (given) return std::max(*given, 1e-3);
+  return std::max(needed, config_.min_duration);
+}
+
+ControllerResult JointTrajectoryController::CheckWaypoint(const FullBodyWaypoint& w,
+                                                          const std::string& where,
+                                                          const FullBodyWaypoint* previous) const {
+  const double r[] = {w.root.x, w.root.y, w.root.z, w.root.roll, w.root.pitch, w.root.yaw};
+  for (double v : r) {
+    if (!std::isfinite(v)) {
+      return ControllerResult::Failed(reason::kInvalidSegment, where + ": root is not finite");
+    }
+  }
+  for (int i = 0; i < kNumLimbJoints; ++i) {
+    const double q = w.joints[i];
+    if (!std::isfinite(q)) {
+      return ControllerResult::Failed(reason::kInvalidSegment,
+                                      where + ": joint " + LimbJointName(i) + " is not finite");
+    }
+    if (q < limits_.lower[i] - config_.limit_margin ||
+        q > limits_.upper[i] + config_.limit_margin) {
+      std::ostringstream m;
+      m << where << ": joint " << LimbJointName(i) << " = " << q << " rad is outside its range ["
+        << limits_.lower[i] << ", " << limits_.upper[i] << "]";
+      return ControllerResult::Failed(reason::kWaypointUnreachable, m.str());
+    }
+  }
+  if (w.duration && (!std::isfinite(*w.duration) || *w.duration < 0)) {
+    return ControllerResult::Failed(reason::kInvalidSegment,
+                                    where + ": duration must be a finite number >= 0");
+  }
+  if (previous != nullptr) {
+    const double step = Eigen::Vector3d(w.root.x - previous->root.x, w.root.y - previous->root.y,
+                                        w.root.z - previous->root.z)
+                            .norm();
+    if (step > config_.max_root_step) {
+      std::ostringstream m;
+      m << where << ": the root moves " << step << " m from the previous waypoint, more than the "
+        << config_.max_root_step << " m one full-body step can reach (insert waypoints between)";
+      return ControllerResult::Failed(reason::kWaypointUnreachable, m.str());
+    }
+    if (w.duration) {
+      JointVector a = ToJointVector(*previous, JointVector::Zero());
+      JointVector b = ToJointVector(w, JointVector::Zero());
+      double fastest = 0.0;
+      for (int i = 0; i < kNumLimbJoints; ++i) {
+        fastest = std::max(fastest, kMinJerkPeak * std::abs(b[i] - a[i]) / limits_.velocity[i]);
+      }
+      if (*w.duration + 1e-9 < fastest) {
+        std::ostringstream m;
+        m << where << ": duration " << *w.duration << " s is too short: the joints need at least "
+          << fastest << " s within their velocity limits";
+        return ControllerResult::Failed(reason::kWaypointUnreachable, m.str());
+      }
+    }
+  }
+  return ControllerResult::Succeeded();
+}
+
+ControllerResult JointTrajectoryController::Validate(const planner::Segment& segment) const {
+  if (!segment.Holds<FullBodyWaypoint>()) {
+    return ControllerResult::Failed(reason::kInvalidSegment,
+                                    std::string("joint trajectory controller got a ") +
+                                        planner::ToString(segment.representation()) + " segment");
+  }
+  const auto& list = segment.As<FullBodyWaypoint>();
+  if (list.empty()) {
+    return ControllerResult::Failed(reason::kInvalidSegment, "empty full-body segment");
+  }
+  for (size_t i = 0; i < list.size(); ++i) {
+    ControllerResult r = CheckWaypoint(list[i], "waypoints[" + std::to_string(i) + "]",
+                                       i > 0 ? &list[i - 1] : nullptr);
+    if (r.status == ControllerStatus::kFailed) return r;
+  }
+  return ControllerResult::Succeeded();
+}
+
+void JointTrajectoryController::AddWaypoints(const std::vector<FullBodyWaypoint>& waypoints) {
+  for (const FullBodyWaypoint& w : waypoints) {
+    Knot k;
+    k.q = ToJointVector(w, knots_.back().q);
+    k.root_position = Eigen::Vector3d(w.root.x, w.root.y, w.root.z);
+    k.root_orientation = RootOrientation(w.root);
+    const double duration = DurationFor(knots_.back().q, k.q, w.duration);
+    knot_times_.push_back(knot_times_.back() + duration);
+    knots_.push_back(k);
+  }
+}
+
+ControllerResult JointTrajectoryController::Accept(const planner::Segment& segment,
+                                                   const RobotState& state) {
+  ControllerResult valid = Validate(segment);
+  if (valid.status == ControllerStatus::kFailed) return valid;
+  const auto& list = segment.As<FullBodyWaypoint>();
+  const Eigen::Vector3d first(list[0].root.x, list[0].root.y, list[0].root.z);
+  const double step = (first - state.torso_position).norm();
+  if (step > config_.max_root_step) {
+    std::ostringstream m;
+    m << "waypoints[0]: the root is " << step << " m from the measured torso, more than the "
+      << config_.max_root_step << " m one full-body step can reach";
+    return ControllerResult::Failed(reason::kWaypointUnreachable, m.str());
+  }
+  knots_.clear();
+  knot_times_.clear();
+  knots_.push_back({state.q, state.torso_position, state.torso_orientation});
+  knot_times_.push_back(0.0);
+  AddWaypoints(list);
+  started_ = false;
+  correction_.setZero();
+  return ControllerResult::Running();
+}
+
+ControllerResult JointTrajectoryController::Append(const planner::Segment& more) {
+  ControllerResult valid = Validate(more);
+  if (valid.status == ControllerStatus::kFailed) return valid;
+  if (knots_.empty()) {
+    return ControllerResult::Failed(reason::kInvalidSegment, "append before any segment");
+  }
+  AddWaypoints(more.As<FullBodyWaypoint>());
+  return ControllerResult::Running();
+}
+
+JointVector JointTrajectoryController::ReferenceAt(double t) const {
+  if (t <= 0.0 || knots_.size() == 1) return knots_.front().q;
+  if (t >= knot_times_.back()) return knots_.back().q;
+  const auto it = std::upper_bound(knot_times_.begin(), knot_times_.end(), t);
+  const size_t k = static_cast<size_t>(it - knot_times_.begin());  // knot_times_[k-1] <= t < [k]
+  const double u = (t - knot_times_[k - 1]) / (knot_times_[k] - knot_times_[k - 1]);
+  const double s = MinJerk(u);
+  return knots_[k - 1].q + s * (knots_[k].q - knots_[k - 1].q);
+}
+
+Eigen::Vector3d JointTrajectoryController::RootPositionAt(double t) const {
+  if (knots_.empty()) return Eigen::Vector3d::Zero();
+  if (t <= 0.0 || knots_.size() == 1) return knots_.front().root_position;
+  if (t >= knot_times_.back()) return knots_.back().root_position;
+  const auto it = std::upper_bound(knot_times_.begin(), knot_times_.end(), t);
+  const size_t k = static_cast<size_t>(it - knot_times_.begin());
+  const double s = MinJerk((t - knot_times_[k - 1]) / (knot_times_[k] - knot_times_[k - 1]));
+  return knots_[k - 1].root_position + s * (knots_[k].root_position - knots_[k - 1].root_position);
+}
+
+Eigen::Quaterniond JointTrajectoryController::PlannedRootOrientation(double t) const {
+  if (knots_.empty()) return Eigen::Quaterniond::Identity();
+  if (t <= 0.0 || knots_.size() == 1) return knots_.front().root_orientation;
+  if (t >= knot_times_.back()) return knots_.back().root_orientation;
+  const auto it = std::upper_bound(knot_times_.begin(), knot_times_.end(), t);
+  const size_t k = static_cast<size_t>(it - knot_times_.begin());
+  const double s = MinJerk((t - knot_times_[k - 1]) / (knot_times_[k] - knot_times_[k - 1]));
+  return knots_[k - 1].root_orientation.slerp(s, knots_[k].root_orientation);
+}
+
+JointVector JointTrajectoryController::BalanceCorrection(const RobotState& s, double t) const {
+  JointVector c = JointVector::Zero();
+  const bool arms_free = !s.contacts[LimbIndex(Limb::kLeftArm)].in_contact &&
+                         !s.contacts[LimbIndex(Limb::kRightArm)].in_contact;
+  if (!arms_free) return c;
+  const Eigen::Quaterniond plan = PlannedRootOrientation(t);
+  const Eigen::Vector3d forward = plan * Eigen::Vector3d::UnitX();
+  const double heading = std::atan2(forward.y(), forward.x());
+  const Eigen::Matrix3d to_heading =
+      Eigen::AngleAxisd(-heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  // Where the planned torso's up axis points now: its lean against the plan.
+  const Eigen::Vector3d up =
+      to_heading * (s.torso_orientation * (plan.conjugate() * Eigen::Vector3d::UnitZ()));
+  const double pitch = std::atan2(up.x(), up.z());
+  const double roll = std::atan2(-up.y(), up.z());
+  const Eigen::Vector3d rate = to_heading * (s.torso_orientation * s.torso_angular_velocity);
+  auto clamp = [&](double v) {
+    return std::clamp(v, -config_.max_balance_correction, config_.max_balance_correction);
+  };
+  constexpr int kHipRoll = 1, kHipPitch = 2, kAnklePitch = 4, kAnkleRoll = 5;
+  for (Limb leg : {Limb::kLeftLeg, Limb::kRightLeg}) {
+    if (!s.contacts[LimbIndex(leg)].in_contact) continue;
+    const int base = LimbIndex(leg) * kJointsPerLimb;
+    c[base + kAnklePitch] = clamp(config_.balance_ankle_kp * pitch + config_.balance_ankle_kd * rate.y());
+    c[base + kAnkleRoll] = clamp(config_.balance_ankle_kp * roll + config_.balance_ankle_kd * rate.x());
+    c[base + kHipPitch] = clamp(config_.balance_hip_kp * pitch + config_.balance_hip_kd * rate.y());
+    c[base + kHipRoll] = clamp(config_.balance_hip_kp * roll + config_.balance_hip_kd * rate.x());
+  }
+  return c;
+}
+
+ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
+  const RobotState& s = robot.State();
+  if (knots_.empty()) {
+    return ControllerResult::Failed(reason::kInvalidSegment, "tick before any segment");
+  }
+  if (!started_) {
+    start_time_ = s.time;
+    started_ = true;
+  }
+  const double t = s.time - start_time_;
+  const JointVector q_ref = ReferenceAt(t);
+  const JointVector error = q_ref - s.q;
+  const double dt = robot.ControlPeriod();
+  correction_ += config_.integral_gain * dt * error;
+  correction_ = correction_.cwiseMax(-config_.max_correction).cwiseMin(config_.max_correction);
+  const JointVector proportional =
+      (config_.error_gain * error).cwiseMax(-config_.max_correction).cwiseMin(config_.max_correction);
+  robot.CommandJointPositions(q_ref + correction_ + proportional + BalanceCorrection(s, t));
+
+  // The root is checked against the interpolated waypoint roots, never commanded.
+  last_root_error_ = (s.torso_position - RootPositionAt(t)).norm();
+  if (t > knot_times_.front() && last_root_error_ > config_.abort_root_distance) {
+    std::ostringstream m;
+    m << "torso " << last_root_error_ << " m from the planned root at t=" << t
+      << " s into the segment (abort at " << config_.abort_root_distance << " m)";
+    return ControllerResult::Failed(reason::kTrackingError, m.str());
+  }
+  const Knot& goal = knots_.back();
+  last_joint_error_ = (goal.q - s.q).head<kNumLimbJoints>().cwiseAbs().maxCoeff();
+  if (t < knot_times_.back()) return ControllerResult::Running();
+  const double root_position_error = (s.torso_position - goal.root_position).norm();
+  const double root_orientation_error = AngleBetween(s.torso_orientation, goal.root_orientation);
+  const bool at_rest = s.qd.head<kNumLimbJoints>().cwiseAbs().maxCoeff() < config_.settle_velocity &&
+                       s.torso_linear_velocity.norm() < config_.settle_velocity;
+  if (last_joint_error_ <= config_.joint_tolerance &&
+      root_position_error <= config_.root_position_tolerance &&
+      root_orientation_error <= config_.root_orientation_tolerance && at_rest) {
+    return ControllerResult::Succeeded();
+  }
+  if (t > knot_times_.back() + config_.settle_timeout) {
+    std::ostringstream m;
+    m << "last waypoint not reached " << config_.settle_timeout
+      << " s after its time: joint error " << last_joint_error_ << " rad (tolerance "
+      << config_.joint_tolerance << "), torso " << root_position_error << " m / "
+      << root_orientation_error << " rad from the waypoint root (tolerances "
+      << config_.root_position_tolerance << " m / " << config_.root_orientation_tolerance
+      << " rad)" << (at_rest ? "" : ", still moving");
+    return ControllerResult::Failed(reason::kTimeout, m.str());
+  }
+  return ControllerResult::Running();
+}
+
+}  // namespace hmp::controllers

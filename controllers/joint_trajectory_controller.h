@@ -1,0 +1,117 @@
+#pragma once
+// Executes full-body waypoints (root pose + 28 limb joints): stair stepping and the mode
+// transitions (stand <-> crawl, floor <-> ladder, ladder <-> platform) run on it.
+//
+// Time parameterisation: between consecutive waypoints every joint follows the same minimum-jerk
+// profile s(t) = 10 t^3 - 15 t^4 + 6 t^5, whose peak velocity is 1.875 dq / T; T is the
+// waypoint's duration if given (refused when it would exceed `velocity_fraction` of a joint's
+// velocity limit) and otherwise the shortest T within that fraction, at least `min_duration`.
+//
+// Tracking: the joint servos get the reference plus a correction of the measured tracking error
+// (the position servos sag under gravity by effort/kp, several degrees at the hips under full
+// load): proportional (`error_gain`) plus optional integral, clamped to `max_correction`.
+//
+// The root is not actuated: physics puts it where the limbs and contacts take it. The controller
+// checks it, never commands it: it fails with `tracking_error` when the measured torso strays
+// more than `abort_root_distance` from the interpolated waypoint root, and succeeds once the last
+// waypoint's joints are within `joint_tolerance` and the measured torso within
+// `root_position_tolerance` / `root_orientation_tolerance` of its root pose, at rest.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controllers/segment_controller.h"
+
+namespace hmp::controllers {
+
+struct JointTrajectoryConfig {
+  double velocity_fraction = 0.5;   // of each joint's velocity limit, at the profile's peak
+  double min_duration = 0.4;        // s, per waypoint when none is given
+  // Tracking-error correction: proportional (stiffens the servos by 1 + error_gain against their
+  // gravity sag) and integral. The integral is off by default: on a standing robot it winds up
+  // against the slow whole-body rocking mode about the toes and destabilises it (measured: the
+  // stand -> crawl transition falls with 2/s, tracks with 0).
+  double error_gain = 0.5;          // rad of correction per rad of tracking error
+  double integral_gain = 0.0;       // 1/s: correction rate per rad of tracking error
+  double max_correction = 0.15;     // rad, clamp on each joint's correction
+  // Balance feedback while only the legs support the robot (as the stand controller does): the
+  // torso's tilt against the planned root orientation, and its rate, drive ankle and hip pitch and
+  // roll corrections of the legs in contact. Damps the whole-body rocking about the soles that a
+  // pure joint-space trajectory leaves undamped.
+  double balance_ankle_kp = 0.8;    // rad per rad of tilt error
+  double balance_ankle_kd = 0.08;   // rad per rad/s
+  double balance_hip_kp = 0.4;
+  double balance_hip_kd = 0.04;
+  double max_balance_correction = 0.2;  // rad
+  double joint_tolerance = 0.05;    // rad, final joints (max over limb joints)
+  double root_position_tolerance = 0.10;    // m, final torso position vs last root
+  double root_orientation_tolerance = 0.20;  // rad, final torso orientation vs last root
+  double settle_velocity = 0.2;     // rad/s (joints) and m/s (torso): "at rest"
+  double settle_timeout = 4.0;      // s after the last waypoint's time before failing
+  double abort_root_distance = 0.35;  // m, measured torso vs interpolated root: tracking error
+  double max_root_step = 0.45;      // m, root translation between consecutive waypoints
+  double limit_margin = 1e-3;       // rad, joint targets may exceed the range by this much
+
+  // Reads the `joint_trajectory:` section of a YAML file (or its top level when there is none);
+  // missing keys keep their defaults, unknown keys are an error naming the key.
+  static JointTrajectoryConfig FromYamlFile(const std::string& path);
+};
+
+class JointTrajectoryController : public SegmentController {
+ public:
+  explicit JointTrajectoryController(JointTrajectoryConfig config, JointLimits limits)
+      : config_(config), limits_(limits) {}
+
+  const char* Name() const override { return "joint_trajectory"; }
+  planner::Representation Handles() const override { return planner::Representation::kFullBody; }
+
+  // State-independent checks (finite, joint limits, root steps, durations within the velocity
+  // limits); what the meta-controller runs before anything moves.
+  ControllerResult Validate(const planner::Segment& segment) const;
+
+  ControllerResult Accept(const planner::Segment& segment, const RobotState& state) override;
+  ControllerResult Append(const planner::Segment& more) override;
+  ControllerResult Tick(RobotInterface& robot) override;
+
+  // Reference joints (30, head held) and root pose at time t since Accept.
+  JointVector ReferenceAt(double t) const;
+  // Planned root (interpolated waypoint roots) at time t since the segment's first tick; what the
+  // harness judges tilt against during transitions.
+  Eigen::Vector3d PlannedRootPosition(double t) const { return RootPositionAt(t); }
+  Eigen::Quaterniond PlannedRootOrientation(double t) const;
+  // Time since the segment's first tick, for the two above.
+  double SegmentTime(double now) const { return started_ ? now - start_time_ : 0.0; }
+  const std::vector<double>& knot_times() const { return knot_times_; }
+  double last_joint_error() const { return last_joint_error_; }
+  double last_root_error() const { return last_root_error_; }
+
+ private:
+  struct Knot {
+    JointVector q;
+    Eigen::Vector3d root_position;
+    Eigen::Quaterniond root_orientation;
+  };
+  ControllerResult CheckWaypoint(const planner::FullBodyWaypoint& w, const std::string& where,
+                                 const planner::FullBodyWaypoint* previous) const;
+  double DurationFor(const JointVector& from, const JointVector& to,
+                     const std::optional<double>& given) const;
+  JointVector BalanceCorrection(const RobotState& s, double t) const;
+  void AddWaypoints(const std::vector<planner::FullBodyWaypoint>& waypoints);
+  Eigen::Vector3d RootPositionAt(double t) const;
+
+  JointTrajectoryConfig config_;
+  JointLimits limits_;
+  std::vector<Knot> knots_;          // knots_[0] is the state at Accept
+  std::vector<double> knot_times_;   // s since Accept
+  double start_time_ = 0.0;
+  bool started_ = false;
+  JointVector correction_ = JointVector::Zero();
+  double last_joint_error_ = 0.0;
+  double last_root_error_ = 0.0;
+};
+
+// R = Rz(yaw) Ry(pitch) Rx(roll), as planner::RootPose defines it.
+Eigen::Quaterniond RootOrientation(const planner::RootPose& root);
+
+}  // namespace hmp::controllers

@@ -1,0 +1,348 @@
+#include "controllers/ladder_controller.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace hmp::controllers {
+namespace {
+
+using planner::LadderGrasp;
+
+double Smooth(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+}
+
+// Horizontal direction the hooks face (towards the ladder): the mean of the target frames' x axes.
+Eigen::Vector3d Forward(const LadderGrasp& g) {
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();
+  for (const auto& t : g.targets) f += t.orientation * Eigen::Vector3d::UnitX();
+  f.z() = 0.0;
+  if (f.norm() < 1e-6) return Eigen::Vector3d::UnitX();
+  return f.normalized();
+}
+
+}  // namespace
+
+LadderConfig LadderConfig::FromYamlFile(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("cannot read ladder controller config " + path + ": " + e.what());
+  }
+  LadderConfig c;
+  if (!root["ladder"]) return c;  // a file for other controllers only
+  const YAML::Node node = root["ladder"];
+  const std::vector<std::pair<const char*, double*>> fields = {
+      {"release_time", &c.release_time},   {"lift_time", &c.lift_time},
+      {"move_time", &c.move_time},         {"seat_time", &c.seat_time},
+      {"settle_time", &c.settle_time},     {"latch_timeout", &c.latch_timeout},
+      {"torso_time", &c.torso_time},       {"clearance", &c.clearance},
+      {"standoff", &c.standoff},           {"torso_back", &c.torso_back},
+      {"torso_up", &c.torso_up},           {"reach_tolerance", &c.reach_tolerance},
+      {"max_limb_step", &c.max_limb_step}, {"integral_gain", &c.integral_gain},
+      {"max_correction", &c.max_correction}};
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    auto it = std::find_if(fields.begin(), fields.end(),
+                           [&](const auto& f) { return key == f.first; });
+    if (it == fields.end()) {
+      throw std::runtime_error(path + ": ladder." + key + " is not a ladder controller setting");
+    }
+    *it->second = kv.second.as<double>();
+  }
+  return c;
+}
+
+Eigen::Isometry3d LadderController::TorsoPoseFor(const LadderGrasp& grasp) const {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& t : grasp.targets) mean += t.position / kNumLimbs;
+  const Eigen::Vector3d forward = Forward(grasp);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = mean - config_.torso_back * forward + config_.torso_up * Eigen::Vector3d::UnitZ();
+  pose.linear() = Eigen::AngleAxisd(std::atan2(forward.y(), forward.x()), Eigen::Vector3d::UnitZ())
+                      .toRotationMatrix();
+  return pose;
+}
+
+ControllerResult LadderController::CheckGrasp(const LadderGrasp& g, const std::string& where) const {
+  for (int l = 0; l < kNumLimbs; ++l) {
+    const auto& t = g.targets[l];
+    if (!t.position.allFinite() || !t.orientation.coeffs().allFinite()) {
+      return ControllerResult::Failed(reason::kInvalidSegment,
+                                      where + ": target of " + kLimbNames[l] + " is not finite");
+    }
+  }
+  const Eigen::Isometry3d torso = TorsoPoseFor(g);
+  for (int l = 0; l < kNumLimbs; ++l) {
+    const Limb limb = static_cast<Limb>(l);
+    Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+    target.translation() = g.targets[l].position;
+    target.linear() = g.targets[l].orientation.normalized().toRotationMatrix();
+    const planner::IkResult ik =
+        planner::SolveLimbPose(model_, limb, torso.inverse() * target, planner::LimbJoints::Zero(),
+                               {}, planner::EndFrame::kHook);
+    if (!ik.ok()) {
+      std::ostringstream m;
+      m << where << ": " << kLimbNames[l] << " hook target (" << g.targets[l].position.transpose()
+        << ") is not reachable from the torso pose the controller keeps ("
+        << torso.translation().transpose() << "): " << planner::ToString(ik.status) << " "
+        << ik.message;
+      return ControllerResult::Failed(reason::kWaypointUnreachable, m.str());
+    }
+  }
+  return ControllerResult::Succeeded();
+}
+
+ControllerResult LadderController::Validate(const planner::Segment& segment) const {
+  if (!segment.Holds<LadderGrasp>()) {
+    return ControllerResult::Failed(reason::kInvalidSegment,
+                                    std::string("ladder controller got a ") +
+                                        planner::ToString(segment.representation()) + " segment");
+  }
+  const auto& list = segment.As<LadderGrasp>();
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string where = "waypoints[" + std::to_string(i) + "]";
+    ControllerResult r = CheckGrasp(list[i], where);
+    if (r.status == ControllerStatus::kFailed) return r;
+    if (i == 0) continue;
+    for (int l = 0; l < kNumLimbs; ++l) {
+      const double step = (list[i].targets[l].position - list[i - 1].targets[l].position).norm();
+      if (step > config_.max_limb_step) {
+        std::ostringstream m;
+        m << where << ": " << kLimbNames[l] << " moves " << step << " m, more than the "
+          << config_.max_limb_step << " m one limb move can reach";
+        return ControllerResult::Failed(reason::kWaypointUnreachable, m.str());
+      }
+    }
+  }
+  return ControllerResult::Succeeded();
+}
+
+void LadderController::PlanMoves(int waypoint) {
+  moves_.clear();
+  if (waypoint >= static_cast<int>(grasps_.size())) return;
+  const LadderGrasp& g = grasps_[waypoint];
+  Eigen::Vector3d rise = Eigen::Vector3d::Zero();
+  for (int l = 0; l < kNumLimbs; ++l) rise += g.targets[l].position - current_.targets[l].position;
+  const bool up = rise.z() >= 0.0;
+  // Up: arms lead (the legs push the body after them); down: legs lead.
+  const std::vector<Limb> order =
+      up ? std::vector<Limb>{Limb::kLeftArm, Limb::kRightArm, Limb::kLeftLeg, Limb::kRightLeg}
+         : std::vector<Limb>{Limb::kLeftLeg, Limb::kRightLeg, Limb::kLeftArm, Limb::kRightArm};
+  for (Limb limb : order) {
+    const int l = LimbIndex(limb);
+    const bool moves = (g.targets[l].position - current_.targets[l].position).norm() > 0.01;
+    const bool hook_change = g.hooked[l] != current_.hooked[l];
+    if (moves || hook_change) moves_.push_back({waypoint, limb});
+  }
+}
+
+ControllerResult LadderController::Accept(const planner::Segment& segment, const RobotState& state) {
+  ControllerResult valid = Validate(segment);
+  if (valid.status == ControllerStatus::kFailed) return valid;
+  grasps_ = segment.As<LadderGrasp>();
+  // Where the hooks are now, from the measured state.
+  planner::JointVector q = state.q;
+  planner::ForwardKinematics(model_, planner::MakePose(state.torso_position, state.torso_orientation),
+                             q, &fk_);
+  for (int l = 0; l < kNumLimbs; ++l) {
+    const Eigen::Isometry3d& hook = fk_.HookPose(static_cast<Limb>(l));
+    current_.targets[l].position = hook.translation();
+    current_.targets[l].orientation = Eigen::Quaterniond(hook.linear());
+    current_.hooked[l] = state.latched[l];
+  }
+  q_cmd_ = state.q;
+  correction_.setZero();
+  waypoint_ = 0;
+  PlanMoves(0);
+  started_ = false;
+  phase_ = Phase::kTorso;
+  return ControllerResult::Running();
+}
+
+ControllerResult LadderController::Append(const planner::Segment& more) {
+  ControllerResult valid = Validate(more);
+  if (valid.status == ControllerStatus::kFailed) return valid;
+  for (const auto& g : more.As<LadderGrasp>()) grasps_.push_back(g);
+  if (phase_ == Phase::kDone) {
+    phase_ = Phase::kTorso;
+    PlanMoves(waypoint_);
+  }
+  return ControllerResult::Running();
+}
+
+void LadderController::StartPhase(Phase phase, double now) {
+  phase_ = phase;
+  phase_start_ = now;
+}
+
+Eigen::Vector3d LadderController::HookTargetNow(double now) const {
+  const Move& mv = moves_.front();
+  const Eigen::Vector3d target = grasps_[mv.waypoint].targets[LimbIndex(mv.limb)].position;
+  const Eigen::Vector3d back = -Forward(grasps_[mv.waypoint]);
+  const Eigen::Vector3d out = config_.clearance * Eigen::Vector3d::UnitZ() + config_.standoff * back;
+  const double t = now - phase_start_;
+  switch (phase_) {
+    case Phase::kLift: return move_from_ + Smooth(t / config_.lift_time) * out;
+    case Phase::kMove:
+      return (move_from_ + out) + Smooth(t / config_.move_time) * (target - move_from_);
+    case Phase::kSeat: return (target + out) - Smooth(t / config_.seat_time) * out;
+    case Phase::kRelease: return move_from_;
+    default: return target;
+  }
+}
+
+ControllerResult LadderController::Tick(RobotInterface& robot) {
+  const RobotState& s = robot.State();
+  const double now = s.time;
+  if (!started_) {
+    started_ = true;
+    torso_from_ = planner::MakePose(s.torso_position, s.torso_orientation);
+    LadderGrasp next = current_;
+    if (!moves_.empty()) next = grasps_[moves_.front().waypoint];
+    torso_to_ = TorsoPoseFor(next);
+    StartPhase(Phase::kTorso, now);
+  }
+
+  // Phase transitions.
+  const double t = now - phase_start_;
+  switch (phase_) {
+    case Phase::kTorso:
+      if (t >= config_.torso_time) {
+        if (moves_.empty()) {
+          StartPhase(Phase::kDone, now);
+        } else {
+          const Limb limb = moves_.front().limb;
+          move_from_ = current_.targets[LimbIndex(limb)].position;
+          if (s.latched[LimbIndex(limb)]) robot.RequestRelease(limb);
+          StartPhase(Phase::kRelease, now);
+        }
+      }
+      break;
+    case Phase::kRelease:
+      if (t >= config_.release_time) StartPhase(Phase::kLift, now);
+      break;
+    case Phase::kLift:
+      if (t >= config_.lift_time) StartPhase(Phase::kMove, now);
+      break;
+    case Phase::kMove:
+      if (t >= config_.move_time) StartPhase(Phase::kSeat, now);
+      break;
+    case Phase::kSeat:
+      if (t >= config_.seat_time) StartPhase(Phase::kSettle, now);
+      break;
+    case Phase::kSettle:
+      if (t >= config_.settle_time) StartPhase(Phase::kLatch, now);
+      break;
+    case Phase::kLatch: {
+      const Move mv = moves_.front();
+      const int l = LimbIndex(mv.limb);
+      bool done = true;
+      if (grasps_[mv.waypoint].hooked[l]) {
+        const LatchResult r = robot.RequestLatch(mv.limb);
+        done = r != LatchResult::kTooFar;
+        if (!done && t > config_.latch_timeout) {
+          std::ostringstream m;
+          m << "waypoints[" << mv.waypoint << "]: " << kLimbNames[l]
+            << " hook could not latch (not within the latch radius of a bar) for "
+            << config_.latch_timeout << " s";
+          return ControllerResult::Failed(reason::kLatchFailed, m.str());
+        }
+      }
+      if (done) {
+        current_.targets[l] = grasps_[mv.waypoint].targets[l];
+        current_.hooked[l] = grasps_[mv.waypoint].hooked[l];
+        moves_.erase(moves_.begin());
+        if (moves_.empty()) {
+          ++waypoint_;
+          PlanMoves(waypoint_);
+        }
+        torso_from_ = planner::MakePose(s.torso_position, s.torso_orientation);
+        torso_to_ = TorsoPoseFor(moves_.empty() ? current_ : grasps_[moves_.front().waypoint]);
+        StartPhase(Phase::kTorso, now);
+      }
+      break;
+    }
+    case Phase::kDone: break;
+  }
+
+  // A hook that was holding and is not latched any more (overload): the climb has failed.
+  for (int l = 0; l < kNumLimbs; ++l) {
+    const bool moving = !moves_.empty() && LimbIndex(moves_.front().limb) == l &&
+                        phase_ != Phase::kTorso;
+    if (current_.hooked[l] && !moving && !s.latched[l]) {
+      return ControllerResult::Failed(reason::kLatchFailed,
+                                      std::string(kLimbNames[l]) + " hook let go (overload)");
+    }
+  }
+
+  // Desired torso pose.
+  Eigen::Isometry3d torso = torso_to_;
+  if (phase_ == Phase::kTorso) {
+    const double u = Smooth((now - phase_start_) / config_.torso_time);
+    torso.translation() =
+        torso_from_.translation() + u * (torso_to_.translation() - torso_from_.translation());
+    torso.linear() = Eigen::Quaterniond(torso_from_.linear())
+                         .slerp(u, Eigen::Quaterniond(torso_to_.linear()))
+                         .toRotationMatrix();
+  }
+  const Eigen::Isometry3d measured = planner::MakePose(s.torso_position, s.torso_orientation);
+
+  JointVector q = q_cmd_;
+  for (int l = 0; l < kNumLimbs; ++l) {
+    const Limb limb = static_cast<Limb>(l);
+    const bool moving = !moves_.empty() && LimbIndex(moves_.front().limb) == l &&
+                        phase_ != Phase::kTorso && phase_ != Phase::kDone;
+    Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+    if (moving) {
+      const auto& g = grasps_[moves_.front().waypoint].targets[l];
+      target.translation() = HookTargetNow(now);
+      target.linear() = g.orientation.normalized().toRotationMatrix();
+    } else {
+      target.translation() = current_.targets[l].position;
+      target.linear() = current_.targets[l].orientation.normalized().toRotationMatrix();
+    }
+    // The moving limb reaches from where the torso is; the holding ones move the torso.
+    const Eigen::Isometry3d base = moving ? measured : torso;
+    const planner::LimbJoints seed = planner::LimbSegment(q_cmd_, limb);
+    const planner::IkResult ik = planner::SolveLimbPose(model_, limb, base.inverse() * target, seed,
+                                                        {}, planner::EndFrame::kHook);
+    if (ik.status == planner::IkStatus::kSuccess || ik.status == planner::IkStatus::kJointLimits) {
+      planner::LimbSegment(q, limb) = ik.q;
+    } else {
+      last_error_ = ik.message;
+    }
+  }
+  q_cmd_ = q;
+  const double dt = robot.ControlPeriod();
+  correction_ += config_.integral_gain * dt * (q_cmd_ - s.q);
+  correction_ = correction_.cwiseMax(-config_.max_correction).cwiseMin(config_.max_correction);
+  robot.CommandJointPositions(q_cmd_ + correction_);
+
+  if (phase_ == Phase::kDone) {
+    planner::JointVector qm = s.q;
+    planner::ForwardKinematics(model_, measured, qm, &fk_);
+    const LadderGrasp& last = grasps_.back();
+    double worst = 0.0;
+    for (int l = 0; l < kNumLimbs; ++l) {
+      worst = std::max(worst,
+                       (fk_.HookPose(static_cast<Limb>(l)).translation() - last.targets[l].position).norm());
+    }
+    if (worst <= config_.reach_tolerance) return ControllerResult::Succeeded();
+    if (now - phase_start_ > 3.0) {
+      std::ostringstream m;
+      m << "last grasp not reached: worst hook " << worst << " m from its target (tolerance "
+        << config_.reach_tolerance << " m)";
+      return ControllerResult::Failed(reason::kTimeout, m.str());
+    }
+  }
+  return ControllerResult::Running();
+}
+
+}  // namespace hmp::controllers

@@ -1,0 +1,106 @@
+#pragma once
+// Ladder climbing: executes LadderGrasp lists (one hook target per limb + which hooks hold).
+//
+// Between consecutive grasps the limbs whose targets change move one at a time, arms before legs
+// going up, legs before arms going down (the limbs that stay keep three points of contact):
+//   release  the limb's hook (if latched) and wait `release_time`;
+//   lift     the hook backs off the bar: out of the bar's mouth (`clearance` up and `standoff`
+//            away from the ladder, -x of the target's frame);
+//   move     over to above-and-out of the target;
+//   seat     down onto the target;
+//   latch    request the latch; retried until `latch_timeout`, then fails `latch_failed`.
+// All the while the torso is driven to the pose that keeps every limb in reach: the mean of the
+// four current hook targets plus `torso_offset` (expressed in the ladder frame: back from the
+// rungs, up), orientation upright facing the ladder. The torso is not actuated: its pose comes
+// from the limbs, so each tick every limb's joints are the analytic IK (planner/kinematics) of its
+// hook target relative to the desired torso pose; the latched limbs, fixed at their bars, push
+// and pull the torso there. Feedback: the measured torso pose replaces the desired one in the IK
+// of the moving limb (it reaches for its target from where the torso really is), and the holding
+// limbs integrate their servo tracking error as the joint trajectory controller does.
+//
+// Success: every target of the last grasp reached (hook site within `reach_tolerance`, by FK of
+// the measured state) and latched where `hooked` says so.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controllers/segment_controller.h"
+#include "planner/kinematics/forward_kinematics.h"
+#include "planner/kinematics/inverse_kinematics.h"
+#include "planner/kinematics/robot_model.h"
+
+namespace hmp::controllers {
+
+struct LadderConfig {
+  double release_time = 0.3;     // s after a release before the limb moves
+  double lift_time = 0.8;        // s
+  double move_time = 1.5;        // s
+  double seat_time = 0.8;        // s
+  double settle_time = 0.5;      // s after seating before latching
+  double latch_timeout = 1.5;    // s of latch retries
+  double torso_time = 1.5;       // s for a torso shift between limb moves
+  double clearance = 0.06;       // m, hook above the bar while moving
+  double standoff = 0.08;        // m, hook away from the ladder while moving
+  double torso_back = 0.45;      // m, torso frame behind the mean hook target (ladder frame)
+  double torso_up = -0.15;       // m, torso frame above the mean hook target
+  double reach_tolerance = 0.03;  // m, hook site to target at the end
+  double max_limb_step = 0.75;   // m, one limb's target change between grasps (reach check)
+  double integral_gain = 2.0;    // 1/s, servo sag correction of the holding limbs
+  double max_correction = 0.15;  // rad
+
+  // Reads the `ladder:` section of a YAML file (or its top level); missing keys keep defaults.
+  static LadderConfig FromYamlFile(const std::string& path);
+};
+
+class LadderController : public SegmentController {
+ public:
+  // `model` must outlive the controller.
+  LadderController(LadderConfig config, const planner::RobotModel& model, JointLimits limits)
+      : config_(config), model_(model), limits_(limits), fk_(model) {}
+
+  const char* Name() const override { return "ladder"; }
+  planner::Representation Handles() const override { return planner::Representation::kLadder; }
+
+  // State-independent checks: finite, unit quaternions, each limb's step between consecutive
+  // grasps within `max_limb_step`, each grasp reachable by IK from its torso pose.
+  ControllerResult Validate(const planner::Segment& segment) const;
+  ControllerResult Accept(const planner::Segment& segment, const RobotState& state) override;
+  ControllerResult Append(const planner::Segment& more) override;
+  ControllerResult Tick(RobotInterface& robot) override;
+
+  // The torso pose the controller keeps for a grasp's targets.
+  Eigen::Isometry3d TorsoPoseFor(const planner::LadderGrasp& grasp) const;
+
+ private:
+  enum class Phase { kTorso, kRelease, kLift, kMove, kSeat, kSettle, kLatch, kDone };
+  struct Move {
+    int waypoint = 0;
+    Limb limb = Limb::kLeftArm;
+  };
+  void PlanMoves(int waypoint);
+  void StartPhase(Phase phase, double now);
+  Eigen::Vector3d HookTargetNow(double now) const;
+  ControllerResult CheckGrasp(const planner::LadderGrasp& g, const std::string& where) const;
+
+  LadderConfig config_;
+  const planner::RobotModel& model_;
+  JointLimits limits_;
+  mutable planner::KinematicsData fk_;
+
+  std::vector<planner::LadderGrasp> grasps_;
+  int waypoint_ = 0;                 // the grasp being executed
+  std::vector<Move> moves_;          // pending limb moves of this grasp
+  planner::LadderGrasp current_;     // targets held now (updated as limbs arrive)
+  Phase phase_ = Phase::kTorso;
+  double phase_start_ = 0.0;
+  bool started_ = false;
+  Eigen::Vector3d move_from_ = Eigen::Vector3d::Zero();  // hook position when the move began
+  Eigen::Isometry3d torso_from_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d torso_to_ = Eigen::Isometry3d::Identity();
+  JointVector q_cmd_ = JointVector::Zero();
+  JointVector correction_ = JointVector::Zero();
+  std::string last_error_;
+};
+
+}  // namespace hmp::controllers

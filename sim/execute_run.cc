@@ -1,0 +1,617 @@
+#include "sim/execute_run.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <random>
+#include <thread>
+
+#include "controllers/joint_trajectory_controller.h"
+#include "controllers/ladder_controller.h"
+#include "planner/kinematics/robot_model.h"
+#include "planner/path/path_json.h"
+#include "sim/fall_detector.h"
+#include "sim/sim_robot_interface.h"
+#include "sim/world_loader.h"
+
+namespace hmp::sim {
+namespace {
+
+using controllers::ControllerResult;
+using controllers::ControllerStatus;
+using planner::Representation;
+
+constexpr double kPi = 3.14159265358979323846;
+
+Eigen::Vector3d RollPitchYaw(const Eigen::Quaterniond& q) {
+  // R = Rz(yaw) Ry(pitch) Rx(roll).
+  const Eigen::Matrix3d r = q.normalized().toRotationMatrix();
+  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+  const double roll = std::atan2(r(2, 1), r(2, 2));
+  const double yaw = std::atan2(r(1, 0), r(0, 0));
+  return {roll, pitch, yaw};
+}
+
+// Mode-appropriate fall bounds (see execute_run.h).
+struct ModeBounds {
+  double min_clearance;
+  double max_tilt;
+};
+ModeBounds BoundsFor(Representation mode) {
+  switch (mode) {
+    case Representation::kBiped: return {0.45, 0.7};
+    case Representation::kCrawl: return {0.30, 0.7};
+    case Representation::kLadder: return {0.30, 0.7};
+    case Representation::kFullBody: return {0.20, 0.7};
+  }
+  return {0.3, 0.7};
+}
+
+// Angle between the torso's z axis and the reference's z axis: tilt, whatever the heading.
+double AxisTilt(const Eigen::Quaterniond& torso, const Eigen::Quaterniond& reference) {
+  const Eigen::Vector3d a = torso * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d b = reference * Eigen::Vector3d::UnitZ();
+  return std::acos(std::clamp(a.dot(b), -1.0, 1.0));
+}
+
+FallReport CheckModeFall(const Simulation& sim, Representation mode,
+                         const Eigen::Quaterniond& reference) {
+  FallReport report;
+  const mjData* d = sim.data();
+  const RobotIndex& index = sim.robot();
+  double lowest_sole = std::numeric_limits<double>::infinity();
+  for (int l = 0; l < kNumLimbs; ++l) {
+    lowest_sole = std::min(lowest_sole, d->site_xpos[3 * index.sole_site[l] + 2]);
+  }
+  const ModeBounds bounds = BoundsFor(mode);
+  if (sim.TorsoPosition().z() - lowest_sole < bounds.min_clearance) {
+    report.fallen = true;
+    report.reason = "torso_low";
+    return report;
+  }
+  if (AxisTilt(sim.TorsoOrientation(), reference) > bounds.max_tilt) {
+    report.fallen = true;
+    report.reason = "torso_tilt";
+    return report;
+  }
+  for (const RobotContact& c : sim.RobotContacts()) {
+    if (c.effector_limb >= 0) continue;
+    const char* name = mj_id2name(sim.model(), mjOBJ_BODY, c.robot_body);
+    report.fallen = true;
+    report.reason = std::string("body_contact:") + (name ? name : "?");
+    return report;
+  }
+  return report;
+}
+
+// Tilt reference of a mode: upright (walking, ladder) or torso horizontal facing its heading
+// (crawling); full-body motion uses the planned root instead.
+Eigen::Quaterniond ModeReference(Representation mode, const Eigen::Quaterniond& torso) {
+  if (mode == Representation::kCrawl) {
+    return Eigen::Quaterniond(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()));
+  }
+  return Eigen::Quaterniond::Identity();
+  (void)torso;
+}
+
+Eigen::Vector3d SitePosition(const mjData* d, int site) {
+  return {d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]};
+}
+
+// Error to the last waypoint of the path, by its representation.
+double ErrorToLastWaypoint(const Simulation& sim, const planner::HybridPath& path,
+                           std::string* measure) {
+  const planner::Segment& last = path.segments.back();
+  const mjData* d = sim.data();
+  const RobotIndex& index = sim.robot();
+  const Eigen::Vector3d com(d->subtree_com[3 * index.root_body],
+                            d->subtree_com[3 * index.root_body + 1],
+                            d->subtree_com[3 * index.root_body + 2]);
+  switch (last.representation()) {
+    case Representation::kBiped: {
+      const auto& w = last.As<planner::FootstepWaypoint>().back();
+      *measure = "com_xy_to_feet_midpoint";
+      return (com.head<2>() -
+              Eigen::Vector2d(0.5 * (w.left.x + w.right.x), 0.5 * (w.left.y + w.right.y)))
+          .norm();
+    }
+    case Representation::kCrawl: {
+      const auto& w = last.As<planner::CrawlPose>().back();
+      *measure = "com_xy";
+      return (com.head<2>() - Eigen::Vector2d(w.x, w.y)).norm();
+    }
+    case Representation::kLadder: {
+      const auto& w = last.As<planner::LadderGrasp>().back();
+      *measure = "max_hook_site_error";
+      double e = 0.0;
+      for (int l = 0; l < kNumLimbs; ++l) {
+        e = std::max(e, (SitePosition(d, index.hook_site[l]) - w.targets[l].position).norm());
+      }
+      return e;
+    }
+    case Representation::kFullBody: {
+      const auto& w = last.As<planner::FullBodyWaypoint>().back();
+      *measure = "torso_position";
+      return (sim.TorsoPosition() - Eigen::Vector3d(w.root.x, w.root.y, w.root.z)).norm();
+    }
+  }
+  return -1.0;
+}
+
+double GoalToleranceFor(const ExecuteOptions& o, Representation r) {
+  switch (r) {
+    case Representation::kBiped:
+    case Representation::kCrawl: return o.goal_tolerance;
+    case Representation::kLadder: return o.ladder_goal_tolerance;
+    case Representation::kFullBody: return o.fullbody_goal_tolerance;
+  }
+  return o.goal_tolerance;
+}
+
+void ApplyModelPerturbation(mjModel* m, const Perturbation& p,
+                            const std::vector<double>& gain_scales, const RobotIndex& index) {
+  for (int g = 0; g < m->ngeom; ++g) m->geom_friction[3 * g] *= p.friction_scale;
+  for (int i = 0; i < kNumActuatedJoints; ++i) {
+    const int a = index.actuator[i];
+    // Position servo: force = kp * ctrl - kp * q (gainprm[0] = kp, biasprm[1] = -kp).
+    m->actuator_gainprm[mjNGAIN * a] *= gain_scales[i];
+    m->actuator_biasprm[mjNBIAS * a + 1] *= gain_scales[i];
+  }
+}
+
+void ApplyPosePerturbation(Simulation* sim, const Perturbation& p) {
+  mjData* d = sim->data();
+  const int adr = sim->robot().root_qpos_adr;
+  d->qpos[adr] += p.dx;
+  d->qpos[adr + 1] += p.dy;
+  Eigen::Quaterniond q(d->qpos[adr + 3], d->qpos[adr + 4], d->qpos[adr + 5], d->qpos[adr + 6]);
+  q = Eigen::AngleAxisd(p.dyaw, Eigen::Vector3d::UnitZ()) * q;
+  q.normalize();
+  d->qpos[adr + 3] = q.w();
+  d->qpos[adr + 4] = q.x();
+  d->qpos[adr + 5] = q.y();
+  d->qpos[adr + 6] = q.z();
+  mj_forward(sim->model(), d);
+}
+
+std::string StartKeyframe(const ExecuteOptions& o, const planner::HybridPath& path) {
+  if (!o.keyframe.empty()) return o.keyframe;
+  const auto& info = path.metadata.planner_info;
+  if (info.is_object() && info.contains("start_keyframe") && info["start_keyframe"].is_string()) {
+    return info["start_keyframe"].get<std::string>();
+  }
+  if (!path.segments.empty() && path.segments.front().representation() == Representation::kCrawl) {
+    return "crawl";
+  }
+  return "stand";
+}
+
+// Both leg soles on the support of the goal, when the goal is raised (platform, landing).
+bool OnGoalSupport(const Simulation& sim, const planner::WorldModel& world,
+                   const std::string& goal_name, std::string* why) {
+  auto it = world.goals.find(goal_name);
+  if (goal_name.empty() || it == world.goals.end()) return true;
+  const double goal_z = it->second.z();
+  if (goal_z < 0.05) return true;
+  for (Limb leg : {Limb::kLeftLeg, Limb::kRightLeg}) {
+    const Eigen::Vector3d p = SitePosition(sim.data(), sim.robot().sole_site[LimbIndex(leg)]);
+    const auto support = world.SupportHeightAt(p.x(), p.y(), 0.0, p.z() + 0.1);
+    if (!support || std::abs(*support - goal_z) > 0.03 || std::abs(p.z() - goal_z) > 0.05) {
+      *why = std::string(kLimbNames[LimbIndex(leg)]) + " sole at z=" + std::to_string(p.z()) +
+             " is not on the support of goal " + goal_name + " (z=" + std::to_string(goal_z) +
+             ")";
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+nlohmann::json Perturbation::ToJson() const {
+  return {{"dx", dx},
+          {"dy", dy},
+          {"dyaw", dyaw},
+          {"friction_scale", friction_scale},
+          {"gain_scale_min", gain_scale_min},
+          {"gain_scale_max", gain_scale_max}};
+}
+
+nlohmann::json ExecuteResult::ToJson() const {
+  nlohmann::json segs = nlohmann::json::array();
+  for (const auto& s : segments) {
+    segs.push_back({{"index", s.index},
+                    {"representation", s.representation},
+                    {"controller", s.controller},
+                    {"waypoints", s.waypoints},
+                    {"status", controllers::ToString(s.status)},
+                    {"reason", s.reason},
+                    {"message", s.message},
+                    {"start_time", s.start_time},
+                    {"end_time", s.end_time}});
+  }
+  nlohmann::json latches = nlohmann::json::array();
+  for (const auto& e : latch_events) latches.push_back(e.ToJson());
+  nlohmann::json j = {
+      {"success", success},
+      {"reason", reason},
+      {"message", message},
+      {"rejected", rejected},
+      {"keyframe", keyframe},
+      {"perturbation", perturbation.ToJson()},
+      {"final_torso",
+       {{"position", {final_torso_position.x(), final_torso_position.y(), final_torso_position.z()}},
+        {"rpy", {final_torso_rpy.x(), final_torso_rpy.y(), final_torso_rpy.z()}}}},
+      {"error_to_last_waypoint", error_to_last_waypoint},
+      {"error_measure", error_measure},
+      {"fallen", fallen},
+      {"fall_reason", fall_reason},
+      {"fall_time", fall_time},
+      {"sim_time", sim_time},
+      {"wall_time", wall_time},
+      {"realtime_factor", realtime_factor},
+      {"max_latch_force", max_latch_force},
+      {"frames", frames},
+      {"segments", segs},
+      {"latch_events", latches}};
+  j["seed"] = seed ? nlohmann::json(*seed) : nlohmann::json(nullptr);
+  return j;
+}
+
+double ExecuteBudget(const planner::HybridPath& path) {
+  double budget = 20.0;
+  for (const planner::Segment& s : path.segments) {
+    switch (s.representation()) {
+      case Representation::kBiped: budget += 8.0 * s.size(); break;
+      case Representation::kCrawl: budget += 12.0 * s.size(); break;
+      case Representation::kLadder: budget += 30.0 * s.size(); break;
+      case Representation::kFullBody:
+        for (const auto& w : s.As<planner::FullBodyWaypoint>()) {
+          budget += w.duration ? *w.duration + 4.0 : 6.0;
+        }
+        break;
+    }
+  }
+  return budget;
+}
+
+Perturbation DrawPerturbation(std::uint64_t seed, int num_actuators,
+                              std::vector<double>* gain_scales) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Perturbation p;
+  p.dx = 0.02 * unit(rng);
+  p.dy = 0.02 * unit(rng);
+  p.dyaw = 3.0 * kPi / 180.0 * unit(rng);
+  p.friction_scale = 1.0 + 0.2 * unit(rng);
+  gain_scales->resize(num_actuators);
+  p.gain_scale_min = 1e9;
+  p.gain_scale_max = -1e9;
+  for (double& g : *gain_scales) {
+    g = 1.0 + 0.1 * unit(rng);
+    p.gain_scale_min = std::min(p.gain_scale_min, g);
+    p.gain_scale_max = std::max(p.gain_scale_max, g);
+  }
+  return p;
+}
+
+ExecuteResult RunExecute(const ExecuteOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  namespace fs = std::filesystem;
+  planner::HybridPath path;
+  if (options.path) {
+    path = *options.path;
+  } else {
+    try {
+      path = planner::LoadPathFile(options.path_file);
+    } catch (const std::exception& e) {
+      throw InputError(e.what());
+    }
+  }
+  const fs::path root = fs::path(options.source_dir);
+  // mj_loadXML keeps global parser state in MuJoCo 2.2: one load at a time across bench threads.
+  static std::mutex load_mutex;
+  std::unique_lock<std::mutex> load_lock(load_mutex);
+  Simulation sim(LoadWorldWithLatches(options.world, (root / "models/mhi_hook_latches.xml").string()));
+  load_lock.unlock();
+  planner::WorldModel world;
+  try {
+    world = LoadWorldModel(sim.model());
+  } catch (const std::exception& e) {
+    throw InputError(options.world + ": " + e.what());
+  }
+  const planner::RobotModel robot_model =
+      planner::RobotModel::LoadUrdf((root / "models/mhi_humanoid.urdf").string());
+
+  ExecuteResult result;
+  result.seed = options.seed;
+  result.keyframe = StartKeyframe(options, path);
+  sim.ResetToKeyframe(result.keyframe);
+  if (options.seed) {
+    std::vector<double> gains;
+    result.perturbation = DrawPerturbation(*options.seed, kNumActuatedJoints, &gains);
+    ApplyModelPerturbation(sim.mutable_model(), result.perturbation, gains, sim.robot());
+    ApplyPosePerturbation(&sim, result.perturbation);
+  }
+
+  std::vector<planner::Bar> bars = world.rungs;
+  bars.insert(bars.end(), world.handrails.begin(), world.handrails.end());
+  HookLatch latch(&sim, bars, options.latch);
+  SimRobotInterface robot(&sim, options.control_period);
+  robot.AttachLatch(&latch);
+  controllers::JointVector velocity = controllers::JointVector::Constant(1e9);
+  for (int i = 0; i < kNumActuatedJoints; ++i) {
+    const int link = robot_model.ActuatedLink(i);
+    if (robot_model.links()[link].velocity > 0) velocity[i] = robot_model.links()[link].velocity;
+  }
+  robot.SetVelocityLimits(velocity);
+  robot.Refresh();
+
+  // Controllers, configured from the defaults or the override file's sections.
+  controllers::JointTrajectoryConfig jt_config;
+  controllers::LadderConfig ladder_config;
+  if (!options.controller_config.empty()) {
+    try {
+      jt_config = controllers::JointTrajectoryConfig::FromYamlFile(options.controller_config);
+      ladder_config = controllers::LadderConfig::FromYamlFile(options.controller_config);
+    } catch (const std::exception& e) {
+      throw InputError(e.what());
+    }
+  }
+  auto joint_trajectory =
+      std::make_shared<controllers::JointTrajectoryController>(jt_config, robot.Limits());
+  auto ladder = std::make_shared<controllers::LadderController>(ladder_config, robot_model,
+                                                                robot.Limits());
+  controllers::MetaController meta;
+  meta.Register(joint_trajectory);
+  meta.Register(ladder);
+  meta.RegisterValidator(Representation::kFullBody, [jt = joint_trajectory.get()](
+                                                        const planner::Segment& s) {
+    return jt->Validate(s);
+  });
+  meta.RegisterValidator(Representation::kLadder,
+                         [l = ladder.get()](const planner::Segment& s) { return l->Validate(s); });
+
+  const ControllerResult started = meta.Start(path);
+  if (started.status == ControllerStatus::kFailed) {
+    result.rejected = true;
+    result.reason = started.reason;
+    result.message = started.message;
+    return result;
+  }
+
+  std::unique_ptr<FrameRecorder> recorder;
+  if (options.recording) {
+    recorder = std::make_unique<FrameRecorder>(sim.model(), *options.recording);
+  }
+  double render_wall = 0.0;
+  auto record = [&]() {
+    if (!recorder) return;
+    const auto t0 = Clock::now();
+    recorder->Step(sim.data());
+    render_wall += std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  const double budget = options.max_sim_time > 0 ? options.max_sim_time : ExecuteBudget(path);
+  const auto start = Clock::now();
+  record();
+  ControllerResult status = ControllerResult::Running();
+  double done_time = -1.0;
+  Representation mode = path.segments.front().representation();
+  int ticks = 0;
+  while (true) {
+    robot.Refresh();
+    if (done_time < 0) {
+      status = meta.Tick(robot);
+      if (meta.current_index() >= 0) {
+        mode = planner::ParseRepresentation(meta.reports().back().representation).value();
+      }
+      if (status.status == ControllerStatus::kFailed) {
+        // Refused at the very first dispatch: nothing has moved yet.
+        if (ticks == 0) result.rejected = true;
+        result.reason = status.reason;
+        result.message = status.message;
+        break;
+      }
+      if (status.status == ControllerStatus::kSucceeded) done_time = sim.time();
+    } else if (sim.time() - done_time >= options.hold_time) {
+      break;
+    }
+    ++ticks;
+    const StepReport report = sim.Step(robot.StepsPerTick());
+    if (!report.ok()) {
+      result.reason = controllers::reason::kDiverged;
+      result.message = report.message;
+      break;
+    }
+    latch.CheckLoads();
+    Eigen::Quaterniond reference = ModeReference(mode, sim.TorsoOrientation());
+    if (mode == Representation::kFullBody && meta.current_index() >= 0) {
+      reference = joint_trajectory->PlannedRootOrientation(
+          joint_trajectory->SegmentTime(sim.time()));
+    } else if (mode == Representation::kFullBody) {
+      reference = controllers::RootOrientation(
+          path.segments.back().representation() == Representation::kFullBody
+              ? path.segments.back().As<planner::FullBodyWaypoint>().back().root
+              : planner::RootPose{});
+    }
+    const FallReport fall = CheckModeFall(sim, mode, reference);
+    if (fall.fallen) {
+      result.fallen = true;
+      result.fall_reason = fall.reason;
+      result.fall_time = sim.time();
+      result.reason = controllers::reason::kFell;
+      result.message = "fell at t=" + std::to_string(sim.time()) + " s (" + fall.reason + ")";
+      spdlog::warn("{}", result.message);
+      break;
+    }
+    if (spdlog::should_log(spdlog::level::debug) && ticks % 100 == 0 && meta.current_index() >= 0 &&
+        mode == Representation::kFullBody) {
+      const double ts = joint_trajectory->SegmentTime(sim.time());
+      const Eigen::Vector3d planned = joint_trajectory->PlannedRootPosition(ts);
+      const mjData* d = sim.data();
+      const int rb = sim.robot().root_body;
+      spdlog::debug("t={:.2f} torso ({:.3f} {:.3f} {:.3f}) planned ({:.3f} {:.3f} {:.3f}) com "
+                    "({:.3f} {:.3f}) joint_err {:.3f}",
+                    sim.time(), sim.TorsoPosition().x(), sim.TorsoPosition().y(),
+                    sim.TorsoPosition().z(), planned.x(), planned.y(), planned.z(),
+                    d->subtree_com[3 * rb], d->subtree_com[3 * rb + 1],
+                    joint_trajectory->last_joint_error());
+      const int ls = sim.robot().sole_site[0];
+      const auto& st = robot.State();
+      const controllers::JointVector ref = joint_trajectory->ReferenceAt(ts);
+      spdlog::debug("   sole ({:.3f} {:.3f} {:.3f}) leg err hp {:.3f} kn {:.3f} ap {:.3f} arm sp {:.3f} "
+                    "contacts {} {} {} {}",
+                    d->site_xpos[3 * ls], d->site_xpos[3 * ls + 1], d->site_xpos[3 * ls + 2],
+                    ref[2] - st.q[2], ref[3] - st.q[3], ref[4] - st.q[4], ref[16] - st.q[16],
+                    st.contacts[0].in_contact, st.contacts[1].in_contact, st.contacts[2].in_contact,
+                    st.contacts[3].in_contact);
+    }
+    record();
+    if (sim.time() > budget) {
+      result.reason = controllers::reason::kTimeout;
+      result.message = "simulated-time budget of " + std::to_string(budget) + " s exhausted";
+      break;
+    }
+  }
+  if (recorder) {
+    const auto t0 = Clock::now();
+    recorder->Close();
+    render_wall += std::chrono::duration<double>(Clock::now() - t0).count();
+    result.frames = recorder->stats().frames_recorded;
+  }
+  result.sim_time = sim.time();
+  result.wall_time = std::chrono::duration<double>(Clock::now() - start).count();
+  result.realtime_factor = result.sim_time / std::max(1e-9, result.wall_time - render_wall);
+  result.segments = meta.reports();
+  result.latch_events = latch.events();
+  result.max_latch_force = latch.max_force();
+  result.final_torso_position = sim.TorsoPosition();
+  result.final_torso_rpy = RollPitchYaw(sim.TorsoOrientation());
+  result.error_to_last_waypoint = ErrorToLastWaypoint(sim, path, &result.error_measure);
+
+  if (result.reason.empty()) {
+    const double tolerance = GoalToleranceFor(options, path.segments.back().representation());
+    std::string why;
+    if (result.error_to_last_waypoint > tolerance) {
+      result.reason = controllers::reason::kTrackingError;
+      result.message = result.error_measure + " error " +
+                       std::to_string(result.error_to_last_waypoint) + " m > " +
+                       std::to_string(tolerance) + " m";
+    } else if (!OnGoalSupport(sim, world, path.metadata.goal_name, &why)) {
+      result.reason = controllers::reason::kTrackingError;
+      result.message = why;
+    } else {
+      result.success = true;
+    }
+  }
+  return result;
+}
+
+}  // namespace hmp::sim
+
+namespace hmp::sim {
+
+nlohmann::json BenchFixtureResult::ToJson() const {
+  return {{"name", name},
+          {"world", world},
+          {"runs", runs},
+          {"successes", successes},
+          {"success_rate", success_rate},
+          {"realtime_factor", realtime_factor},
+          {"sim_time", sim_time},
+          {"wall_time", wall_time},
+          {"error_to_last_waypoint", error_to_last_waypoint},
+          {"failure_reasons", reasons}};
+}
+
+std::vector<BenchFixtureResult> RunBenchControllers(const BenchOptions& options,
+                                                    const BenchProgress& progress) {
+  namespace fs = std::filesystem;
+  struct Job {
+    int fixture;
+    std::uint64_t seed;
+  };
+  std::vector<BenchFixtureResult> results(options.fixtures.size());
+  std::vector<planner::HybridPath> paths;
+  std::vector<Job> jobs;
+  for (size_t f = 0; f < options.fixtures.size(); ++f) {
+    planner::HybridPath path;
+    try {
+      path = planner::LoadPathFile(options.fixtures[f]);
+    } catch (const std::exception& e) {
+      throw InputError(e.what());
+    }
+    if (path.metadata.world_file.empty()) {
+      throw InputError(options.fixtures[f] + ": metadata.world_file is empty: the bench needs the "
+                                             "fixture's world");
+    }
+    results[f].name = fs::path(options.fixtures[f]).stem().string();
+    results[f].world = path.metadata.world_file;
+    paths.push_back(std::move(path));
+    for (int s = 1; s <= options.seeds; ++s) jobs.push_back({static_cast<int>(f), static_cast<std::uint64_t>(s)});
+  }
+  std::vector<ExecuteResult> runs(jobs.size());
+  std::vector<std::string> errors(jobs.size());
+  std::atomic<int> next{0};
+  std::atomic<int> done{0};
+  std::mutex mutex;
+  auto worker = [&]() {
+    while (true) {
+      const int i = next.fetch_add(1);
+      if (i >= static_cast<int>(jobs.size())) return;
+      const Job& job = jobs[i];
+      ExecuteOptions o;
+      o.world = (fs::path(options.source_dir) / results[job.fixture].world).string();
+      o.path = paths[job.fixture];
+      o.seed = job.seed;
+      o.source_dir = options.source_dir;
+      o.controller_config = options.controller_config;
+      try {
+        runs[i] = RunExecute(o);
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+        runs[i].reason = "error";
+        runs[i].message = e.what();
+      }
+      const int n = done.fetch_add(1) + 1;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(mutex);
+        progress(n, static_cast<int>(jobs.size()), results[job.fixture].name);
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < std::max(1, options.jobs); ++t) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    BenchFixtureResult& r = results[jobs[i].fixture];
+    const ExecuteResult& run = runs[i];
+    ++r.runs;
+    if (run.success) {
+      ++r.successes;
+    } else {
+      ++r.reasons[run.reason.empty() ? "unknown" : run.reason];
+    }
+    r.realtime_factor += run.realtime_factor;
+    r.sim_time += run.sim_time;
+    r.wall_time += run.wall_time;
+    r.error_to_last_waypoint += std::max(0.0, run.error_to_last_waypoint);
+  }
+  for (BenchFixtureResult& r : results) {
+    if (r.runs == 0) continue;
+    r.success_rate = static_cast<double>(r.successes) / r.runs;
+    r.realtime_factor /= r.runs;
+    r.sim_time /= r.runs;
+    r.wall_time /= r.runs;
+    r.error_to_last_waypoint /= r.runs;
+  }
+  return results;
+}
+
+}  // namespace hmp::sim

@@ -1,0 +1,130 @@
+#pragma once
+// `hmp execute`: runs a hybrid path closed-loop in a world. The meta-controller dispatches the
+// path's segments to the mode controllers; the robot moves only through its actuators, contacts
+// and the logged hook latch; success is judged from the physics state:
+//   - the meta-controller finished every segment and the robot then held still for `hold_time`;
+//   - it never fell: torso above the lowest sole and within the tilt bound of the mode it is in
+//     (upright for walking and ladder, torso horizontal for crawling, the planned root for
+//     full-body motion), and no robot body other than a limb's end-effector link (sole plate and
+//     hook) touched the world; crawling allows the same (the arms' soles are its hands);
+//   - the error to the last waypoint is within `goal_tolerance`: COM xy for walking and crawling,
+//     torso position for full-body, hook sites for ladder grasps;
+//   - if the path names a goal that lies on a raised support (platform, landing), both leg soles
+//     ended on that support.
+//
+// Seeded perturbations (RunExecute with `seed`), all applied before the first step and reported:
+// the initial pose (x, y +-2 cm, yaw +-3 degrees, at reset), friction of every geom (one factor in
+// +-20%) and every actuator's gain (independent factors in +-10%, kp and the matching bias term).
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controllers/meta_controller.h"
+#include "planner/path/hybrid_path.h"
+#include "sim/frame_recorder.h"
+#include "sim/hook_latch.h"
+
+namespace hmp::sim {
+
+struct ExecuteOptions {
+  std::string world;      // MJCF world file
+  std::string path_file;  // hybrid path JSON; ignored when `path` is set
+  std::optional<planner::HybridPath> path;
+  std::optional<std::uint64_t> seed;  // none: the nominal start, model and gains
+  std::string controller_config;      // YAML with per-controller sections; empty: defaults
+  std::optional<RecorderOptions> recording;
+  std::string source_dir = ".";       // where models/ lives (URDF twin, latch file)
+  std::string keyframe;               // start posture; empty: path metadata, else "stand"
+  double control_period = 0.002;      // s
+  double hold_time = 1.0;             // s held after the last segment before judging
+  double max_sim_time = 0.0;          // s; 0: a budget from the path (see ExecuteBudget)
+  double goal_tolerance = 0.05;       // m, walking and crawling
+  double fullbody_goal_tolerance = 0.10;  // m, torso vs the last full-body root
+  double ladder_goal_tolerance = 0.05;    // m, hook sites vs the last grasp's targets
+  HookLatchConfig latch;
+};
+
+struct Perturbation {
+  double dx = 0, dy = 0, dyaw = 0;  // m, m, rad
+  double friction_scale = 1.0;
+  double gain_scale_min = 1.0, gain_scale_max = 1.0;
+  nlohmann::json ToJson() const;
+};
+
+struct ExecuteResult {
+  bool success = false;
+  bool rejected = false;  // bad input: refused before anything moved (CLI exit 2)
+  std::string reason;     // fell, timeout, latch_failed, diverged, waypoint_unreachable, ...
+  std::string message;
+  std::string keyframe;
+  std::optional<std::uint64_t> seed;
+  Perturbation perturbation;
+  Eigen::Vector3d final_torso_position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d final_torso_rpy = Eigen::Vector3d::Zero();  // roll, pitch, yaw (RootPose's)
+  double error_to_last_waypoint = -1.0;  // m
+  std::string error_measure;             // what was compared, e.g. "com_xy"
+  bool fallen = false;
+  std::string fall_reason;
+  double fall_time = -1.0;
+  double sim_time = 0.0;
+  double wall_time = 0.0;
+  double realtime_factor = 0.0;  // sim time / physics+control wall time (rendering excluded)
+  double max_latch_force = 0.0;
+  int frames = 0;
+  std::vector<controllers::SegmentReport> segments;
+  std::vector<LatchEvent> latch_events;
+
+  nlohmann::json ToJson() const;
+};
+
+// The simulated-time budget for a path: 20 s plus 6 s per full-body waypoint (or its duration +
+// 4 s), 8 per footstep, 12 per crawl pose, 30 per ladder grasp.
+double ExecuteBudget(const planner::HybridPath& path);
+
+// Throws InputError for a world or path file that cannot be loaded or parsed (naming the file and
+// field). A path the controllers refuse before anything moves is a result with rejected = true.
+ExecuteResult RunExecute(const ExecuteOptions& options);
+
+// Draws a run's perturbation from its seed (deterministic).
+Perturbation DrawPerturbation(std::uint64_t seed, int num_actuators,
+                              std::vector<double>* gain_scales);
+
+}  // namespace hmp::sim
+
+namespace hmp::sim {
+
+// `hmp bench-controllers`: every fixture over seeds 1..seeds, `jobs` worker threads (one
+// Simulation each). A fixture's world is its metadata.world_file (relative to source_dir).
+struct BenchOptions {
+  std::vector<std::string> fixtures;  // path files
+  int seeds = 20;
+  int jobs = 2;
+  std::string source_dir = ".";
+  std::string controller_config;
+};
+
+struct BenchFixtureResult {
+  std::string name;
+  std::string world;
+  int runs = 0;
+  int successes = 0;
+  double success_rate = 0.0;
+  double realtime_factor = 0.0;  // mean over runs
+  double sim_time = 0.0;         // mean, s
+  double wall_time = 0.0;        // mean, s
+  double error_to_last_waypoint = 0.0;  // mean, m
+  std::map<std::string, int> reasons;   // failure reason -> count
+  nlohmann::json ToJson() const;
+};
+
+// Progress callback: (runs done, runs total, last result's fixture name).
+using BenchProgress = std::function<void(int, int, const std::string&)>;
+std::vector<BenchFixtureResult> RunBenchControllers(const BenchOptions& options,
+                                                    const BenchProgress& progress = {});
+
+}  // namespace hmp::sim

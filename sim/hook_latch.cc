@@ -1,0 +1,205 @@
+#include "sim/hook_latch.h"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <regex>
+#include <sstream>
+
+namespace hmp::sim {
+
+std::string HookLatchName(Limb limb) {
+  return std::string(kLimbNames[LimbIndex(limb)]) + "_hook_latch";
+}
+
+nlohmann::json LatchEvent::ToJson() const {
+  return {{"time", time}, {"limb", limb},         {"event", event},
+          {"bar", bar},   {"distance", distance}, {"force", force}};
+}
+
+HookLatch::HookLatch(Simulation* sim, std::vector<planner::Bar> bars, HookLatchConfig config)
+    : sim_(sim), bars_(std::move(bars)), config_(config) {
+  mjModel* m = sim_->mutable_model();
+  available_ = true;
+  for (int l = 0; l < kNumLimbs; ++l) {
+    eq_[l] = mj_name2id(m, mjOBJ_EQUALITY, HookLatchName(static_cast<Limb>(l)).c_str());
+    bar_of_[l] = -1;
+    if (eq_[l] < 0) {
+      available_ = false;
+      continue;
+    }
+    m->eq_active[eq_[l]] = 0;
+  }
+}
+
+double HookLatch::NearestBar(Limb limb, int* bar) const {
+  const mjData* d = sim_->data();
+  const int site = sim_->robot().hook_site[LimbIndex(limb)];
+  const Eigen::Vector3d p(d->site_xpos[3 * site], d->site_xpos[3 * site + 1],
+                          d->site_xpos[3 * site + 2]);
+  double best = std::numeric_limits<double>::infinity();
+  *bar = -1;
+  for (size_t i = 0; i < bars_.size(); ++i) {
+    const double dist = bars_[i].DistanceToAxis(p);
+    if (dist < best) {
+      best = dist;
+      *bar = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+void HookLatch::Log(Limb limb, const char* event, int bar, double distance, double force) {
+  LatchEvent e;
+  e.time = sim_->time();
+  e.limb = kLimbNames[LimbIndex(limb)];
+  e.event = event;
+  e.bar = bar >= 0 ? bars_[bar].name : "";
+  e.distance = std::isfinite(distance) ? distance : -1.0;
+  e.force = force;
+  spdlog::debug("latch t={:.3f} {} {} bar={} distance={:.4f} force={:.1f}", e.time, e.limb,
+                e.event, e.bar, e.distance, e.force);
+  events_.push_back(std::move(e));
+}
+
+controllers::LatchResult HookLatch::Request(Limb limb) {
+  const int l = LimbIndex(limb);
+  if (latched_[l]) return controllers::LatchResult::kAlreadyLatched;
+  int bar = -1;
+  const double distance = NearestBar(limb, &bar);
+  if (!available_ || bar < 0 || distance > config_.latch_radius) {
+    Log(limb, "refused", bar, distance, 0.0);
+    return controllers::LatchResult::kTooFar;
+  }
+  mjModel* m = sim_->mutable_model();
+  const mjData* d = sim_->data();
+  const int site = sim_->robot().hook_site[l];
+  const int eq = eq_[l];
+  // body1 anchor: the hook site in its body's frame; body2 (world) anchor: the axis point.
+  const Eigen::Vector3d p(d->site_xpos[3 * site], d->site_xpos[3 * site + 1],
+                          d->site_xpos[3 * site + 2]);
+  const Eigen::Vector3d on_axis = bars_[bar].ClosestPointOnAxis(p);
+  for (int k = 0; k < 3; ++k) {
+    m->eq_data[mjNEQDATA * eq + k] = m->site_pos[3 * site + k];
+    m->eq_data[mjNEQDATA * eq + 3 + k] = on_axis[k];
+  }
+  m->eq_active[eq] = 1;
+  latched_[l] = true;
+  bar_of_[l] = bar;
+  Log(limb, "latch", bar, distance, 0.0);
+  return controllers::LatchResult::kLatched;
+}
+
+double HookLatch::Force(Limb limb) const {
+  const int l = LimbIndex(limb);
+  if (!latched_[l]) return 0.0;
+  const mjData* d = sim_->data();
+  double sq = 0.0;
+  for (int i = 0; i < d->nefc; ++i) {
+    if (d->efc_type[i] == mjCNSTR_EQUALITY && d->efc_id[i] == eq_[l]) {
+      sq += d->efc_force[i] * d->efc_force[i];
+    }
+  }
+  return std::sqrt(sq);
+}
+
+void HookLatch::Release(Limb limb) {
+  const int l = LimbIndex(limb);
+  if (!latched_[l]) return;
+  int bar = -1;
+  const double distance = NearestBar(limb, &bar);
+  const double force = Force(limb);
+  sim_->mutable_model()->eq_active[eq_[l]] = 0;
+  latched_[l] = false;
+  Log(limb, "release", bar_of_[l], distance, force);
+  bar_of_[l] = -1;
+}
+
+double HookLatch::CheckLoads() {
+  double largest = 0.0;
+  for (int l = 0; l < kNumLimbs; ++l) {
+    if (!latched_[l]) continue;
+    const Limb limb = static_cast<Limb>(l);
+    const double force = Force(limb);
+    largest = std::max(largest, force);
+    max_force_ = std::max(max_force_, force);
+    if (force > config_.rated_load) {
+      int bar = -1;
+      const double distance = NearestBar(limb, &bar);
+      sim_->mutable_model()->eq_active[eq_[l]] = 0;
+      latched_[l] = false;
+      Log(limb, "overload", bar_of_[l], distance, force);
+      spdlog::warn("hook {} overloaded at t={:.3f} s: {:.0f} N > rated {:.0f} N, released",
+                   kLimbNames[l], sim_->time(), force, config_.rated_load);
+      bar_of_[l] = -1;
+    }
+  }
+  return largest;
+}
+
+ModelPtr LoadWorldWithLatches(const std::string& world_path, const std::string& latch_file) {
+  namespace fs = std::filesystem;
+  std::ifstream in(world_path);
+  if (!in) throw InputError("cannot open world file " + world_path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  if (xml.find("mhi_hook_latches.xml") != std::string::npos) return LoadModel(world_path);
+  if (!fs::exists(latch_file)) {
+    throw InputError("hook latch file " + latch_file + " not found (models/mhi_hook_latches.xml)");
+  }
+  // MuJoCo 2.2 resolves every include (even an absolute one) against the main file's folder:
+  // the copy lives in the temp dir, so its includes become paths relative to that dir.
+  const fs::path dir = fs::absolute(fs::path(world_path)).parent_path();
+  const fs::path tmp_dir = fs::temp_directory_path();
+  const fs::path tmp = tmp_dir / ("hmp_latched_" + std::to_string(::getpid()) + "_" +
+                                  std::to_string(reinterpret_cast<uintptr_t>(&xml)) + "_" +
+                                  fs::path(world_path).filename().string());
+  auto relative_to_tmp = [&](fs::path file) {
+    if (file.is_relative()) file = dir / file;
+    return fs::relative(fs::absolute(file).lexically_normal(), tmp_dir).string();
+  };
+  const std::regex include(R"(<include\s+file\s*=\s*"([^"]+)\")");
+  std::string out;
+  std::sregex_iterator it(xml.begin(), xml.end(), include), end;
+  size_t last = 0;
+  for (; it != end; ++it) {
+    const std::smatch& m = *it;
+    out += xml.substr(last, m.position(0) - last);
+    out += "<include file=\"" + relative_to_tmp(m[1].str()) + "\"";
+    last = m.position(0) + m.length(0);
+  }
+  out += xml.substr(last);
+  const size_t close = out.rfind("</mujoco>");
+  if (close == std::string::npos) throw InputError(world_path + ": no </mujoco> closing tag");
+  // The latch file's body goes in inline (MuJoCo 2.2 resolves a second-level relative include
+  // against a different folder than the first level's).
+  std::ifstream latch_in(latch_file);
+  std::stringstream latch_text;
+  latch_text << latch_in.rdbuf();
+  const std::string latch_xml = latch_text.str();
+  const size_t open_tag = latch_xml.find("<mujoco>");
+  const size_t close_tag = latch_xml.rfind("</mujoco>");
+  if (open_tag == std::string::npos || close_tag == std::string::npos) {
+    throw InputError(latch_file + ": expected <mujoco> ... </mujoco>");
+  }
+  out.insert(close, latch_xml.substr(open_tag + 8, close_tag - open_tag - 8));
+  {
+    std::ofstream f(tmp);
+    f << out;
+  }
+  try {
+    ModelPtr model = LoadModel(tmp.string());
+    fs::remove(tmp);
+    return model;
+  } catch (...) {
+    fs::remove(tmp);
+    throw;
+  }
+}
+
+}  // namespace hmp::sim

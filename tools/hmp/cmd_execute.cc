@@ -1,0 +1,84 @@
+// `hmp execute WORLD PATH.json`: runs a hybrid path closed-loop in MuJoCo (sim/execute_run.h).
+
+#include <spdlog/spdlog.h>
+
+#include <fstream>
+#include <iostream>
+
+#include "sim/execute_run.h"
+#include "sim/mujoco_model.h"
+#include "tools/hmp/commands.h"
+
+namespace hmp::cli {
+
+Command AddExecuteCommand(CLI::App& app) {
+  struct Args {
+    std::string world, path, controller_config, video, metrics, camera = "tracking", keyframe;
+    std::string source_dir = ".";
+    std::int64_t seed = -1;
+    double fps = 30.0;
+    int width = 640, height = 480;
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand(
+      "execute", "Execute a hybrid path closed-loop in a world; success judged from physics");
+  cmd->add_option("WORLD", a->world, "MJCF world")->required();
+  cmd->add_option("PATH", a->path, "hybrid path JSON")->required();
+  cmd->add_option("--seed", a->seed,
+                  "perturb the start pose (+-2 cm, +-3 deg), friction (+-20%) and actuator gains "
+                  "(+-10%) from this seed; none: nominal")
+      ->check(CLI::Range(static_cast<std::int64_t>(0), static_cast<std::int64_t>(1) << 62));
+  cmd->add_option("--controller-config", a->controller_config,
+                  "YAML with joint_trajectory:/ladder: sections (controllers/config/*.yaml)");
+  cmd->add_option("--keyframe", a->keyframe, "start posture (default: the path's metadata)");
+  cmd->add_option("--video", a->video, "MP4 to record (H.264, yuv420p)");
+  cmd->add_option("--fps", a->fps, "video frames per simulated second")
+      ->capture_default_str()->check(CLI::Range(1.0, 240.0));
+  cmd->add_option("--width", a->width, "video width")->capture_default_str()->check(CLI::Range(16, 4096));
+  cmd->add_option("--height", a->height, "video height")->capture_default_str()->check(CLI::Range(16, 4096));
+  cmd->add_option("--camera", a->camera, "'tracking', 'free' or a world camera name")
+      ->capture_default_str();
+  cmd->add_option("--metrics", a->metrics, "write metrics JSON here (also printed)");
+  cmd->add_option("--source-dir", a->source_dir, "project root (models/)")->capture_default_str();
+  return [a]() {
+    sim::ExecuteOptions options;
+    options.world = a->world;
+    options.path_file = a->path;
+    options.controller_config = a->controller_config;
+    options.source_dir = a->source_dir;
+    options.keyframe = a->keyframe;
+    if (a->seed >= 0) options.seed = static_cast<std::uint64_t>(a->seed);
+    if (!a->video.empty()) {
+      sim::RecorderOptions rec;
+      rec.video_path = a->video;
+      rec.fps = a->fps;
+      rec.render.width = a->width;
+      rec.render.height = a->height;
+      rec.camera = sim::CameraSpec::Parse(a->camera);
+      options.recording = rec;
+    }
+    const sim::ExecuteResult result = sim::RunExecute(options);
+    nlohmann::json metrics = result.ToJson();
+    metrics["world"] = a->world;
+    metrics["path"] = a->path;
+    if (!a->video.empty()) metrics["video"] = a->video;
+    if (!a->metrics.empty()) {
+      std::ofstream out(a->metrics);
+      if (!out) throw sim::InputError("cannot write metrics file " + a->metrics);
+      out << metrics.dump(2) << "\n";
+    }
+    std::cout << metrics.dump(2) << "\n";
+    if (result.rejected) {
+      std::fprintf(stderr, "hmp execute: error: path refused before anything moved: %s (%s)\n",
+                   result.message.c_str(), result.reason.c_str());
+      return 2;
+    }
+    if (!result.success) {
+      spdlog::error("execution failed: {} ({})", result.reason, result.message);
+      return 1;
+    }
+    return 0;
+  };
+}
+
+}  // namespace hmp::cli
