@@ -1,0 +1,483 @@
+#include "controllers/crawl_controller.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "planner/kinematics/inverse_kinematics.h"
+
+namespace hmp::controllers {
+namespace {
+
+using planner::CrawlPose;
+
+constexpr double kGravity = 9.81;
+
+void ReadIfPresent(const YAML::Node& node, const char* key, double* value) {
+  if (node[key]) *value = node[key].as<double>();
+}
+
+double WrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+double Blend(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+}
+
+Eigen::Matrix3d Rz(double yaw) {
+  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+// The crawl orientation for a heading: torso pitched 90 degrees forward (its z axis, the head
+// direction, along the heading).
+Eigen::Matrix3d CrawlOrientation(double yaw) {
+  return Rz(yaw) * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+}
+
+// Heading of a crawling torso: where its z axis points, projected on the floor.
+double CrawlHeading(const Eigen::Matrix3d& r) { return std::atan2(r(1, 2), r(0, 2)); }
+
+double SoleHeading(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
+
+// Weight share of each support so that the shares' centroid is the COM (barycentric for three,
+// minimum norm for four), clipped to >= 0 and renormalised.
+std::array<double, kNumLimbs> Shares(const std::array<Eigen::Vector3d, kNumLimbs>& feet,
+                                     const std::array<bool, kNumLimbs>& support,
+                                     const Eigen::Vector2d& com) {
+  std::vector<int> ids;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (support[i]) ids.push_back(i);
+  }
+  std::array<double, kNumLimbs> share{};
+  const int n = static_cast<int>(ids.size());
+  Eigen::MatrixXd a(3, n);
+  for (int k = 0; k < n; ++k) a.col(k) << feet[ids[k]].x(), feet[ids[k]].y(), 1.0;
+  const Eigen::Vector3d b(com.x(), com.y(), 1.0);
+  const Eigen::VectorXd w = a.transpose() * (a * a.transpose()).ldlt().solve(b);
+  double sum = 0.0;
+  for (int k = 0; k < n; ++k) sum += std::max(0.0, w[k]);
+  for (int k = 0; k < n; ++k) share[ids[k]] = sum > 0 ? std::max(0.0, w[k]) / sum : 1.0 / n;
+  return share;
+}
+
+std::string Where(int index) { return "waypoint " + std::to_string(index); }
+
+}  // namespace
+
+CrawlConfig CrawlConfig::FromYamlFile(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("cannot read crawl controller config " + path + ": " + e.what());
+  }
+  const YAML::Node n = root["crawl"] ? root["crawl"] : root;
+  CrawlConfig c;
+  try {
+    ReadIfPresent(n, "lift_height", &c.lift_height);
+    ReadIfPresent(n, "shift_time", &c.shift_time);
+    ReadIfPresent(n, "swing_time", &c.swing_time);
+    ReadIfPresent(n, "land_time", &c.land_time);
+    ReadIfPresent(n, "body_time", &c.body_time);
+    ReadIfPresent(n, "final_hold_time", &c.final_hold_time);
+    ReadIfPresent(n, "max_cycle_translation", &c.max_cycle_translation);
+    ReadIfPresent(n, "max_cycle_yaw", &c.max_cycle_yaw);
+    ReadIfPresent(n, "com_kp", &c.com_kp);
+    ReadIfPresent(n, "com_ki", &c.com_ki);
+    ReadIfPresent(n, "max_com_correction", &c.max_com_correction);
+    ReadIfPresent(n, "tilt_kp", &c.tilt_kp);
+    ReadIfPresent(n, "max_tilt_correction", &c.max_tilt_correction);
+    if (n["sag_feedforward"]) c.sag_feedforward = n["sag_feedforward"].as<bool>();
+    if (n["servo_kp"]) {
+      const auto kp = n["servo_kp"].as<std::vector<double>>();
+      if (kp.size() != c.servo_kp.size()) {
+        throw std::runtime_error(path + ": crawl.servo_kp needs 7 values (one per limb joint)");
+      }
+      std::copy(kp.begin(), kp.end(), c.servo_kp.begin());
+    }
+    ReadIfPresent(n, "max_feedforward", &c.max_feedforward);
+    ReadIfPresent(n, "max_translation", &c.max_translation);
+    ReadIfPresent(n, "max_yaw", &c.max_yaw);
+    ReadIfPresent(n, "max_height_change", &c.max_height_change);
+    ReadIfPresent(n, "start_tolerance", &c.start_tolerance);
+    ReadIfPresent(n, "goal_tolerance", &c.goal_tolerance);
+    ReadIfPresent(n, "fall_tilt", &c.fall_tilt);
+    ReadIfPresent(n, "fall_height", &c.fall_height);
+    ReadIfPresent(n, "timeout_factor", &c.timeout_factor);
+    ReadIfPresent(n, "timeout_margin", &c.timeout_margin);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("bad value in crawl controller config " + path + ": " + e.what());
+  }
+  return c;
+}
+
+CrawlController::CrawlController(CrawlConfig config, const planner::RobotModel& model)
+    : config_(config), model_(model), kin_(model) {}
+
+bool CrawlController::CheckPose(const CrawlPose& p, const Pose& before, int index,
+                                ControllerResult* failure) const {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(p.yaw)) {
+    *failure = ControllerResult::Failed(reason::kInvalidSegment, Where(index) + ": non-finite pose");
+    return false;
+  }
+  auto unreachable = [&](const std::string& why) {
+    *failure = ControllerResult::Failed(reason::kWaypointUnreachable, Where(index) + ": " + why);
+    return false;
+  };
+  const double move = std::hypot(p.x - before.com.x(), p.y - before.com.y());
+  if (move > config_.max_translation) {
+    return unreachable("moves the COM " + std::to_string(move) + " m, allowed " +
+                       std::to_string(config_.max_translation) + " m per pose");
+  }
+  const double turn = std::abs(WrapAngle(p.yaw - before.yaw));
+  if (turn > config_.max_yaw) {
+    return unreachable("turns " + std::to_string(turn) + " rad, allowed " +
+                       std::to_string(config_.max_yaw) + " rad per pose");
+  }
+  if (std::abs(p.z - before.com.z()) > config_.max_height_change) {
+    return unreachable("changes the COM height by " + std::to_string(p.z - before.com.z()) +
+                       " m: crawling keeps the body height (use a full-body transition)");
+  }
+  return true;
+}
+
+void CrawlController::QueuePose(const CrawlPose& p, const Pose& before) {
+  const Eigen::Vector3d to(p.x, p.y, p.z);
+  const double turn = WrapAngle(p.yaw - before.yaw);
+  const double move = (to - before.com).head<2>().norm();
+  const int n = std::max({1, static_cast<int>(std::ceil(move / config_.max_cycle_translation - 1e-9)),
+                          static_cast<int>(std::ceil(std::abs(turn) / config_.max_cycle_yaw - 1e-9))});
+  for (int k = 1; k <= n; ++k) {
+    const double f = static_cast<double>(k) / n;
+    cycles_.push_back({before.com + f * (to - before.com), before.yaw + f * turn});
+  }
+}
+
+ControllerResult CrawlController::Accept(const planner::Segment& segment, const RobotState& state) {
+  if (!segment.Holds<CrawlPose>()) {
+    return ControllerResult::Failed(reason::kInvalidSegment,
+                                    std::string("crawl controller takes crawl segments, got ") +
+                                        planner::ToString(segment.representation()));
+  }
+  if (!segment.executable) {
+    return ControllerResult::Failed(reason::kInvalidSegment, "crawl segment is not executable");
+  }
+  const auto& list = segment.As<CrawlPose>();
+  if (list.empty()) return ControllerResult::Failed(reason::kInvalidSegment, "empty segment");
+  if (!state.q.allFinite() || !state.torso_position.allFinite()) {
+    return ControllerResult::Failed(reason::kInvalidSegment, "robot state is not finite");
+  }
+  Measure(state);
+  const Eigen::Matrix3d r = state.torso_orientation.toRotationMatrix();
+  if (std::acos(std::clamp(r(2, 2), -1.0, 1.0)) < 1.0) {
+    return ControllerResult::Failed(reason::kInvalidSegment,
+                                    "the robot is not on all fours (start from the crawl posture)");
+  }
+  Pose start{com_measured_, CrawlHeading(r)};
+  Pose before = start;
+  ControllerResult failure;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (!CheckPose(list[i], before, static_cast<int>(i), &failure)) return failure;
+    before = {Eigen::Vector3d(list[i].x, list[i].y, list[i].z), list[i].yaw};
+  }
+  // Accepted: set up from the measured state; nothing has moved.
+  cycles_.clear();
+  before = start;
+  for (const CrawlPose& p : list) {
+    QueuePose(p, before);
+    before = {Eigen::Vector3d(p.x, p.y, p.z), p.yaw};
+  }
+  last_ = before;
+  has_waypoints_ = true;
+  nominal_ = state.q;
+  const Eigen::Matrix3d heading_inv = Rz(start.yaw).transpose();
+  for (int i = 0; i < kNumLimbs; ++i) {
+    offsets_[i] = heading_inv * (sole_measured_[i] - com_measured_);
+    feet_[i] = sole_measured_[i];
+    foot_yaw_[i] = SoleHeading(kin_.SolePose(static_cast<Limb>(i)).linear());
+  }
+  torso_offset_ = heading_inv * (state.torso_position - com_measured_);
+  body_ = body_from_ = start;
+  com_desired_ = start.com;
+  com_integral_.setZero();
+  swing_ = -1;
+  phase_ = Phase::kStart;  // the first tick begins the first creep cycle
+  clock_started_ = false;
+  const double cycle = 4 * (config_.shift_time + config_.swing_time + config_.land_time);
+  allowed_time_ = config_.timeout_factor * (cycles_.size() * cycle + config_.body_time +
+                                            config_.final_hold_time) +
+                  config_.timeout_margin;
+  return ControllerResult::Running();
+}
+
+ControllerResult CrawlController::Append(const planner::Segment& more) {
+  if (!has_waypoints_) return ControllerResult::Failed(reason::kInvalidSegment, "Append before Accept");
+  if (!more.Holds<CrawlPose>() || !more.executable) {
+    return ControllerResult::Failed(reason::kInvalidSegment,
+                                    "appended waypoints must be executable crawl poses");
+  }
+  const auto& list = more.As<CrawlPose>();
+  Pose before = last_;
+  ControllerResult failure;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (!CheckPose(list[i], before, static_cast<int>(i), &failure)) return failure;
+    before = {Eigen::Vector3d(list[i].x, list[i].y, list[i].z), list[i].yaw};
+  }
+  const std::size_t old = cycles_.size();
+  before = last_;
+  for (const CrawlPose& p : list) {
+    QueuePose(p, before);
+    before = {Eigen::Vector3d(p.x, p.y, p.z), p.yaw};
+  }
+  last_ = before;
+  const double cycle = 4 * (config_.shift_time + config_.swing_time + config_.land_time);
+  allowed_time_ += config_.timeout_factor * (cycles_.size() - old) * cycle;
+  if (phase_ == Phase::kDone) phase_ = Phase::kFinalHold;
+  return ControllerResult::Running();
+}
+
+double CrawlController::PhaseDuration(Phase phase) const {
+  switch (phase) {
+    case Phase::kShift: return config_.shift_time;
+    case Phase::kSwing: return config_.swing_time;
+    case Phase::kLand: return config_.land_time;
+    case Phase::kBody: return config_.body_time;
+    case Phase::kFinalHold: return config_.final_hold_time;
+    default: return 0.0;
+  }
+}
+
+Eigen::Vector3d CrawlController::SoleSpot(const Pose& pose, int limb) const {
+  Eigen::Vector3d spot = pose.com + Rz(pose.yaw) * offsets_[limb];
+  spot.z() = feet_[limb].z();  // the floor under that sole stays where it is
+  return spot;
+}
+
+void CrawlController::BeginCycle(double now) {
+  target_ = cycles_.front();
+  cycles_.pop_front();
+  // Creep order: hind then front limb on one side, then the other side; reversed going backward
+  // so that a lifted limb never has to reach past the COM shift.
+  const Eigen::Vector2d heading(std::cos(body_.yaw), std::sin(body_.yaw));
+  const bool backward = (target_.com - body_.com).head<2>().dot(heading) < -1e-6;
+  const int ll = LimbIndex(Limb::kLeftLeg), rl = LimbIndex(Limb::kRightLeg);
+  const int la = LimbIndex(Limb::kLeftArm), ra = LimbIndex(Limb::kRightArm);
+  order_ = backward ? std::array<int, kNumLimbs>{la, ll, ra, rl}
+                    : std::array<int, kNumLimbs>{ll, la, rl, ra};
+  limb_step_ = 0;
+  BeginShift(now);
+}
+
+void CrawlController::BeginShift(double now) {
+  const int limb = order_[limb_step_];
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (i != limb) centroid += feet_[i] / 3.0;
+  }
+  body_from_ = body_;
+  body_.com.head<2>() = centroid.head<2>();
+  body_.com.z() = target_.com.z();
+  phase_ = Phase::kShift;
+  phase_start_ = now;
+}
+
+void CrawlController::AdvancePhases(double now) {
+  for (int guard = 0; guard < 8; ++guard) {
+    const bool waiting = phase_ == Phase::kFinalHold || phase_ == Phase::kDone;
+    if (waiting) {
+      if (cycles_.empty()) return;
+      BeginCycle(now);
+      continue;
+    }
+    if (now - phase_start_ < PhaseDuration(phase_)) return;
+    const double end = phase_start_ + PhaseDuration(phase_);
+    switch (phase_) {
+      case Phase::kShift: {
+        swing_ = order_[limb_step_];
+        swing_from_ = feet_[swing_];
+        swing_to_ = SoleSpot(target_, swing_);
+        swing_yaw_from_ = foot_yaw_[swing_];
+        swing_yaw_to_ = target_.yaw;
+        phase_ = Phase::kSwing;
+        phase_start_ = end;
+        break;
+      }
+      case Phase::kSwing:
+        feet_[swing_] = swing_to_;
+        foot_yaw_[swing_] = swing_yaw_to_;
+        phase_ = Phase::kLand;
+        phase_start_ = end;
+        break;
+      case Phase::kLand: {
+        // Re-anchor the landed sole where it really is on the floor (x, y, heading); its height
+        // stays the floor's, so that landing transients do not accumulate into a body tilt.
+        feet_[swing_].head<2>() = sole_measured_[swing_].head<2>();
+        foot_yaw_[swing_] = SoleHeading(kin_.SolePose(static_cast<Limb>(swing_)).linear());
+        swing_ = -1;
+        if (++limb_step_ < kNumLimbs) {
+          BeginShift(end);
+        } else if (!cycles_.empty()) {
+          // The next cycle's first weight shift also carries the body onto this cycle's heading;
+          // no separate body motion in between (it would only move the COM twice).
+          body_.yaw = target_.yaw;
+          BeginCycle(end);
+        } else {
+          body_from_ = body_;
+          body_ = target_;
+          phase_ = Phase::kBody;
+          phase_start_ = end;
+        }
+        break;
+      }
+      case Phase::kStart:
+      case Phase::kBody:
+        if (!cycles_.empty()) {
+          BeginCycle(end);
+        } else {
+          phase_ = Phase::kFinalHold;
+          phase_start_ = end;
+        }
+        break;
+      default:
+        return;
+    }
+  }
+}
+
+void CrawlController::Measure(const RobotState& s) {
+  planner::ForwardKinematics(model_, s.torso_position, s.torso_orientation, s.q, &kin_);
+  com_measured_ = kin_.com;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    sole_measured_[i] = kin_.SolePose(static_cast<Limb>(i)).translation();
+  }
+}
+
+JointVector CrawlController::ComputeCommand(const RobotState& s, double dt) {
+  const double duration = std::max(1e-6, PhaseDuration(phase_));
+  const double u = std::clamp((s.time - phase_start_) / duration, 0.0, 1.0);
+  const double blend = Blend(u);
+  const bool moving_body = phase_ == Phase::kShift || phase_ == Phase::kBody;
+  com_desired_ = moving_body ? body_from_.com + blend * (body_.com - body_from_.com) : body_.com;
+  const double yaw = moving_body
+                         ? body_from_.yaw + blend * WrapAngle(body_.yaw - body_from_.yaw)
+                         : body_.yaw;
+
+  std::array<Eigen::Vector3d, kNumLimbs> feet = feet_;
+  std::array<double, kNumLimbs> foot_yaw = foot_yaw_;
+  if (phase_ == Phase::kSwing && swing_ >= 0) {
+    const double travel = Blend((u - 0.2) / 0.6);
+    const double up = u < 0.25 ? Blend(u / 0.25) : (u > 0.75 ? Blend((1.0 - u) / 0.25) : 1.0);
+    feet[swing_] = swing_from_ + travel * (swing_to_ - swing_from_);
+    feet[swing_].z() += config_.lift_height * up;
+    foot_yaw[swing_] = swing_yaw_from_ + travel * WrapAngle(swing_yaw_to_ - swing_yaw_from_);
+  }
+
+  // COM feedback (PI, x y z) on the commanded body position.
+  const Eigen::Vector3d error = com_desired_ - com_measured_;
+  const double limit = config_.max_com_correction;
+  com_integral_ = (com_integral_ + config_.com_ki * dt * error).cwiseMax(-limit).cwiseMin(limit);
+  const Eigen::Vector3d correction =
+      (config_.com_kp * error + com_integral_).cwiseMax(-limit).cwiseMin(limit);
+
+  // Tilt feedback: counter-rotate the commanded body by the measured tilt.
+  const Eigen::Matrix3d measured = s.torso_orientation.toRotationMatrix();
+  const Eigen::AngleAxisd tilt(measured * CrawlOrientation(CrawlHeading(measured)).transpose());
+  const double counter =
+      std::clamp(config_.tilt_kp * tilt.angle(), -config_.max_tilt_correction,
+                 config_.max_tilt_correction);
+  Eigen::Isometry3d torso = Eigen::Isometry3d::Identity();
+  torso.linear() = Eigen::AngleAxisd(-counter, tilt.axis()).toRotationMatrix() * CrawlOrientation(yaw);
+  torso.translation() = com_desired_ + correction + Rz(yaw) * torso_offset_;
+  const Eigen::Isometry3d torso_inv = torso.inverse();
+
+  JointVector command = nominal_;
+  std::array<bool, kNumLimbs> support{};
+  for (int i = 0; i < kNumLimbs; ++i) {
+    const Limb limb = static_cast<Limb>(i);
+    Eigen::Isometry3d sole = Eigen::Isometry3d::Identity();
+    sole.translation() = feet[i];
+    sole.linear() = Rz(foot_yaw[i]);
+    const planner::IkResult ik =
+        planner::SolveLimbPose(model_, limb, torso_inv * sole, planner::LimbSegment(nominal_, limb));
+    planner::LimbSegment(command, limb) = ik.q;
+    planner::LimbSegment(nominal_, limb) = ik.q;
+    support[i] = i != swing_;
+  }
+
+  // Servo sag feedforward from the planned weight share of each supporting sole.
+  if (config_.sag_feedforward) {
+    const auto share = Shares(feet, support, com_desired_.head<2>());
+    const double weight = model_.total_mass() * kGravity;
+    for (int i = 0; i < kNumLimbs; ++i) {
+      if (!support[i] || share[i] <= 0.0) continue;
+      const Limb limb = static_cast<Limb>(i);
+      const Eigen::Vector3d force =
+          torso.linear().transpose() * Eigen::Vector3d(0.0, 0.0, share[i] * weight);
+      const planner::LimbJoints q = planner::LimbSegment(command, limb);
+      const Eigen::Vector3d p0 = planner::LimbFk(model_, limb, q).translation();
+      const int base = i * kJointsPerLimb;
+      for (int j = 0; j < kJointsPerLimb; ++j) {
+        constexpr double kEps = 1e-6;
+        planner::LimbJoints qe = q;
+        qe[j] += kEps;
+        const Eigen::Vector3d column = (planner::LimbFk(model_, limb, qe).translation() - p0) / kEps;
+        command[base + j] += std::clamp(-column.dot(force) / config_.servo_kp[j],
+                                        -config_.max_feedforward, config_.max_feedforward);
+      }
+    }
+  }
+  return command;
+}
+
+ControllerResult CrawlController::Tick(RobotInterface& robot) {
+  const RobotState& s = robot.State();
+  if (phase_ == Phase::kIdle) {
+    return ControllerResult::Failed(reason::kInvalidSegment, "Tick before a segment was accepted");
+  }
+  if (!clock_started_) {
+    clock_started_ = true;
+    segment_start_ = s.time;
+    last_time_ = s.time;
+    phase_start_ = s.time;
+  }
+  const double dt = s.time > last_time_ ? s.time - last_time_ : robot.ControlPeriod();
+  last_time_ = s.time;
+  Measure(s);
+
+  const Eigen::Matrix3d r = s.torso_orientation.toRotationMatrix();
+  const double tilt =
+      Eigen::AngleAxisd(r * CrawlOrientation(CrawlHeading(r)).transpose()).angle();
+  double lowest = sole_measured_[0].z();
+  for (const auto& p : sole_measured_) lowest = std::min(lowest, p.z());
+  if (tilt > config_.fall_tilt || s.torso_position.z() - lowest < config_.fall_height) {
+    return ControllerResult::Failed(reason::kFell,
+                                    "body tilt " + std::to_string(tilt) + " rad, torso " +
+                                        std::to_string(s.torso_position.z() - lowest) +
+                                        " m above the lowest sole");
+  }
+  if (s.time - segment_start_ > allowed_time_) {
+    return ControllerResult::Failed(reason::kTimeout, std::to_string(cycles_.size()) +
+                                                          " creep cycles left after " +
+                                                          std::to_string(s.time - segment_start_) + " s");
+  }
+  AdvancePhases(s.time);
+  robot.CommandJointPositions(ComputeCommand(s, dt));
+
+  if (phase_ == Phase::kFinalHold || phase_ == Phase::kDone) {
+    const double held = s.time - phase_start_;
+    const double error = (com_measured_.head<2>() - last_.com.head<2>()).norm();
+    if (phase_ == Phase::kDone || (held >= config_.final_hold_time && error <= config_.goal_tolerance)) {
+      phase_ = Phase::kDone;
+      return ControllerResult::Succeeded();
+    }
+    if (held >= config_.final_hold_time + 3.0) {
+      return ControllerResult::Failed(reason::kTrackingError,
+                                      "COM settled " + std::to_string(error) + " m from the last pose");
+    }
+  }
+  return ControllerResult::Running();
+}
+
+}  // namespace hmp::controllers

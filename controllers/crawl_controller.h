@@ -1,0 +1,139 @@
+#pragma once
+// Crawling: executes executable crawl segments (CrawlPose: COM x, y, z and body heading) on all
+// four limbs, from the `crawl` posture (torso pitched 90 degrees forward, soles flat).
+//
+// Gait: a statically stable creep. To go from one pose to the next the controller moves one
+// limb at a time; before each limb lifts, the body shifts so that the COM sits at the centroid
+// of the support triangle of the other three soles (margin ~6 cm from its edges for this robot),
+// the limb then lifts (~6 cm), moves to its spot for the next pose and lands flat; after all four
+// limbs the body shifts (and turns) onto the new pose. At every instant the COM is inside the
+// support polygon of the soles on the ground, so a pause anywhere is safe. Between consecutive
+// cycles the body goes straight from the last support triangle to the next one; only after the
+// last cycle does it move onto the pose itself. About 8 s per 10 cm (0.7 m/min).
+// Steps the planner makes (10 cm forward/back, 45 degree turns in place) are split into creep
+// cycles of at most max_cycle_translation and max_cycle_yaw (10 cm, 22.5 degrees) each.
+// The body stays at the posture's height (torso frame ~0.66 m, top of the back ~0.8 m), below
+// the 1.0 m ceiling of worlds/crawl.xml.
+//
+// Contacts: only the four sole plates are meant to touch the world while crawling (the hooks are
+// 3 cm past the toe and stay clear with the soles flat); the tests check that from physics.
+//
+// Closed loop every tick on the measured state: PI on the measured COM (URDF FK of the measured
+// torso pose and joints) in x, y and z moves the commanded body; the measured body tilt against
+// the crawl orientation rotates the commanded body the other way (the limbs push it back); the
+// planned weight share of each supporting limb gives a servo-sag feedforward (tau/kp).
+//
+// Construct with CrawlController(CrawlConfig, const planner::RobotModel&); the model must outlive
+// the controller.
+
+#include <array>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "controllers/segment_controller.h"
+#include "planner/kinematics/forward_kinematics.h"
+#include "planner/kinematics/robot_model.h"
+
+namespace hmp::controllers {
+
+struct CrawlConfig {
+  double lift_height = 0.06;           // m, swing sole clearance
+  double shift_time = 0.9;             // s, COM into the next support triangle
+  double swing_time = 1.0;             // s, one limb up, across and down
+  double land_time = 0.15;             // s, all four down before the next shift
+  double body_time = 1.2;              // s, body onto the last pose after its four limbs
+  double final_hold_time = 1.0;        // s, settle before judging success
+  double max_cycle_translation = 0.10;  // m per creep cycle
+  double max_cycle_yaw = 0.3927;        // rad per creep cycle (22.5 deg)
+  // Balance feedback.
+  double com_kp = 0.3;
+  double com_ki = 1.0;                 // 1/s
+  double max_com_correction = 0.05;    // m
+  double tilt_kp = 0.8;                // rad of commanded body counter-rotation per rad of tilt
+  double max_tilt_correction = 0.15;   // rad
+  bool sag_feedforward = true;
+  std::array<double, 7> servo_kp = {2000, 2500, 2500, 2500, 1500, 1500, 600};  // N m/rad
+  double max_feedforward = 0.25;       // rad
+  // Reachability (Accept/Append refuse with waypoint_unreachable beyond these).
+  double max_translation = 0.15;       // m between consecutive poses
+  double max_yaw = 0.80;               // rad between consecutive poses (45 deg plus margin)
+  double max_height_change = 0.05;     // m of COM height between poses
+  double start_tolerance = 0.08;       // m, robot COM to where the first pose starts from
+  // Judging.
+  double goal_tolerance = 0.05;        // m, measured COM xy to the last pose
+  double fall_tilt = 0.6;              // rad from the crawl orientation
+  double fall_height = 0.35;           // m, torso frame above the lowest sole
+  double timeout_factor = 1.5;
+  double timeout_margin = 10.0;        // s
+
+  // Reads the `crawl:` map (or the top level) of a YAML file; missing keys keep the defaults.
+  static CrawlConfig FromYamlFile(const std::string& path);
+};
+
+class CrawlController : public SegmentController {
+ public:
+  CrawlController(CrawlConfig config, const planner::RobotModel& model);
+
+  const char* Name() const override { return "crawl"; }
+  planner::Representation Handles() const override { return planner::Representation::kCrawl; }
+  ControllerResult Accept(const planner::Segment& segment, const RobotState& state) override;
+  ControllerResult Append(const planner::Segment& more) override;
+  ControllerResult Tick(RobotInterface& robot) override;
+
+  const CrawlConfig& config() const { return config_; }
+  Eigen::Vector3d MeasuredCom() const { return com_measured_; }
+  Eigen::Vector3d DesiredCom() const { return com_desired_; }
+  int PhaseIndex() const { return static_cast<int>(phase_); }
+
+ private:
+  enum class Phase { kIdle, kStart, kShift, kSwing, kLand, kBody, kFinalHold, kDone };
+  struct Pose {  // COM and heading
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();
+    double yaw = 0.0;
+  };
+
+  bool CheckPose(const planner::CrawlPose& p, const Pose& before, int index,
+                 ControllerResult* failure) const;
+  void QueuePose(const planner::CrawlPose& p, const Pose& before);
+  void BeginCycle(double now);
+  void BeginShift(double now);
+  void AdvancePhases(double now);
+  double PhaseDuration(Phase phase) const;
+  void Measure(const RobotState& s);
+  Eigen::Vector3d SoleSpot(const Pose& pose, int limb) const;  // nominal sole for a body pose
+  JointVector ComputeCommand(const RobotState& s, double dt);
+
+  CrawlConfig config_;
+  const planner::RobotModel& model_;
+  planner::KinematicsData kin_;
+
+  std::deque<Pose> cycles_;  // creep cycles still to do (sub-poses)
+  Pose last_;                // last accepted pose (for Append and the goal)
+  bool has_waypoints_ = false;
+
+  Phase phase_ = Phase::kIdle;
+  double phase_start_ = 0.0, segment_start_ = 0.0, last_time_ = 0.0, allowed_time_ = 0.0;
+  bool clock_started_ = false;
+
+  JointVector nominal_ = JointVector::Zero();  // head posture, IK seeds
+  std::array<Eigen::Vector3d, kNumLimbs> offsets_;  // sole - COM in the body heading frame
+  std::array<Eigen::Vector3d, kNumLimbs> feet_;     // commanded sole positions (world)
+  std::array<double, kNumLimbs> foot_yaw_{};
+  Eigen::Vector3d torso_offset_ = Eigen::Vector3d::Zero();  // torso - COM, body heading frame
+  Pose body_;           // commanded body pose (COM, heading) at the end of the current motion
+  Pose body_from_;
+  Pose target_;         // pose of the current creep cycle
+  std::array<int, kNumLimbs> order_{};
+  int limb_step_ = 0;   // index into order_ of the limb being moved
+  int swing_ = -1;
+  Eigen::Vector3d swing_from_ = Eigen::Vector3d::Zero(), swing_to_ = Eigen::Vector3d::Zero();
+  double swing_yaw_from_ = 0.0, swing_yaw_to_ = 0.0;
+
+  Eigen::Vector3d com_desired_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_integral_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_measured_ = Eigen::Vector3d::Zero();
+  std::array<Eigen::Vector3d, kNumLimbs> sole_measured_;
+};
+
+}  // namespace hmp::controllers
