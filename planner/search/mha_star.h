@@ -9,17 +9,15 @@
 // the anchor's termination test fired), which is the bound reported in the statistics.
 //
 // The paper calls this variant simply MHA*. MrMhaStar generalizes it to several
-// representations; with one representation the two expand the same states in the same order.
+// representations, each with its own subset of the inadmissible heuristics; MR-MHA* with every
+// heuristic enabled for every representation is SMHA*, and that is how this class runs.
 
-#include <optional>
-#include <string>
 #include <vector>
 
 #include "planner/search/graph.h"
 #include "planner/search/heuristic.h"
-#include "planner/search/indexed_heap.h"
+#include "planner/search/mr_mha_star.h"
 #include "planner/search/search_algorithm.h"
-#include "planner/search/search_node_table.h"
 
 namespace hmp::planner {
 
@@ -38,29 +36,13 @@ class MhaStar final : public SearchAlgorithm {
 
   void Initialize(StateId start) override;
   SearchResult Solve(const SearchBudget& budget) override;
-  const SearchStats& stats() const override { return stats_; }
+  const SearchStats& stats() const override { return search_.stats(); }
 
-  int num_queues() const { return static_cast<int>(heuristics_.size()); }
+  int num_queues() const { return search_.num_queues(); }
 
  private:
-  void VisitNew(StateId id, internal::SearchNode* node);
-  void Expand(StateId id, int queue);
-  SearchResult MakeResult(SearchStatus status, std::string message, StateId end, double bound,
-                          int queue);
-
-  Graph* graph_;
-  std::vector<Heuristic*> heuristics_;  // [0] anchor, [i] inadmissible i
-  MhaStarConfig config_;
-
-  internal::SearchNodeTable nodes_;  // n + 1 slots per state, slot i for queue i
-  std::vector<IndexedHeap> open_;    // [0] anchor
-  std::vector<Successor> successors_;
-  SearchStats stats_;
-  internal::BestState best_;
-  StateId start_ = kInvalidStateId;
-  StateId goal_ = kInvalidStateId;  // goal state with the lowest g generated so far
-  int next_queue_ = 1;              // round-robin position, kept across Solve() calls
-  std::optional<SearchResult> final_result_;
+  MrMhaStar search_;  // every inadmissible heuristic enabled for every representation
+  bool initialized_ = false;
 };
 
 }  // namespace hmp::planner

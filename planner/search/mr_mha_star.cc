@@ -3,15 +3,13 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
-#include <utility>
-
-#include "planner/search/search_checks.h"
 
 namespace hmp::planner {
 
 using internal::kClosedAnchor;
 using internal::kClosedInadmissible;
 using internal::SearchNode;
+using internal::Termination;
 
 namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -19,8 +17,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 MrMhaStar::MrMhaStar(Graph* graph, Heuristic* anchor,
                      std::vector<InadmissibleHeuristic> inadmissible, MrMhaStarConfig config)
-    : graph_(graph), config_(config) {
-  if (graph_ == nullptr || anchor == nullptr) {
+    : config_(config), core_(graph, "MrMhaStar") {
+  if (graph == nullptr || anchor == nullptr) {
     throw std::invalid_argument("MrMhaStar: graph and anchor heuristic must not be null");
   }
   if (!(config_.w1 >= 1.0) || !(config_.w2 >= 1.0)) {
@@ -28,7 +26,7 @@ MrMhaStar::MrMhaStar(Graph* graph, Heuristic* anchor,
         "MrMhaStar: w1 and w2 must be >= 1, got w1 = " + std::to_string(config_.w1) +
         ", w2 = " + std::to_string(config_.w2));
   }
-  const int num_reps = graph_->NumRepresentations();
+  const int num_reps = graph->NumRepresentations();
   if (num_reps < 1) throw std::invalid_argument("MrMhaStar: graph has no representation");
 
   // InitializeHeuristicList (Algorithm lines 1-6).
@@ -55,183 +53,113 @@ MrMhaStar::MrMhaStar(Graph* graph, Heuristic* anchor,
       if (enabled[rep]) lists_[rep].push_back(queue);
     }
   }
-  open_.reserve(heuristics_.size());
-  for (std::size_t i = 0; i < heuristics_.size(); ++i) open_.emplace_back(nodes_.slot_positions());
+  core_.CreateQueues(num_queues());
 }
 
-void MrMhaStar::VisitNew(StateId id, SearchNode* node) {
-  const RepresentationId rep = internal::CheckedRepresentation(*graph_, id);
-  node->representation = static_cast<std::int16_t>(rep);
-  node->is_goal = graph_->IsGoal(id);
-  const std::vector<int>& list = lists_[rep];
-  node->slot_begin = nodes_.AllocateSlots(1 + static_cast<int>(list.size()));
-  nodes_.slot_h(node->slot_begin) = heuristics_[0]->Value(id);
+int MrMhaStar::AllocateSlots(StateId id, RepresentationId representation) {
+  internal::SearchNodeTable& nodes = core_.nodes();
+  const std::vector<int>& list = lists_[representation];
+  const int slot_begin = nodes.AllocateSlots(1 + static_cast<int>(list.size()));
+  nodes.slot_h(slot_begin) = heuristics_[0]->Value(id);
   for (std::size_t j = 0; j < list.size(); ++j) {
-    nodes_.slot_h(node->slot_begin + 1 + static_cast<int>(j)) = heuristics_[list[j]]->Value(id);
+    nodes.slot_h(slot_begin + 1 + static_cast<int>(j)) = heuristics_[list[j]]->Value(id);
   }
-  ++stats_.generated;
+  return slot_begin;
 }
 
 void MrMhaStar::Initialize(StateId start) {
-  for (IndexedHeap& open : open_) open.Clear();
-  nodes_.Reset();
-  stats_ = internal::MakeStats(num_queues(), graph_->NumRepresentations());
-  best_ = internal::BestState{};
-  final_result_.reset();
-  start_ = start;
   goal_ = kInvalidStateId;
   next_queue_ = 1;
-
   // Lines 23-29: the start enters the anchor and the queues of its own representation.
-  bool created = false;
-  SearchNode& node = nodes_.Visit(start, &created);
-  VisitNew(start, &node);
-  node.g = 0.0;
+  SearchNode& node = core_.Reset(
+      start, [this](StateId id, RepresentationId rep) { return AllocateSlots(id, rep); });
   if (node.is_goal) goal_ = start;
-  const double h0 = nodes_.slot_h(node.slot_begin);
-  open_[0].InsertOrDecrease(start, node.slot_begin, config_.w1 * h0, h0);
-  ++stats_.queue_insertions[0][node.representation];
+  const double h0 = core_.nodes().slot_h(node.slot_begin);
+  core_.Queue(0, start, node, node.slot_begin, config_.w1 * h0, h0);
   const std::vector<int>& list = lists_[node.representation];
   for (std::size_t j = 0; j < list.size(); ++j) {
     const int slot = node.slot_begin + 1 + static_cast<int>(j);
-    const double h = nodes_.slot_h(slot);
-    open_[list[j]].InsertOrDecrease(start, slot, config_.w1 * h, h);
-    ++stats_.queue_insertions[list[j]][node.representation];
+    const double h = core_.nodes().slot_h(slot);
+    core_.Queue(list[j], start, node, slot, config_.w1 * h, h);
   }
 }
 
 void MrMhaStar::Expand(StateId id, int queue) {
-  SearchNode& node = nodes_[id];
+  internal::SearchNodeTable& nodes = core_.nodes();
+  const SearchNode& node = nodes[id];
   const std::vector<int>& own_list = lists_[node.representation];
   // Line 10: out of every queue of the state's heuristic list.
-  open_[0].Remove(node.slot_begin);
+  core_.open(0).Remove(node.slot_begin);
   for (std::size_t j = 0; j < own_list.size(); ++j) {
-    open_[own_list[j]].Remove(node.slot_begin + 1 + static_cast<int>(j));
+    core_.open(own_list[j]).Remove(node.slot_begin + 1 + static_cast<int>(j));
   }
-  node.flags |= queue == 0 ? kClosedAnchor : kClosedInadmissible;
-  const double g = node.g;
-  ++stats_.expansions;
-  ++stats_.expansions_per_queue[queue];
-  ++stats_.expansions_per_representation[node.representation];
-  best_.Offer(id, nodes_.slot_h(node.slot_begin), g);
-
-  successors_.clear();
-  graph_->GetSuccessors(id, &successors_);
-  for (const Successor& successor : successors_) {
-    if (!internal::CheckedEdge(id, successor)) continue;
-    // Lines 12-13: a state never visited starts with g = inf, bp = null.
-    bool created = false;
-    SearchNode& next = nodes_.Visit(successor.id, &created);  // may invalidate `node`
-    if (created) VisitNew(successor.id, &next);
-    // Lines 14-15, with the typo corrected.
-    const double new_g = g + successor.cost;
-    if (!(new_g < next.g)) continue;
-    next.g = new_g;
-    next.parent = id;
-    next.action = successor.action_id;
-    next.edge_cost = successor.cost;
-    if (next.is_goal && (goal_ == kInvalidStateId || new_g < nodes_[goal_].g)) {
-      goal_ = successor.id;
-    }
-    // Lines 16-17.
-    if (next.flags & kClosedAnchor) continue;
-    const double h0 = nodes_.slot_h(next.slot_begin);
-    if (h0 == kInfinity) continue;  // dead end by the anchor: never worth queueing
-    const double key0 = new_g + config_.w1 * h0;
-    open_[0].InsertOrDecrease(successor.id, next.slot_begin, key0, h0);
-    ++stats_.queue_insertions[0][next.representation];
-    // Lines 18-21: only the queues of the successor's own representation.
-    if (next.flags & kClosedInadmissible) continue;
-    const std::vector<int>& list = lists_[next.representation];
-    for (std::size_t j = 0; j < list.size(); ++j) {
-      const int slot = next.slot_begin + 1 + static_cast<int>(j);
-      const double h = nodes_.slot_h(slot);
-      const double key = new_g + config_.w1 * h;
-      if (key <= config_.w2 * key0) {
-        open_[list[j]].InsertOrDecrease(successor.id, slot, key, h);
-        ++stats_.queue_insertions[list[j]][next.representation];
-      }
-    }
-  }
-}
-
-SearchResult MrMhaStar::MakeResult(SearchStatus status, std::string message, StateId end,
-                                   double bound, int queue) {
-  SearchResult result;
-  result.status = status;
-  result.message = std::move(message);
-  nodes_.ExtractPath(end, &result);
-  if (status == SearchStatus::kSuccess) {
-    stats_.solution_cost = result.cost;
-    stats_.suboptimality_bound = bound;
-    stats_.terminating_queue = queue;
-  }
-  result.stats = stats_;
-  return result;
+  core_.Expand(
+      id, queue, queue == 0 ? kClosedAnchor : kClosedInadmissible,
+      [this](StateId next_id, RepresentationId rep) { return AllocateSlots(next_id, rep); },
+      // Lines 11-21 for one successor; lines 12-13 (a new state starts with g = inf, bp = null)
+      // are SearchCore::Visit().
+      [this, id, &nodes](const Successor& successor, SearchNode& next, double g) {
+        // Lines 14-15, with the typo corrected.
+        const double new_g = g + successor.cost;
+        if (!(new_g < next.g)) return;
+        internal::SetParent(&next, id, successor, new_g);
+        if (next.is_goal && (goal_ == kInvalidStateId || new_g < nodes[goal_].g)) {
+          goal_ = successor.id;
+        }
+        // Lines 16-17.
+        if (next.flags & kClosedAnchor) return;
+        const double h0 = nodes.slot_h(next.slot_begin);
+        if (h0 == kInfinity) return;  // dead end by the anchor: never worth queueing
+        const double key0 = new_g + config_.w1 * h0;
+        core_.Queue(0, successor.id, next, next.slot_begin, key0, h0);
+        // Lines 18-21: only the queues of the successor's own representation.
+        if (next.flags & kClosedInadmissible) return;
+        const std::vector<int>& list = lists_[next.representation];
+        for (std::size_t j = 0; j < list.size(); ++j) {
+          const int slot = next.slot_begin + 1 + static_cast<int>(j);
+          const double h = nodes.slot_h(slot);
+          const double key = new_g + config_.w1 * h;
+          if (key <= config_.w2 * key0) core_.Queue(list[j], successor.id, next, slot, key, h);
+        }
+      });
 }
 
 SearchResult MrMhaStar::Solve(const SearchBudget& budget) {
-  if (start_ == kInvalidStateId) {
-    throw std::logic_error("MrMhaStar::Solve: call Initialize(start) first");
-  }
-  if (final_result_) return *final_result_;
-  const internal::BudgetMonitor monitor(budget, stats_.expansions);
   const int n = num_queues() - 1;
-
-  SearchStatus status;
-  std::string message;
-  StateId end = kInvalidStateId;
-  double bound = kInfinity;
-  int terminating_queue = -1;
+  int queue = 0;
   // Lines 30-41, one expansion per pass; next_queue_ is the for loop's i.
-  while (true) {
-    const double goal_g = goal_ == kInvalidStateId ? kInfinity : nodes_[goal_].g;
-    if (open_[0].empty()) {
-      if (goal_ != kInvalidStateId) {
-        status = SearchStatus::kSuccess;
-        end = goal_;
-        bound = config_.w1 * config_.w2;
-        terminating_queue = 0;
-        message = "anchor open list exhausted with goal state " + std::to_string(goal_) +
-                  " found, cost " + std::to_string(goal_g);
-      } else {
-        status = SearchStatus::kNoPathExists;
-        message = "anchor open list exhausted after " + std::to_string(stats_.expansions) +
-                  " expansions without reaching a goal";
+  auto test = [&]() -> std::optional<Termination> {
+    const IndexedHeap& anchor = core_.open(0);
+    const std::int64_t expansions = core_.stats().expansions;
+    const double goal_g = goal_ == kInvalidStateId ? kInfinity : core_.nodes()[goal_].g;
+    if (anchor.empty()) {
+      if (goal_ == kInvalidStateId) {
+        return Termination{SearchStatus::kNoPathExists, "anchor open list exhausted after " +
+                                                            std::to_string(expansions) +
+                                                            " expansions without reaching a goal"};
       }
-      break;
+      return Termination{SearchStatus::kSuccess,
+                         "anchor open list exhausted with goal state " + std::to_string(goal_) +
+                             " found, cost " + std::to_string(goal_g),
+                         goal_, config_.w1 * config_.w2, 0};
     }
     const int i = next_queue_;
     // Line 32 (an empty OPEN_i has MinKey +inf and fails it).
-    const int queue =
-        n > 0 && !open_[i].empty() && open_[i].MinKey() <= config_.w2 * open_[0].MinKey() ? i : 0;
+    const IndexedHeap& open_i = core_.open(n > 0 ? i : 0);
+    queue = n > 0 && !open_i.empty() && open_i.MinKey() <= config_.w2 * anchor.MinKey() ? i : 0;
     // Lines 33-34 / 38-39.
-    if (goal_ != kInvalidStateId && goal_g <= open_[queue].MinKey()) {
-      status = SearchStatus::kSuccess;
-      end = goal_;
-      bound = queue == 0 ? config_.w1 : config_.w1 * config_.w2;
-      terminating_queue = queue;
-      std::ostringstream out;
-      out << "goal state " << goal_ << " reached with cost " << goal_g << " after "
-          << stats_.expansions << " expansions; termination test of queue " << queue << " (bound "
-          << bound << ")";
-      message = out.str();
-      break;
-    }
-    if (const std::optional<SearchStatus> stop = monitor.Check(stats_.expansions)) {
-      status = *stop;
-      message = monitor.Describe(status, stats_.expansions);
-      break;
-    }
+    if (goal_ == kInvalidStateId || !(goal_g <= core_.open(queue).MinKey())) return std::nullopt;
+    const double bound = queue == 0 ? config_.w1 : config_.w1 * config_.w2;
+    std::ostringstream out;
+    out << "goal state " << goal_ << " reached with cost " << goal_g << " after " << expansions
+        << " expansions; termination test of queue " << queue << " (bound " << bound << ")";
+    return Termination{SearchStatus::kSuccess, out.str(), goal_, bound, queue};
+  };
+  return core_.Solve(budget, test, [&] {
     // Lines 35-36 / 40-41.
-    Expand(open_[queue].Top().state, queue);
-    next_queue_ = n > 0 ? i % n + 1 : 1;
-  }
-  if (end == kInvalidStateId) end = best_.id != kInvalidStateId ? best_.id : start_;
-  stats_.seconds += monitor.ElapsedSeconds();
-  SearchResult result = MakeResult(status, std::move(message), end, bound, terminating_queue);
-  if (!IsResumable(status)) final_result_ = result;
-  return result;
+    Expand(core_.open(queue).Top().state, queue);
+    next_queue_ = n > 0 ? next_queue_ % n + 1 : 1;
+  });
 }
 
 }  // namespace hmp::planner

@@ -32,7 +32,7 @@
 //     search succeeds with bound w1 * w2.
 //   - Bound reported: w1 if the anchor's termination test fired, else w1 * w2 (as SMHA*).
 // With one representation (or every heuristic enabled for every representation) this is SMHA*
-// and expands the same states in the same order as MhaStar (tested).
+// and expands the same states in the same order as MhaStar, which is implemented that way.
 
 #include <optional>
 #include <string>
@@ -42,6 +42,7 @@
 #include "planner/search/heuristic.h"
 #include "planner/search/indexed_heap.h"
 #include "planner/search/search_algorithm.h"
+#include "planner/search/search_core.h"
 #include "planner/search/search_node_table.h"
 
 namespace hmp::planner {
@@ -68,7 +69,7 @@ class MrMhaStar final : public SearchAlgorithm {
 
   void Initialize(StateId start) override;
   SearchResult Solve(const SearchBudget& budget) override;
-  const SearchStats& stats() const override { return stats_; }
+  const SearchStats& stats() const override { return core_.stats(); }
 
   int num_queues() const { return static_cast<int>(heuristics_.size()); }
   // heuristic_list[d].inadm of the paper: the inadmissible queues enabled for `representation`.
@@ -77,27 +78,20 @@ class MrMhaStar final : public SearchAlgorithm {
   }
 
  private:
-  void VisitNew(StateId id, internal::SearchNode* node);
+  // Allocates the slots of a state seen for the first time and stores their heuristic values;
+  // returns the first.
+  int AllocateSlots(StateId id, RepresentationId representation);
   void Expand(StateId id, int queue);
-  SearchResult MakeResult(SearchStatus status, std::string message, StateId end, double bound,
-                          int queue);
 
-  Graph* graph_;
   std::vector<Heuristic*> heuristics_;   // [0] anchor h0, [i] inadmissible h_i
   std::vector<std::vector<int>> lists_;  // [representation] -> queues i >= 1, ascending
   MrMhaStarConfig config_;
 
   // Slots per state: 1 + lists_[rep].size(); slot 0 is the anchor, slot 1 + j is queue
   // lists_[rep][j]. States hold no slot for the queues of other representations.
-  internal::SearchNodeTable nodes_;
-  std::vector<IndexedHeap> open_;  // [0] anchor
-  std::vector<Successor> successors_;
-  SearchStats stats_;
-  internal::BestState best_;
-  StateId start_ = kInvalidStateId;
+  internal::SearchCore core_;
   StateId goal_ = kInvalidStateId;  // generated goal state with the lowest g
   int next_queue_ = 1;              // round-robin i, kept across Solve() calls
-  std::optional<SearchResult> final_result_;
 };
 
 }  // namespace hmp::planner

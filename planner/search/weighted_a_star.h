@@ -11,6 +11,7 @@
 #include "planner/search/heuristic.h"
 #include "planner/search/indexed_heap.h"
 #include "planner/search/search_algorithm.h"
+#include "planner/search/search_core.h"
 #include "planner/search/search_node_table.h"
 
 namespace hmp::planner {
@@ -27,25 +28,16 @@ class WeightedAStar final : public SearchAlgorithm {
 
   void Initialize(StateId start) override;
   SearchResult Solve(const SearchBudget& budget) override;
-  const SearchStats& stats() const override { return stats_; }
+  const SearchStats& stats() const override { return core_.stats(); }
 
  private:
-  // Fills the node of a state seen for the first time: representation, goal flag, h slot.
-  void VisitNew(StateId id, internal::SearchNode* node);
+  // Allocates the one slot of a state seen for the first time and stores its h; returns it.
+  int AllocateSlots(StateId id, RepresentationId representation);
   void Expand(StateId id);
-  SearchResult MakeResult(SearchStatus status, std::string message, StateId end);
 
-  Graph* graph_;
   Heuristic* heuristic_;
   WeightedAStarConfig config_;
-
-  internal::SearchNodeTable nodes_;
-  IndexedHeap open_;
-  std::vector<Successor> successors_;  // reused across expansions
-  SearchStats stats_;
-  internal::BestState best_;
-  StateId start_ = kInvalidStateId;
-  std::optional<SearchResult> final_result_;  // set once the search terminated
+  internal::SearchCore core_;  // one queue
 };
 
 }  // namespace hmp::planner

@@ -4,129 +4,30 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cmath>
 #include <cstdint>
-#include <limits>
 #include <memory>
-#include <random>
 #include <set>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
+#include "planner/search/heuristic.h"
 #include "planner/search/mha_star.h"
-#include "planner/search/random_grid_graph.h"
-#include "planner/search/reference_dijkstra.h"
+#include "tests/unit/search_test_util.h"
 
 namespace hmp::planner {
 namespace {
 
-constexpr double kTolerance = 1e-9;
+using search_test::ExpectSameRun;
+using search_test::GridProblem;
+using search_test::MakeGridProblem;
+using search_test::RecordingGraph;
 
-// A heuristic that remembers the representations of the states it was evaluated on.
-class RecordingHeuristic final : public Heuristic {
- public:
-  RecordingHeuristic(const Graph* graph, std::function<double(StateId)> value)
-      : graph_(graph), value_(std::move(value)) {}
-  double Value(StateId id) override {
-    representations.insert(graph_->Representation(id));
-    return value_(id);
-  }
-  std::set<RepresentationId> representations;
-
- private:
-  const Graph* graph_;
-  std::function<double(StateId)> value_;
-};
-
-// A random grid split into `num_reps` vertical bands (one representation each), with an
-// admissible Euclidean anchor and four inadmissible heuristics:
-//   h1 = 3 * euclid (scaled), h2 = euclid * (1 + noise) (perturbed), h3 = 1.5 * manhattan,
-//   h4 = 2 * euclid + noise.
-struct Problem {
-  std::unique_ptr<RandomGridGraph> graph;
-  StateId start = kInvalidStateId;
-  double optimal = 0.0;
-  std::vector<double> noise;
-  int goal_x = 0;
-  int goal_y = 0;
-  std::unique_ptr<RecordingHeuristic> anchor;
-  std::vector<std::unique_ptr<RecordingHeuristic>> inadmissible;
-
-  // Each heuristic's representations; with 4 bands band 3 has no inadmissible heuristic.
-  std::vector<InadmissibleHeuristic> PerRepresentation() const {
-    const int reps = graph->NumRepresentations();
-    std::vector<std::vector<RepresentationId>> enabled = {{0}, {1, 2}, {2}, {1}};
-    std::vector<InadmissibleHeuristic> list;
-    for (std::size_t i = 0; i < inadmissible.size(); ++i) {
-      std::vector<RepresentationId> representations;
-      for (const RepresentationId rep : enabled[i]) {
-        if (rep < reps) representations.push_back(rep);
-      }
-      if (representations.empty()) representations.push_back(0);
-      list.push_back({inadmissible[i].get(), representations});
-    }
-    return list;
-  }
-  std::vector<InadmissibleHeuristic> AllRepresentations() const {
-    std::vector<InadmissibleHeuristic> list;
-    for (const auto& h : inadmissible) list.push_back({h.get(), {}});
-    return list;
-  }
-  std::vector<Heuristic*> Pointers() const {
-    std::vector<Heuristic*> pointers;
-    for (const auto& h : inadmissible) pointers.push_back(h.get());
-    return pointers;
-  }
-};
-
-std::unique_ptr<Problem> MakeProblem(unsigned seed, double density, int num_reps, int size = 40) {
-  std::mt19937 rng(seed);
-  RandomGridOptions options;
-  options.width = options.height = size;
-  options.obstacle_density = density;
-  options.num_representations = num_reps;
-  auto problem = std::make_unique<Problem>();
-  problem->graph = std::make_unique<RandomGridGraph>(options, &rng);
-  RandomGridGraph* graph = problem->graph.get();
-  problem->start = graph->RandomFreeCell(&rng);
-  const StateId goal = graph->RandomFreeCell(&rng);
-  problem->goal_x = graph->X(goal);
-  problem->goal_y = graph->Y(goal);
-  graph->SetGoal(problem->goal_x, problem->goal_y, seed % 2);
-  problem->optimal = ReferenceDijkstraCost(graph, problem->start);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  problem->noise.resize(static_cast<std::size_t>(size) * size);
-  for (double& value : problem->noise) value = unit(rng);
-
-  Problem* p = problem.get();
-  auto euclid = [graph](StateId id) { return graph->EuclideanToGoal(id); };
-  p->anchor = std::make_unique<RecordingHeuristic>(graph, euclid);
-  p->inadmissible.push_back(std::make_unique<RecordingHeuristic>(
-      graph, [euclid](StateId id) { return 3.0 * euclid(id); }));
-  p->inadmissible.push_back(std::make_unique<RecordingHeuristic>(
-      graph, [euclid, p](StateId id) { return euclid(id) * (1.0 + p->noise[id]); }));
-  p->inadmissible.push_back(std::make_unique<RecordingHeuristic>(graph, [graph, p](StateId id) {
-    return 1.5 * (std::abs(graph->X(id) - p->goal_x) + std::abs(graph->Y(id) - p->goal_y));
-  }));
-  p->inadmissible.push_back(std::make_unique<RecordingHeuristic>(
-      graph, [euclid, p](StateId id) { return 2.0 * euclid(id) + 5.0 * p->noise[id]; }));
-  return problem;
+// The MR-MHA* tests use h1..h4 on `num_reps` vertical bands.
+std::unique_ptr<GridProblem> MakeProblem(unsigned seed, double density, int num_reps,
+                                         int size = 40) {
+  return MakeGridProblem(seed, density, {size, num_reps, 4});
 }
-
-class RecordingGraph final : public Graph {
- public:
-  explicit RecordingGraph(Graph* inner) : inner_(inner) {}
-  int NumRepresentations() const override { return inner_->NumRepresentations(); }
-  RepresentationId Representation(StateId id) const override { return inner_->Representation(id); }
-  void GetSuccessors(StateId id, std::vector<Successor>* successors) override {
-    expanded.push_back(id);
-    inner_->GetSuccessors(id, successors);
-  }
-  bool IsGoal(StateId id) const override { return inner_->IsGoal(id); }
-  std::vector<StateId> expanded;
-
- private:
-  Graph* inner_;
-};
 
 TEST(MrMhaStarTest, HeuristicListFollowsEnabledRepresentations) {
   auto problem = MakeProblem(0, 0.2, 4);
@@ -141,40 +42,28 @@ TEST(MrMhaStarTest, HeuristicListFollowsEnabledRepresentations) {
 TEST(MrMhaStarTest, CompleteAndWithinBoundOnMultiRepresentationGrids) {
   int solvable = 0;
   int unsolvable = 0;
-  for (unsigned seed = 0; seed < 30; ++seed) {
-    for (const double density : {0.2, 0.35, 0.45}) {
-      for (const int reps : {3, 4}) {
-        auto problem = MakeProblem(seed, density, reps);
-        RandomGridGraph& graph = *problem->graph;
-        for (const auto& [w1, w2] : {std::pair{1.0, 1.0}, {2.0, 2.0}, {1.5, 3.0}}) {
-          SCOPED_TRACE(::testing::Message() << "seed " << seed << " density " << density << " reps "
-                                            << reps << " w1 " << w1 << " w2 " << w2);
-          MrMhaStar search(&graph, problem->anchor.get(), problem->PerRepresentation(),
-                           MrMhaStarConfig{w1, w2});
-          search.Initialize(problem->start);
-          const SearchResult result = search.Solve({});
-          if (std::isinf(problem->optimal)) {
-            EXPECT_EQ(result.status, SearchStatus::kNoPathExists) << result.message;
-            continue;
-          }
-          ASSERT_EQ(result.status, SearchStatus::kSuccess) << result.message;
-          EXPECT_EQ(result.path.front(), problem->start);
-          EXPECT_TRUE(graph.IsGoal(result.path.back()));
-          EXPECT_NEAR(graph.PathCost(result.path), result.cost, kTolerance);
-          EXPECT_LE(result.cost, w1 * w2 * problem->optimal + kTolerance);
-          EXPECT_LE(result.cost, result.stats.suboptimality_bound * problem->optimal + kTolerance);
-          EXPECT_EQ(result.stats.suboptimality_bound,
-                    result.stats.terminating_queue == 0 ? w1 : w1 * w2);
-          std::int64_t per_rep = 0;
-          for (const std::int64_t count : result.stats.expansions_per_representation) {
-            per_rep += count;
-          }
-          EXPECT_EQ(per_rep, result.stats.expansions);
+  search_test::ForEachOracleGrid([&](unsigned seed, double density) {
+    for (const int reps : {3, 4}) {
+      auto problem = MakeProblem(seed, density, reps);
+      for (const auto& [w1, w2] : {std::pair{1.0, 1.0}, {2.0, 2.0}, {1.5, 3.0}}) {
+        SCOPED_TRACE(::testing::Message() << "seed " << seed << " density " << density << " reps "
+                                          << reps << " w1 " << w1 << " w2 " << w2);
+        MrMhaStar search(problem->graph.get(), problem->anchor.get(), problem->PerRepresentation(),
+                         MrMhaStarConfig{w1, w2});
+        search.Initialize(problem->start);
+        const SearchResult result = search.Solve({});
+        if (!search_test::ExpectAgreesWithOracle(*problem, result, w1 * w2)) continue;
+        EXPECT_EQ(result.stats.suboptimality_bound,
+                  result.stats.terminating_queue == 0 ? w1 : w1 * w2);
+        std::int64_t per_rep = 0;
+        for (const std::int64_t count : result.stats.expansions_per_representation) {
+          per_rep += count;
         }
-        (std::isinf(problem->optimal) ? unsolvable : solvable)++;
+        EXPECT_EQ(per_rep, result.stats.expansions);
       }
+      (problem->solvable() ? solvable : unsolvable)++;
     }
-  }
+  });
   EXPECT_GT(solvable, 40);
   EXPECT_GT(unsolvable, 10);
 }
@@ -217,25 +106,16 @@ TEST(MrMhaStarTest, NeverQueuesStatesInOtherRepresentationsQueues) {
   for (int queue = 1; queue < 5; ++queue) EXPECT_GT(total_insertions[queue], 0) << queue;
 }
 
-void ExpectSameRun(const SearchResult& a, const SearchResult& b) {
-  EXPECT_EQ(a.status, b.status);
-  EXPECT_EQ(a.path, b.path);
-  EXPECT_EQ(a.actions, b.actions);
-  EXPECT_EQ(a.cost, b.cost);
-  EXPECT_EQ(a.stats.expansions, b.stats.expansions);
-  EXPECT_EQ(a.stats.expansions_per_queue, b.stats.expansions_per_queue);
-  EXPECT_EQ(a.stats.queue_insertions, b.stats.queue_insertions);
-  EXPECT_EQ(a.stats.generated, b.stats.generated);
-  EXPECT_EQ(a.stats.terminating_queue, b.stats.terminating_queue);
-  EXPECT_EQ(a.stats.suboptimality_bound, b.stats.suboptimality_bound);
-}
-
-// "MR-MHA* simplifies to vanilla MHA* for planning with a single representation."
+// "MR-MHA* simplifies to vanilla MHA* for planning with a single representation." MhaStar is
+// MR-MHA* with every heuristic enabled everywhere by empty lists; these runs spell the lists out
+// (per representation, in scrambled order, with repeats), so they check that explicit lists build
+// the same heuristic lists and the same search.
 TEST(MrMhaStarTest, SingleRepresentationReducesToMhaStar) {
   for (unsigned seed = 0; seed < 20; ++seed) {
     for (const double density : {0.2, 0.4}) {
       SCOPED_TRACE(::testing::Message() << "seed " << seed << " density " << density);
       auto problem = MakeProblem(seed, density, 1);
+      // With one band every per-representation list is {0}.
       MrMhaStar mr(problem->graph.get(), problem->anchor.get(), problem->PerRepresentation(),
                    MrMhaStarConfig{2.0, 3.0});
       MhaStar mha(problem->graph.get(), problem->anchor.get(), problem->Pointers(),
@@ -247,15 +127,42 @@ TEST(MrMhaStarTest, SingleRepresentationReducesToMhaStar) {
   }
 }
 
-// Same with several representations when every heuristic is enabled for every one.
-TEST(MrMhaStarTest, AllHeuristicsEverywhereReducesToMhaStar) {
+TEST(MrMhaStarTest, EveryListHoldingEveryHeuristicReducesToMhaStar) {
   for (unsigned seed = 0; seed < 10; ++seed) {
     auto problem = MakeProblem(seed, 0.3, 3);
-    MrMhaStar mr(problem->graph.get(), problem->anchor.get(), problem->AllRepresentations());
+    std::vector<InadmissibleHeuristic> everywhere;
+    for (const auto& h : problem->inadmissible) everywhere.push_back({h.get(), {2, 0, 1, 0}});
+    MrMhaStar mr(problem->graph.get(), problem->anchor.get(), everywhere);
+    for (RepresentationId rep = 0; rep < 3; ++rep) {
+      EXPECT_EQ(mr.heuristic_list(rep), (std::vector<int>{1, 2, 3, 4}));
+    }
     MhaStar mha(problem->graph.get(), problem->anchor.get(), problem->Pointers());
     mr.Initialize(problem->start);
     mha.Initialize(problem->start);
-    ExpectSameRun(mr.Solve({}), mha.Solve({}));
+    const SearchResult mha_result = mha.Solve({});
+    ExpectSameRun(mr.Solve({}), mha_result);
+    // And the lists matter: dropping heuristics for some representations changes the run.
+    MrMhaStar partial(problem->graph.get(), problem->anchor.get(), problem->PerRepresentation());
+    partial.Initialize(problem->start);
+    if (mha_result.stats.expansions > 20) {
+      EXPECT_NE(partial.Solve({}).stats.queue_insertions, mha_result.stats.queue_insertions);
+    }
+  }
+}
+
+// Recorded from the implementation before SearchCore was factored out of it.
+TEST(MrMhaStarTest, MatchesRecordedRuns) {
+  const search_test::RecordedRun recorded[] = {
+      {3, 42, 70, 28.242640687119287, 0, {23, 0, 11, 0, 8}},
+      {13, 110, 195, 70.970562748477136, 3, {51, 0, 28, 20, 11}},
+      {25, 236, 268, 42.727922061357859, 0, {80, 0, 59, 43, 54}},
+  };
+  for (const search_test::RecordedRun& golden : recorded) {
+    SCOPED_TRACE(::testing::Message() << "seed " << golden.seed);
+    auto problem = MakeProblem(golden.seed, 0.3, 3, 60);
+    MrMhaStar search(problem->graph.get(), problem->anchor.get(), problem->PerRepresentation());
+    search.Initialize(problem->start);
+    search_test::ExpectMatchesRecordedRun(search.Solve({}), golden);
   }
 }
 
@@ -266,21 +173,14 @@ TEST(MrMhaStarTest, ResumedSearchEqualsUninterrupted) {
     search.Initialize(problem->start);
     const SearchResult whole = search.Solve({});
     for (const std::int64_t step : {1, 3, 7}) {
-      search.Initialize(problem->start);
-      SearchBudget budget;
-      budget.max_expansions = step;
-      SearchResult piece;
-      do {
-        piece = search.Solve(budget);
-      } while (piece.status == SearchStatus::kExpansionLimit);
-      ExpectSameRun(piece, whole);
+      ExpectSameRun(search_test::SolveInPieces(&search, problem->start, step), whole);
     }
   }
 }
 
 TEST(MrMhaStarTest, BudgetsAndStopFlag) {
   auto problem = MakeProblem(5, 0.2, 3, 60);
-  ASSERT_FALSE(std::isinf(problem->optimal));
+  ASSERT_TRUE(problem->solvable());
   MrMhaStar search(problem->graph.get(), problem->anchor.get(), problem->PerRepresentation());
 
   search.Initialize(problem->start);
@@ -328,13 +228,7 @@ TEST(MrMhaStarTest, PartialPathEndsAtBestExpandedState) {
   budget.max_expansions = 40;
   const SearchResult result = search.Solve(budget);
   ASSERT_EQ(result.status, SearchStatus::kExpansionLimit);
-  double best_h = std::numeric_limits<double>::infinity();
-  for (const StateId id : graph.expanded) {
-    best_h = std::min(best_h, problem->graph->EuclideanToGoal(id));
-  }
-  EXPECT_EQ(result.path.front(), problem->start);
-  EXPECT_EQ(problem->graph->EuclideanToGoal(result.path.back()), best_h);
-  EXPECT_NEAR(problem->graph->PathCost(result.path), result.cost, kTolerance);
+  search_test::ExpectPartialPathToBestExpanded(*problem, graph, result);
 }
 
 TEST(MrMhaStarTest, RejectsBadConfiguration) {

@@ -1,9 +1,7 @@
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <limits>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -11,114 +9,75 @@
 #include <vector>
 
 #include "planner/search/random_grid_graph.h"
-#include "planner/search/reference_dijkstra.h"
 #include "planner/search/weighted_a_star.h"
+#include "tests/unit/search_test_util.h"
 
 namespace hmp::planner {
 namespace {
 
-constexpr double kTolerance = 1e-9;
+using search_test::kTolerance;
+using search_test::RecordingGraph;
 
-struct Problem {
-  std::unique_ptr<RandomGridGraph> graph;
-  StateId start;
-  double optimal;
-};
-
-Problem MakeProblem(unsigned seed, double density, int size = 40) {
-  std::mt19937 rng(seed);
-  RandomGridOptions options;
-  options.width = options.height = size;
-  options.obstacle_density = density;
-  Problem problem;
-  problem.graph = std::make_unique<RandomGridGraph>(options, &rng);
-  problem.start = problem.graph->RandomFreeCell(&rng);
-  const StateId goal = problem.graph->RandomFreeCell(&rng);
-  problem.graph->SetGoal(problem.graph->X(goal), problem.graph->Y(goal), seed % 2);
-  problem.optimal = ReferenceDijkstraCost(problem.graph.get(), problem.start);
-  return problem;
+// The grid, start and oracle cost of the shared fixture; the tests bring their own heuristics.
+std::unique_ptr<search_test::GridProblem> MakeProblem(unsigned seed, double density,
+                                                      int size = 40) {
+  return search_test::MakeGridProblem(seed, density, {size, 1, 0});
 }
-
-// Records the states whose successors were asked for, i.e. the expanded states.
-class RecordingGraph final : public Graph {
- public:
-  explicit RecordingGraph(Graph* inner) : inner_(inner) {}
-  int NumRepresentations() const override { return inner_->NumRepresentations(); }
-  RepresentationId Representation(StateId id) const override { return inner_->Representation(id); }
-  void GetSuccessors(StateId id, std::vector<Successor>* successors) override {
-    expanded.push_back(id);
-    inner_->GetSuccessors(id, successors);
-  }
-  bool IsGoal(StateId id) const override { return inner_->IsGoal(id); }
-  std::vector<StateId> expanded;
-
- private:
-  Graph* inner_;
-};
 
 TEST(WeightedAStarTest, CompleteAndWithinBoundOnRandomGrids) {
   int solvable = 0;
   int unsolvable = 0;
-  for (unsigned seed = 0; seed < 30; ++seed) {
-    for (const double density : {0.2, 0.35, 0.45}) {
-      Problem problem = MakeProblem(seed, density);
-      RandomGridGraph& graph = *problem.graph;
-      FunctionHeuristic h([&graph](StateId id) { return graph.EuclideanToGoal(id); });
-      for (const double w : {1.0, 1.5, 3.0}) {
-        SCOPED_TRACE(::testing::Message()
-                     << "seed " << seed << " density " << density << " w " << w);
-        WeightedAStar search(&graph, &h, WeightedAStarConfig{w});
-        search.Initialize(problem.start);
-        const SearchResult result = search.Solve({});
-        if (std::isinf(problem.optimal)) {
-          EXPECT_EQ(result.status, SearchStatus::kNoPathExists) << result.message;
+  search_test::ForEachOracleGrid([&](unsigned seed, double density) {
+    auto problem = MakeProblem(seed, density);
+    RandomGridGraph& graph = *problem->graph;
+    FunctionHeuristic h([&graph](StateId id) { return graph.EuclideanToGoal(id); });
+    for (const double w : {1.0, 1.5, 3.0}) {
+      SCOPED_TRACE(::testing::Message() << "seed " << seed << " density " << density << " w " << w);
+      WeightedAStar search(&graph, &h, WeightedAStarConfig{w});
+      search.Initialize(problem->start);
+      const SearchResult result = search.Solve({});
+      if (!search_test::ExpectAgreesWithOracle(*problem, result, w)) {
+        if (!problem->solvable()) {
           EXPECT_TRUE(std::isinf(result.stats.suboptimality_bound));
-          continue;
         }
-        ASSERT_EQ(result.status, SearchStatus::kSuccess) << result.message;
-        EXPECT_EQ(result.path.front(), problem.start);
-        EXPECT_TRUE(graph.IsGoal(result.path.back()));
-        EXPECT_EQ(result.actions.size(), result.path.size() - 1);
-        EXPECT_NEAR(graph.PathCost(result.path), result.cost, kTolerance);
-        EXPECT_LE(result.cost, w * problem.optimal + kTolerance);
-        EXPECT_GE(result.cost, problem.optimal - kTolerance);
-        if (w == 1.0) {
-          EXPECT_NEAR(result.cost, problem.optimal, kTolerance);
-        }
-        EXPECT_EQ(result.stats.suboptimality_bound, w);
-        EXPECT_EQ(result.stats.solution_cost, result.cost);
-        EXPECT_EQ(result.stats.expansions_per_queue[0], result.stats.expansions);
-        EXPECT_GT(result.stats.generated, 0);
+        continue;
       }
-      (std::isinf(problem.optimal) ? unsolvable : solvable)++;
+      if (w == 1.0) {
+        EXPECT_NEAR(result.cost, problem->optimal, kTolerance);
+      }
+      EXPECT_EQ(result.stats.suboptimality_bound, w);
+      EXPECT_EQ(result.stats.solution_cost, result.cost);
+      EXPECT_EQ(result.stats.expansions_per_queue[0], result.stats.expansions);
+      EXPECT_GT(result.stats.generated, 0);
     }
-  }
+    (problem->solvable() ? solvable : unsolvable)++;
+  });
   // The fixture must exercise both outcomes.
   EXPECT_GT(solvable, 20);
   EXPECT_GT(unsolvable, 5);
 }
 
 TEST(WeightedAStarTest, ZeroHeuristicIsDijkstra) {
-  Problem problem = MakeProblem(3, 0.25);
-  ASSERT_FALSE(std::isinf(problem.optimal));
+  auto problem = MakeProblem(3, 0.25);
+  ASSERT_TRUE(problem->solvable());
   ZeroHeuristic zero;
-  WeightedAStar search(problem.graph.get(), &zero, WeightedAStarConfig{4.0});
-  search.Initialize(problem.start);
+  WeightedAStar search(problem->graph.get(), &zero, WeightedAStarConfig{4.0});
+  search.Initialize(problem->start);
   const SearchResult result = search.Solve({});
   ASSERT_TRUE(result.ok());
-  EXPECT_NEAR(result.cost, problem.optimal, kTolerance);
+  EXPECT_NEAR(result.cost, problem->optimal, kTolerance);
 }
 
 TEST(WeightedAStarTest, StartIsGoal) {
-  Problem problem = MakeProblem(1, 0.2);
-  RandomGridGraph& graph = *problem.graph;
-  graph.SetGoal(graph.X(problem.start), graph.Y(problem.start), 0);
+  auto problem = MakeProblem(1, 0.2);
+  RandomGridGraph& graph = *problem->graph;
+  graph.SetGoal(graph.X(problem->start), graph.Y(problem->start), 0);
   ZeroHeuristic zero;
   WeightedAStar search(&graph, &zero);
-  search.Initialize(problem.start);
+  search.Initialize(problem->start);
   const SearchResult result = search.Solve({});
   ASSERT_TRUE(result.ok());
-  EXPECT_EQ(result.path, std::vector<StateId>{problem.start});
+  EXPECT_EQ(result.path, std::vector<StateId>{problem->start});
   EXPECT_EQ(result.cost, 0.0);
   EXPECT_EQ(result.stats.expansions, 0);
 }
@@ -147,13 +106,13 @@ TEST(WeightedAStarTest, EnclosedGoalHasNoPath) {
 }
 
 TEST(WeightedAStarTest, BudgetsStopWithTheirStatus) {
-  Problem problem = MakeProblem(5, 0.2, 60);
-  RandomGridGraph& graph = *problem.graph;
-  ASSERT_FALSE(std::isinf(problem.optimal));
+  auto problem = MakeProblem(5, 0.2, 60);
+  RandomGridGraph& graph = *problem->graph;
+  ASSERT_TRUE(problem->solvable());
   ZeroHeuristic zero;  // Dijkstra: many expansions
   WeightedAStar search(&graph, &zero);
 
-  search.Initialize(problem.start);
+  search.Initialize(problem->start);
   SearchBudget expansions;
   expansions.max_expansions = 10;
   SearchResult result = search.Solve(expansions);
@@ -162,32 +121,23 @@ TEST(WeightedAStarTest, BudgetsStopWithTheirStatus) {
   EXPECT_NE(result.message.find("expansion limit"), std::string::npos) << result.message;
   EXPECT_TRUE(IsResumable(result.status));
 
-  search.Initialize(problem.start);
+  search.Initialize(problem->start);
   SearchBudget time;
   time.max_seconds = 0.0;
   result = search.Solve(time);
   EXPECT_EQ(result.status, SearchStatus::kTimeLimit);
   EXPECT_EQ(result.stats.expansions, 0);
-  EXPECT_EQ(result.path, std::vector<StateId>{problem.start});
+  EXPECT_EQ(result.path, std::vector<StateId>{problem->start});
 
-  search.Initialize(problem.start);
-  std::atomic<bool> stop{true};
-  SearchBudget stopped;
-  stopped.stop_flag = &stop;
-  result = search.Solve(stopped);
-  EXPECT_EQ(result.status, SearchStatus::kStopped);
-  EXPECT_EQ(result.stats.expansions, 0);
-  stop = false;
-  result = search.Solve(stopped);
-  EXPECT_TRUE(result.ok()) << result.message;
-  EXPECT_NEAR(result.cost, problem.optimal, kTolerance);
+  result = search_test::ExpectStopFlagPausesAndResumes(&search, problem->start);
+  EXPECT_NEAR(result.cost, problem->optimal, kTolerance);
 }
 
 // A stop flag raised while the search runs (here from inside the heuristic, deterministically
 // after a number of evaluations) stops it at the next expansion.
 TEST(WeightedAStarTest, StopFlagRaisedDuringSearch) {
-  Problem problem = MakeProblem(5, 0.2, 60);
-  RandomGridGraph& graph = *problem.graph;
+  auto problem = MakeProblem(5, 0.2, 60);
+  RandomGridGraph& graph = *problem->graph;
   std::atomic<bool> stop{false};
   int evaluations = 0;
   FunctionHeuristic h([&](StateId id) {
@@ -195,7 +145,7 @@ TEST(WeightedAStarTest, StopFlagRaisedDuringSearch) {
     return 0.0;
   });
   WeightedAStar search(&graph, &h);
-  search.Initialize(problem.start);
+  search.Initialize(problem->start);
   SearchBudget budget;
   budget.stop_flag = &stop;
   const SearchResult result = search.Solve(budget);
@@ -206,60 +156,42 @@ TEST(WeightedAStarTest, StopFlagRaisedDuringSearch) {
 
 TEST(WeightedAStarTest, ResumedSearchEqualsUninterrupted) {
   for (unsigned seed = 0; seed < 10; ++seed) {
-    Problem problem = MakeProblem(seed, 0.3);
-    RandomGridGraph& graph = *problem.graph;
+    auto problem = MakeProblem(seed, 0.3);
+    RandomGridGraph& graph = *problem->graph;
     FunctionHeuristic h([&graph](StateId id) { return graph.EuclideanToGoal(id); });
     WeightedAStar search(&graph, &h, WeightedAStarConfig{2.0});
-    search.Initialize(problem.start);
+    search.Initialize(problem->start);
     const SearchResult whole = search.Solve({});
 
-    search.Initialize(problem.start);
-    SearchBudget budget;
-    budget.max_expansions = 7;
-    SearchResult piece;
     int calls = 0;
-    do {
-      piece = search.Solve(budget);
-      ++calls;
-    } while (piece.status == SearchStatus::kExpansionLimit);
-    EXPECT_EQ(piece.status, whole.status);
-    EXPECT_EQ(piece.path, whole.path);
-    EXPECT_EQ(piece.actions, whole.actions);
-    EXPECT_EQ(piece.cost, whole.cost);
-    EXPECT_EQ(piece.stats.expansions, whole.stats.expansions);
-    EXPECT_EQ(piece.stats.generated, whole.stats.generated);
+    const SearchResult piece = search_test::SolveInPieces(&search, problem->start, 7, &calls);
+    search_test::ExpectSameRun(piece, whole);
     EXPECT_GE(calls, whole.stats.expansions / 7);
   }
 }
 
 TEST(WeightedAStarTest, PartialPathEndsAtBestExpandedState) {
-  Problem problem = MakeProblem(11, 0.3, 60);
-  RecordingGraph graph(problem.graph.get());
-  RandomGridGraph& grid = *problem.graph;
+  auto problem = MakeProblem(11, 0.3, 60);
+  RecordingGraph graph(problem->graph.get());
+  RandomGridGraph& grid = *problem->graph;
   FunctionHeuristic h([&grid](StateId id) { return grid.EuclideanToGoal(id); });
   WeightedAStar search(&graph, &h, WeightedAStarConfig{1.0});
-  search.Initialize(problem.start);
+  search.Initialize(problem->start);
   SearchBudget budget;
   budget.max_expansions = 50;
   const SearchResult result = search.Solve(budget);
   ASSERT_EQ(result.status, SearchStatus::kExpansionLimit);
   ASSERT_EQ(graph.expanded.size(), 50u);
-  double best_h = std::numeric_limits<double>::infinity();
-  for (const StateId id : graph.expanded) best_h = std::min(best_h, grid.EuclideanToGoal(id));
-  EXPECT_EQ(result.path.front(), problem.start);
-  EXPECT_EQ(grid.EuclideanToGoal(result.path.back()), best_h);
-  EXPECT_NE(std::find(graph.expanded.begin(), graph.expanded.end(), result.path.back()),
-            graph.expanded.end());
-  EXPECT_NEAR(grid.PathCost(result.path), result.cost, kTolerance);
+  search_test::ExpectPartialPathToBestExpanded(*problem, graph, result);
 }
 
 TEST(WeightedAStarTest, RejectsBadInput) {
-  Problem problem = MakeProblem(0, 0.2);
+  auto problem = MakeProblem(0, 0.2);
   ZeroHeuristic zero;
-  EXPECT_THROW(WeightedAStar(problem.graph.get(), &zero, WeightedAStarConfig{0.5}),
+  EXPECT_THROW(WeightedAStar(problem->graph.get(), &zero, WeightedAStarConfig{0.5}),
                std::invalid_argument);
   EXPECT_THROW(WeightedAStar(nullptr, &zero), std::invalid_argument);
-  WeightedAStar search(problem.graph.get(), &zero);
+  WeightedAStar search(problem->graph.get(), &zero);
   EXPECT_THROW(search.Solve({}), std::logic_error);
 }
 
