@@ -64,6 +64,18 @@ std::array<double, kNumLimbs> Shares(const std::array<Eigen::Vector3d, kNumLimbs
 
 std::string Where(int index) { return "waypoint " + std::to_string(index); }
 
+// The analytic IK with the swivel fixed at 0 (the limb plane closest to the unrotated limb's):
+// it reproduces the keyframes exactly, is continuous in the target, and costs ~2 us instead of
+// ~20 us for the nearest-to-seed search, which keeps the 500 Hz loop cheap.
+const planner::IkOptions& IkSwivelOptions() {
+  static const planner::IkOptions options = [] {
+    planner::IkOptions o;
+    o.swivel = 0.0;
+    return o;
+  }();
+  return options;
+}
+
 }  // namespace
 
 CrawlConfig CrawlConfig::FromYamlFile(const std::string& path) {
@@ -400,7 +412,8 @@ JointVector CrawlController::ComputeCommand(const RobotState& s, double dt) {
     sole.translation() = feet[i];
     sole.linear() = Rz(foot_yaw[i]);
     const planner::IkResult ik =
-        planner::SolveLimbPose(model_, limb, torso_inv * sole, planner::LimbSegment(nominal_, limb));
+        planner::SolveLimbPose(model_, limb, torso_inv * sole, planner::LimbSegment(nominal_, limb),
+                               IkSwivelOptions());
     planner::LimbSegment(command, limb) = ik.q;
     planner::LimbSegment(nominal_, limb) = ik.q;
     support[i] = i != swing_;

@@ -55,6 +55,18 @@ void TorsoLean(const Eigen::Quaterniond& q, double* pitch, double* roll) {
 
 std::string Where(int index) { return "waypoint " + std::to_string(index); }
 
+// The analytic IK with the swivel fixed at 0 (the limb plane closest to the unrotated limb's):
+// it reproduces the keyframes exactly, is continuous in the target, and costs ~2 us instead of
+// ~20 us for the nearest-to-seed search, which keeps the 500 Hz loop cheap.
+const planner::IkOptions& IkSwivelOptions() {
+  static const planner::IkOptions options = [] {
+    planner::IkOptions o;
+    o.swivel = 0.0;
+    return o;
+  }();
+  return options;
+}
+
 }  // namespace
 
 WalkingConfig WalkingConfig::FromYamlFile(const std::string& path) {
@@ -413,7 +425,8 @@ JointVector WalkingController::ComputeCommand(const RobotState& s, double dt) {
     sole.translation() = feet[i].p;
     sole.linear() = Eigen::AngleAxisd(feet[i].yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     const planner::LimbJoints seed = planner::LimbSegment(nominal_, kLegs[i]);
-    const planner::IkResult ik = planner::SolveLimbPose(model_, kLegs[i], torso_inv * sole, seed);
+    const planner::IkResult ik =
+        planner::SolveLimbPose(model_, kLegs[i], torso_inv * sole, seed, IkSwivelOptions());
     planner::LimbSegment(command, kLegs[i]) = ik.q;
     planner::LimbSegment(nominal_, kLegs[i]) = ik.q;  // next tick's seed: continuity of the swivel
   }
