@@ -1,6 +1,7 @@
 #include "sim/execute_run.h"
 
 #include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <atomic>
@@ -14,6 +15,7 @@
 
 #include "controllers/joint_trajectory_controller.h"
 #include "controllers/ladder_controller.h"
+#include "controllers/walking_controller.h"
 #include "planner/kinematics/robot_model.h"
 #include "planner/path/path_json.h"
 #include "sim/fall_detector.h"
@@ -356,12 +358,17 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   // Controllers, configured from the defaults or the override file's sections.
   controllers::JointTrajectoryConfig jt_config;
   controllers::LadderConfig ladder_config;
+  controllers::WalkingConfig walking_config;
   if (!options.controller_config.empty()) {
     try {
+      const YAML::Node doc = YAML::LoadFile(options.controller_config);
       jt_config = controllers::JointTrajectoryConfig::FromYamlFile(options.controller_config);
       ladder_config = controllers::LadderConfig::FromYamlFile(options.controller_config);
+      if (doc["walking"]) {
+        walking_config = controllers::WalkingConfig::FromYamlFile(options.controller_config);
+      }
     } catch (const std::exception& e) {
-      throw InputError(e.what());
+      throw InputError(options.controller_config + ": " + e.what());
     }
   }
   auto joint_trajectory =
@@ -369,6 +376,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   auto ladder = std::make_shared<controllers::LadderController>(ladder_config, robot_model,
                                                                 robot.Limits());
   controllers::MetaController meta;
+  meta.Register(std::make_shared<controllers::WalkingController>(walking_config, robot_model));
   meta.Register(joint_trajectory);
   meta.Register(ladder);
   meta.RegisterValidator(Representation::kFullBody, [jt = joint_trajectory.get()](
