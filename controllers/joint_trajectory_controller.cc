@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -57,6 +58,7 @@ JointTrajectoryConfig JointTrajectoryConfig::FromYamlFile(const std::string& pat
       {"balance_hip_kp", &c.balance_hip_kp},
       {"balance_hip_kd", &c.balance_hip_kd},
       {"max_balance_correction", &c.max_balance_correction},
+      {"balance_com_gain", &c.balance_com_gain},
       {"joint_tolerance", &c.joint_tolerance},
       {"root_position_tolerance", &c.root_position_tolerance},
       {"root_orientation_tolerance", &c.root_orientation_tolerance},
@@ -260,6 +262,22 @@ JointVector JointTrajectoryController::BalanceCorrection(const RobotState& s, do
       to_heading * (s.torso_orientation * (plan.conjugate() * Eigen::Vector3d::UnitZ()));
   const double pitch = std::atan2(up.x(), up.z());
   const double roll = std::atan2(-up.y(), up.z());
+  double pitch_total = pitch, roll_total = roll;
+  if (model_ != nullptr && config_.balance_com_gain != 0.0) {
+    planner::ForwardKinematics(*model_, planner::MakePose(RootPositionAt(t), plan), ReferenceAt(t),
+                               fk_.get());
+    const Eigen::Vector3d planned_com = fk_->com;
+    planner::ForwardKinematics(*model_, planner::MakePose(s.torso_position, s.torso_orientation),
+                               s.q, fk_.get());
+    const Eigen::Vector3d error = to_heading * (fk_->com - planned_com);
+    double low_sole = std::numeric_limits<double>::infinity();
+    for (Limb leg : {Limb::kLeftLeg, Limb::kRightLeg}) {
+      low_sole = std::min(low_sole, fk_->SolePose(leg).translation().z());
+    }
+    const double height = std::max(0.3, fk_->com.z() - low_sole);
+    pitch_total += config_.balance_com_gain * error.x() / height;
+    roll_total += config_.balance_com_gain * -error.y() / height;
+  }
   const Eigen::Vector3d rate = to_heading * (s.torso_orientation * s.torso_angular_velocity);
   auto clamp = [&](double v) {
     return std::clamp(v, -config_.max_balance_correction, config_.max_balance_correction);
@@ -268,8 +286,10 @@ JointVector JointTrajectoryController::BalanceCorrection(const RobotState& s, do
   for (Limb leg : {Limb::kLeftLeg, Limb::kRightLeg}) {
     if (!s.contacts[LimbIndex(leg)].in_contact) continue;
     const int base = LimbIndex(leg) * kJointsPerLimb;
-    c[base + kAnklePitch] = clamp(config_.balance_ankle_kp * pitch + config_.balance_ankle_kd * rate.y());
-    c[base + kAnkleRoll] = clamp(config_.balance_ankle_kp * roll + config_.balance_ankle_kd * rate.x());
+    c[base + kAnklePitch] =
+        clamp(config_.balance_ankle_kp * pitch_total + config_.balance_ankle_kd * rate.y());
+    c[base + kAnkleRoll] =
+        clamp(config_.balance_ankle_kp * roll_total + config_.balance_ankle_kd * rate.x());
     c[base + kHipPitch] = clamp(config_.balance_hip_kp * pitch + config_.balance_hip_kd * rate.y());
     c[base + kHipRoll] = clamp(config_.balance_hip_kp * roll + config_.balance_hip_kd * rate.x());
   }

@@ -17,11 +17,14 @@
 // waypoint's joints are within `joint_tolerance` and the measured torso within
 // `root_position_tolerance` / `root_orientation_tolerance` of its root pose, at rest.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "controllers/segment_controller.h"
+#include "planner/kinematics/forward_kinematics.h"
+#include "planner/kinematics/robot_model.h"
 
 namespace hmp::controllers {
 
@@ -44,6 +47,12 @@ struct JointTrajectoryConfig {
   double balance_hip_kp = 0.4;
   double balance_hip_kd = 0.04;
   double max_balance_correction = 0.2;  // rad
+  // COM feedback in the same legs-only support (needs the robot model): the measured COM (URDF FK
+  // of the measured torso pose and joints) against the planned one (FK of the interpolated
+  // waypoint), as an equivalent lean of com_gain * error / height added to the tilt error. It
+  // catches the sideways drift that servo sag gives a body shifted over one foot, which the
+  // tilt alone does not see (the legs sag as a parallelogram, the torso stays upright).
+  double balance_com_gain = 1.0;
   double joint_tolerance = 0.05;    // rad, final joints (max over limb joints)
   double root_position_tolerance = 0.10;    // m, final torso position vs last root
   double root_orientation_tolerance = 0.20;  // rad, final torso orientation vs last root
@@ -60,8 +69,12 @@ struct JointTrajectoryConfig {
 
 class JointTrajectoryController : public SegmentController {
  public:
-  explicit JointTrajectoryController(JointTrajectoryConfig config, JointLimits limits)
-      : config_(config), limits_(limits) {}
+  // `model` (optional, must outlive the controller) enables the COM feedback.
+  JointTrajectoryController(JointTrajectoryConfig config, JointLimits limits,
+                            const planner::RobotModel* model = nullptr)
+      : config_(config), limits_(limits), model_(model) {
+    if (model_ != nullptr) fk_ = std::make_unique<planner::KinematicsData>(*model_);
+  }
 
   const char* Name() const override { return "joint_trajectory"; }
   planner::Representation Handles() const override { return planner::Representation::kFullBody; }
@@ -102,6 +115,8 @@ class JointTrajectoryController : public SegmentController {
 
   JointTrajectoryConfig config_;
   JointLimits limits_;
+  const planner::RobotModel* model_ = nullptr;
+  mutable std::unique_ptr<planner::KinematicsData> fk_;
   std::vector<Knot> knots_;          // knots_[0] is the state at Accept
   std::vector<double> knot_times_;   // s since Accept
   double start_time_ = 0.0;

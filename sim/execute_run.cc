@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "controllers/joint_trajectory_controller.h"
+#include "controllers/crawl_controller.h"
 #include "controllers/ladder_controller.h"
 #include "controllers/walking_controller.h"
 #include "planner/kinematics/robot_model.h"
@@ -185,8 +186,10 @@ void ApplyPosePerturbation(Simulation* sim, const Perturbation& p) {
 std::string StartKeyframe(const ExecuteOptions& o, const planner::HybridPath& path) {
   if (!o.keyframe.empty()) return o.keyframe;
   const auto& info = path.metadata.planner_info;
-  if (info.is_object() && info.contains("start_keyframe") && info["start_keyframe"].is_string()) {
-    return info["start_keyframe"].get<std::string>();
+  for (const char* key : {"start_keyframe", "keyframe"}) {
+    if (info.is_object() && info.contains(key) && info[key].is_string()) {
+      return info[key].get<std::string>();
+    }
   }
   if (!path.segments.empty() && path.segments.front().representation() == Representation::kCrawl) {
     return "crawl";
@@ -359,6 +362,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   controllers::JointTrajectoryConfig jt_config;
   controllers::LadderConfig ladder_config;
   controllers::WalkingConfig walking_config;
+  controllers::CrawlConfig crawl_config;
   if (!options.controller_config.empty()) {
     try {
       const YAML::Node doc = YAML::LoadFile(options.controller_config);
@@ -367,16 +371,21 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
       if (doc["walking"]) {
         walking_config = controllers::WalkingConfig::FromYamlFile(options.controller_config);
       }
+      if (doc["crawl"]) {
+        crawl_config = controllers::CrawlConfig::FromYamlFile(options.controller_config);
+      }
     } catch (const std::exception& e) {
       throw InputError(options.controller_config + ": " + e.what());
     }
   }
   auto joint_trajectory =
-      std::make_shared<controllers::JointTrajectoryController>(jt_config, robot.Limits());
+      std::make_shared<controllers::JointTrajectoryController>(jt_config, robot.Limits(),
+                                                           &robot_model);
   auto ladder = std::make_shared<controllers::LadderController>(ladder_config, robot_model,
                                                                 robot.Limits());
   controllers::MetaController meta;
   meta.Register(std::make_shared<controllers::WalkingController>(walking_config, robot_model));
+  meta.Register(std::make_shared<controllers::CrawlController>(crawl_config, robot_model));
   meta.Register(joint_trajectory);
   meta.Register(ladder);
   meta.RegisterValidator(Representation::kFullBody, [jt = joint_trajectory.get()](
@@ -411,6 +420,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   ControllerResult status = ControllerResult::Running();
   double done_time = -1.0;
   Representation mode = path.segments.front().representation();
+  Eigen::Quaterniond reference = sim.TorsoOrientation();
   int ticks = 0;
   while (true) {
     robot.Refresh();
@@ -438,15 +448,13 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
       break;
     }
     latch.CheckLoads();
-    Eigen::Quaterniond reference = ModeReference(mode, sim.TorsoOrientation());
-    if (mode == Representation::kFullBody && meta.current_index() >= 0) {
-      reference = joint_trajectory->PlannedRootOrientation(
-          joint_trajectory->SegmentTime(sim.time()));
-    } else if (mode == Representation::kFullBody) {
-      reference = controllers::RootOrientation(
-          path.segments.back().representation() == Representation::kFullBody
-              ? path.segments.back().As<planner::FullBodyWaypoint>().back().root
-              : planner::RootPose{});
+    // Tilt reference of the running segment; between segments (and after the last) the one of
+    // the segment that just ended.
+    if (meta.current_index() >= 0) {
+      reference = mode == Representation::kFullBody
+                      ? joint_trajectory->PlannedRootOrientation(
+                            joint_trajectory->SegmentTime(sim.time()))
+                      : ModeReference(mode, sim.TorsoOrientation());
     }
     const FallReport fall = CheckModeFall(sim, mode, reference);
     if (fall.fallen) {
