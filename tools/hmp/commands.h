@@ -14,5 +14,7 @@ Command AddRenderCommand(CLI::App& app);
 Command AddSimCommand(CLI::App& app);
 Command AddExecuteCommand(CLI::App& app);
 Command AddBenchControllersCommand(CLI::App& app);
+Command AddPlanCommand(CLI::App& app);
+Command AddBenchPlanCommand(CLI::App& app);
 
 }  // namespace hmp::cli

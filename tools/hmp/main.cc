@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
   std::map<CLI::App*, hmp::cli::Command> commands;
   for (auto add : {hmp::cli::AddInfoCommand, hmp::cli::AddRenderCommand, hmp::cli::AddSimCommand,
-                   hmp::cli::AddExecuteCommand, hmp::cli::AddBenchControllersCommand}) {
+                   hmp::cli::AddExecuteCommand, hmp::cli::AddBenchControllersCommand,
+                   hmp::cli::AddPlanCommand, hmp::cli::AddBenchPlanCommand}) {
     const size_t before = app.get_subcommands({}).size();
     hmp::cli::Command run = add(app);
     commands[app.get_subcommands({})[before]] = run;

@@ -1,0 +1,158 @@
+#include "planner/adaptive/adaptive_planner.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "planner/kinematics/robot_model.h"
+#include "planner/search/mr_mha_star.h"
+
+namespace hmp::planner {
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+}  // namespace
+
+const char* ToString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSuccess: return "success";
+    case PlanStatus::kNoPathExists: return "no_path_exists";
+    case PlanStatus::kTimeLimit: return "time_limit";
+    case PlanStatus::kInvalidStart: return "invalid_start";
+    case PlanStatus::kInvalidGoal: return "invalid_goal";
+    case PlanStatus::kInvalidWorld: return "invalid_world";
+  }
+  return "unknown";
+}
+
+int ExitCode(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSuccess: return 0;
+    case PlanStatus::kNoPathExists:
+    case PlanStatus::kTimeLimit: return 1;
+    default: return 2;
+  }
+}
+
+AdaptivePlanner::AdaptivePlanner(const WorldModel& world, const RobotModel* robot, CostModel costs)
+    : world_(world),
+      terrain_(world),
+      geometry_(robot != nullptr ? RobotGeometry::FromRobot(*robot) : RobotGeometry{}),
+      costs_(costs),
+      grid_(MakeLayeredGrid(terrain_, geometry_, costs_)) {}
+
+std::shared_ptr<const GoalHeuristicGrids> AdaptivePlanner::GoalGrids(const GoalRegion& goal,
+                                                                     double* seconds) const {
+  const auto start = std::chrono::steady_clock::now();
+  const std::array<double, 4> key = {goal.position.x(), goal.position.y(), goal.position.z(),
+                                     goal.radius};
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto& slot = goal_grids_[key];
+  if (!slot) slot = MakeGoalHeuristicGrids(grid_, costs_, goal);
+  if (seconds != nullptr) *seconds = Seconds(start);
+  return slot;
+}
+
+PlanResult AdaptivePlanner::Plan(const PlanQuery& query, const PlannerOptions& options) const {
+  const auto start_time = std::chrono::steady_clock::now();
+  PlanResult result;
+  if (world_.supports.empty() && world_.stair_treads.empty()) {
+    result.status = PlanStatus::kInvalidWorld;
+    result.message = "the world has no support surface (no geom of class support or stair)";
+    return result;
+  }
+  GoalRegion goal;
+  goal.radius = options.goal_radius;
+  if (!query.goal_name.empty()) {
+    const auto it = world_.goals.find(query.goal_name);
+    if (it == world_.goals.end()) {
+      std::string known;
+      for (const auto& [name, unused] : world_.goals) known += (known.empty() ? "" : ", ") + name;
+      result.status = PlanStatus::kInvalidGoal;
+      result.message = "unknown goal '" + query.goal_name + "'; the world has: " +
+                       (known.empty() ? "(none)" : known);
+      return result;
+    }
+    goal.position = it->second;
+  } else {
+    goal.position = query.goal_position;
+  }
+  const auto grids = GoalGrids(goal, &result.heuristic_time);
+  if (grids->goal_nodes.empty()) {
+    std::ostringstream m;
+    m << "goal (" << goal.position.transpose() << ") is not on a walkable surface";
+    result.status = PlanStatus::kInvalidGoal;
+    result.message = m.str();
+    return result;
+  }
+
+  MultiRepGraph graph(terrain_, geometry_, costs_, goal, options.graph);
+  std::string why;
+  const StateId start = graph.AddStart(query.x, query.y, query.yaw, &why);
+  if (start == kInvalidStateId) {
+    std::ostringstream m;
+    m << "start (" << query.x << ", " << query.y << ", yaw " << query.yaw << "): " << why;
+    result.status = PlanStatus::kInvalidStart;
+    result.message = m.str();
+    return result;
+  }
+
+  HeuristicSet heuristics = MakePaperHeuristics(&graph, grids.get());
+  MrMhaStarConfig config;
+  config.w1 = options.w1;
+  config.w2 = options.w2;
+  MrMhaStar search(&graph, heuristics.anchor.get(), heuristics.inadmissible, config);
+  search.Initialize(start);
+  SearchBudget budget;
+  budget.max_seconds = std::max(0.0, options.time_limit - Seconds(start_time));
+  budget.max_expansions = options.max_expansions;
+  budget.stop_flag = options.stop_flag;
+  const SearchResult found = search.Solve(budget);
+
+  const SearchStats& stats = found.stats;
+  result.expansions = stats.expansions;
+  for (int r = 0; r < 3 && r < static_cast<int>(stats.expansions_per_representation.size()); ++r) {
+    result.expansions_per_representation[r] = stats.expansions_per_representation[r];
+  }
+  result.expansions_per_queue = stats.expansions_per_queue;
+  result.queue_names = {"anchor"};
+  for (const auto& n : heuristics.names) result.queue_names.push_back(n);
+  result.generated = stats.generated;
+  result.message = found.message;
+  switch (found.status) {
+    case SearchStatus::kSuccess: result.status = PlanStatus::kSuccess; break;
+    case SearchStatus::kNoPathExists: result.status = PlanStatus::kNoPathExists; break;
+    default: result.status = PlanStatus::kTimeLimit; break;
+  }
+  if (found.ok()) {
+    result.cost = found.cost;
+    result.suboptimality_bound = stats.suboptimality_bound;
+    result.path = graph.ToHybridPath(found.path, found.actions);
+    result.path.metadata.goal_name = query.goal_name;
+    for (StateId id : found.path) {
+      const std::string mode = planner::ToString(graph.RepresentationOf(id));
+      if (result.modes.empty() || result.modes.back() != mode) result.modes.push_back(mode);
+    }
+    result.path.metadata.planner_info = {
+        {"planner", "mr_mha_star phase 1"}, {"w1", options.w1},       {"w2", options.w2},
+        {"cost_s", found.cost},             {"expansions", stats.expansions},
+        {"suboptimality_bound", stats.suboptimality_bound}};
+  }
+  result.planning_time = Seconds(start_time);
+  return result;
+}
+
+PlanResult Plan(const WorldModel& world, const RobotModel* robot, const PlanQuery& query,
+                const PlannerOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  AdaptivePlanner planner(world, robot);
+  PlanResult result = planner.Plan(query, options);
+  // The one-shot call also paid for the world's grid.
+  result.planning_time = Seconds(start);
+  return result;
+}
+
+}  // namespace hmp::planner

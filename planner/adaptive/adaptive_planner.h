@@ -1,0 +1,109 @@
+#pragma once
+// Planning with adaptive dimensionality, phase 1 (paper, Sections "Planning with Adaptive
+// Dimensionality" and "MR-MHA*"): MR-MHA* over the multi-representation graph (biped, crawl,
+// ladder and their transitions) with the paper's heuristic lists, returning the adaptively-
+// dimensional path as a HybridPath. Phase 2 (tracking in a tunnel with full-body states) plugs in
+// here later: AdaptivePlanner keeps the world-level data (terrain, heuristic grids per goal) that
+// both phases share.
+//
+// Threading: an AdaptivePlanner is immutable apart from its goal-grid cache (mutex-guarded), so
+// many threads may call Plan() on one instance at once; each call owns its graph and search.
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/heuristics/heuristic_lists.h"
+#include "planner/path/hybrid_path.h"
+#include "planner/reps/multi_rep_graph.h"
+#include "planner/search/search_algorithm.h"
+#include "planner/world/world_model.h"
+
+namespace hmp::planner {
+
+class RobotModel;
+
+enum class PlanStatus {
+  kSuccess,
+  kNoPathExists,
+  kTimeLimit,  // also an expansion budget or the stop flag: no plan yet, more budget may help
+  kInvalidStart,
+  kInvalidGoal,
+  kInvalidWorld,
+};
+const char* ToString(PlanStatus status);  // "success", "no_path_exists", ...
+// CLI exit code convention: 0 success, 1 no plan (no path, time limit), 2 bad input.
+int ExitCode(PlanStatus status);
+
+struct PlanQuery {
+  // Standing start: feet midpoint (x, y) on the support there, heading yaw (rad).
+  double x = 0.0, y = 0.0, yaw = 0.0;
+  // Goal: a goal site of the world (e.g. "goal_top") or, if goal_name is empty, a position.
+  std::string goal_name;
+  Eigen::Vector3d goal_position = Eigen::Vector3d::Zero();
+};
+
+struct PlannerOptions {
+  double w1 = 5.0;
+  double w2 = 5.0;
+  double time_limit = 80.0;                 // s, wall clock of the search
+  std::optional<std::int64_t> max_expansions;  // deterministic budget (tests)
+  const std::atomic<bool>* stop_flag = nullptr;
+  double goal_radius = 0.3;
+  MultiRepGraphOptions graph;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kInvalidWorld;
+  std::string message;
+  HybridPath path;
+  double cost = 0.0;                // s, sum of edge costs
+  std::vector<std::string> modes;   // representations in path order, repeats merged
+  std::int64_t expansions = 0;
+  std::array<std::int64_t, 3> expansions_per_representation{};  // biped, crawl, ladder
+  std::vector<std::int64_t> expansions_per_queue;               // anchor, then `queue_names`
+  std::vector<std::string> queue_names;
+  std::int64_t generated = 0;
+  double planning_time = 0.0;  // s: graph + search (+ heuristic grids when built by this call)
+  double heuristic_time = 0.0;  // s spent computing goal grids in this call (0 when cached)
+  double suboptimality_bound = 0.0;
+  bool ok() const { return status == PlanStatus::kSuccess; }
+};
+
+class AdaptivePlanner {
+ public:
+  // `robot` (optional) measures the crawl and stance geometry by FK; without it the defaults of
+  // RobotGeometry (the robot spec) are used. The world must outlive the planner.
+  AdaptivePlanner(const WorldModel& world, const RobotModel* robot, CostModel costs = {});
+
+  PlanResult Plan(const PlanQuery& query, const PlannerOptions& options = {}) const;
+
+  // The goal's shared heuristic grids (computed on first use; thread-safe).
+  std::shared_ptr<const GoalHeuristicGrids> GoalGrids(const GoalRegion& goal,
+                                                      double* seconds = nullptr) const;
+
+  const Terrain& terrain() const { return terrain_; }
+  const RobotGeometry& geometry() const { return geometry_; }
+  const CostModel& costs() const { return costs_; }
+
+ private:
+  const WorldModel& world_;
+  Terrain terrain_;
+  RobotGeometry geometry_;
+  CostModel costs_;
+  std::shared_ptr<const LayeredGrid> grid_;
+  mutable std::mutex mutex_;
+  mutable std::map<std::array<double, 4>, std::shared_ptr<const GoalHeuristicGrids>> goal_grids_;
+};
+
+// One-shot convenience: builds an AdaptivePlanner and plans one query.
+PlanResult Plan(const WorldModel& world, const RobotModel* robot, const PlanQuery& query,
+                const PlannerOptions& options = {});
+
+}  // namespace hmp::planner

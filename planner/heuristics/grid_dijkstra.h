@@ -1,0 +1,100 @@
+#pragma once
+// The 3D grid search behind every heuristic (paper, Section "MR-MHA*", "Implementation
+// Details"): a layered grid over the world (cells of 5 cm in x, y; in each cell one node per
+// walkable face height), 8-connected between faces at most one riser apart, plus one link per
+// ladder from the stance at its foot to the stance on the platform it leads to. Dijkstra from the
+// goal gives, for every node, the least cost to the goal under a cost field (time in seconds).
+//
+// Built once per world (LayeredGrid) and searched once per goal and cost field (GridDistances);
+// both are immutable afterwards and shared across queries and threads.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "planner/reps/ladder_representation.h"
+#include "planner/reps/rep_types.h"
+#include "planner/reps/terrain.h"
+
+namespace hmp::planner {
+
+struct LayeredGridOptions {
+  double cell = 0.05;              // m
+  double max_step_height = 0.21;   // m, faces joined across one riser
+  double clearance_probe = 0.3;    // m above a face that must not lie deep inside a solid
+  double stair_edge_width = 0.2;   // m from a tread's lateral ends: "close to the edge"
+  double robot_clearance = 0.15;   // m, solids closer than this to the probe mark kMarginal
+};
+
+class LayeredGrid {
+ public:
+  enum NodeFlag : std::uint8_t {
+    kCrawlZone = 1,   // inside a crawl-only zone
+    kCrawlCore = 2,   // inside a zone shrunk by CostModel::crawl_core_margin plus half a cell
+    kStair = 4,       // on a stair tread
+    kStairEdge = 8,   // on a tread, near its lateral ends
+    // Not for the inadmissible fields: the cell centre is off the face (the node exists only by
+    // the half-cell margin), or a solid is within robot clearance of the probe point. The anchor
+    // field ignores these (it needs a superset of where the robot can be); the guiding fields
+    // must not leak through gaps the robot cannot use.
+    kMarginal = 16,
+    kNearZone = 32,   // within half a cell of a crawl-only zone (guiding fields' zone test)
+  };
+  struct Edge {
+    std::int32_t to = 0;
+    float length = 0.0f;  // m, 3D
+    std::int16_t ladder = -1;  // ladder index for ladder links, else -1
+  };
+
+  LayeredGrid(const Terrain& terrain, const std::vector<Ladder>& ladders, const CostModel& costs,
+              const LayeredGridOptions& options = {});
+
+  int num_nodes() const { return static_cast<int>(height_.size()); }
+  double cell() const { return options_.cell; }
+  Eigen::Vector3d NodePosition(int node) const;
+  std::uint8_t flags(int node) const { return flags_[node]; }
+  // Edges of a node (symmetric: every edge has its reverse).
+  const Edge* EdgesBegin(int node) const { return edges_.data() + edge_begin_[node]; }
+  const Edge* EdgesEnd(int node) const { return edges_.data() + edge_begin_[node + 1]; }
+  // The node whose cell contains (x, y) with the face height nearest z (within 0.12 m); -1 if
+  // none. With search_neighbours, falls back to the 8 surrounding cells.
+  int NodeAt(const Eigen::Vector3d& p, bool search_neighbours = true) const;
+  // Nodes within `radius` (horizontally) of p at p's face height (within 0.05 m).
+  std::vector<int> NodesNear(const Eigen::Vector3d& p, double radius) const;
+  const std::vector<Ladder>& ladders() const { return ladders_; }
+
+ private:
+  int CellIndex(int ix, int iy) const { return iy * nx_ + ix; }
+  LayeredGridOptions options_;
+  Eigen::Vector2d origin_;  // centre of cell (0, 0)
+  int nx_ = 0, ny_ = 0;
+  std::vector<std::int32_t> cell_begin_;  // nodes of cell c: [cell_begin_[c], cell_begin_[c+1])
+  std::vector<float> height_;
+  std::vector<std::int32_t> node_cell_;
+  std::vector<std::uint8_t> flags_;
+  std::vector<std::int32_t> edge_begin_;
+  std::vector<Edge> edges_;
+  std::vector<Ladder> ladders_;
+};
+
+// Cost of traversing an edge from node `from` to node `to` (seconds, >= 0, +inf blocks it).
+using GridEdgeCost = std::function<double(const LayeredGrid&, int from, const LayeredGrid::Edge&)>;
+
+// Dijkstra from the goal nodes (cost 0) over the grid; with symmetric edge costs the result is
+// every node's cost to reach the goal.
+class GridDistances {
+ public:
+  GridDistances(const LayeredGrid& grid, const std::vector<int>& goal_nodes,
+                const GridEdgeCost& cost);
+  double at(int node) const {
+    return node < 0 ? std::numeric_limits<double>::infinity() : distance_[node];
+  }
+  const std::vector<float>& values() const { return distance_; }
+
+ private:
+  std::vector<float> distance_;
+};
+
+}  // namespace hmp::planner

@@ -1,0 +1,194 @@
+#include "planner/heuristics/heuristic_lists.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hmp::planner {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Rungs climbed between the foot of a ladder and the first rung it can be left from at the top.
+int RungsToTop(const Ladder& ladder) {
+  for (int k = 0; k < ladder.num_rungs(); ++k) {
+    if (ladder.CanDismountTop(k)) return k;
+  }
+  return ladder.num_rungs();
+}
+
+}  // namespace
+
+std::shared_ptr<const LayeredGrid> MakeLayeredGrid(const Terrain& terrain,
+                                                   const RobotGeometry& geometry,
+                                                   const CostModel& costs,
+                                                   const LayeredGridOptions& options) {
+  return std::make_shared<const LayeredGrid>(terrain, FindLadders(terrain, geometry), costs,
+                                             options);
+}
+
+std::shared_ptr<const GoalHeuristicGrids> MakeGoalHeuristicGrids(
+    std::shared_ptr<const LayeredGrid> grid, const CostModel& costs, const GoalRegion& goal,
+    const HeuristicOptions& options) {
+  auto g = std::make_shared<GoalHeuristicGrids>();
+  g->grid = grid;
+  g->costs = costs;
+  g->options = options;
+  g->goal = goal;
+  g->goal_nodes = grid->NodesNear(goal.position, goal.radius);
+  const CostModel c = costs;
+  const HeuristicOptions o = options;
+
+  auto anchor = [c](const LayeredGrid& gr, int from, const LayeredGrid::Edge& e) {
+    if (e.ladder >= 0) {
+      // Every way through a ladder mounts, climbs the rungs to the top exit and dismounts, and
+      // each of those edges costs at least its nominal time.
+      const double climb =
+          c.mount_time + RungsToTop(gr.ladders()[e.ladder]) * c.rung_time + c.dismount_time;
+      return std::max(climb, e.length / c.max_speed);
+    }
+    const bool slow = (gr.flags(from) & LayeredGrid::kCrawlCore) &&
+                      (gr.flags(e.to) & LayeredGrid::kCrawlCore) && e.ladder < 0;
+    return e.length / (slow ? c.max_crawl_speed : c.max_speed);
+  };
+  auto nominal = [c, o](const LayeredGrid& gr, int from, const LayeredGrid::Edge& e) {
+    if (e.ladder >= 0) {
+      return c.mount_time + RungsToTop(gr.ladders()[e.ladder]) * c.rung_time + c.dismount_time;
+    }
+    const std::uint8_t a = gr.flags(from), b = gr.flags(e.to);
+    if ((a | b) & LayeredGrid::kMarginal) return kInf;
+    const bool zone_a = a & LayeredGrid::kNearZone, zone_b = b & LayeredGrid::kNearZone;
+    double speed = o.walk_speed;
+    if (zone_a || zone_b) {
+      speed = c.max_crawl_speed;
+    } else if ((a | b) & LayeredGrid::kStair) {
+      speed = o.stair_speed;
+    }
+    double t = e.length / speed;
+    // Entering a zone means kneeling, leaving it standing up (symmetric: either direction).
+    if (zone_a != zone_b) t += 0.5 * (c.kneel_time + c.stand_time);
+    return t;
+  };
+  g->anchor = std::make_unique<GridDistances>(*grid, g->goal_nodes, anchor);
+  g->nominal = std::make_unique<GridDistances>(*grid, g->goal_nodes, nominal);
+  // Direction of descent of the nominal field.
+  g->nominal_direction.assign(grid->num_nodes(), std::numeric_limits<float>::quiet_NaN());
+  for (int n = 0; n < grid->num_nodes(); ++n) {
+    const double here = g->nominal->at(n);
+    if (!std::isfinite(here) || here <= 0.0) continue;
+    int best = -1;
+    double best_value = here;
+    for (const LayeredGrid::Edge* e = grid->EdgesBegin(n); e != grid->EdgesEnd(n); ++e) {
+      if (e->ladder >= 0) continue;
+      const double v = g->nominal->at(e->to) + nominal(*grid, n, *e);
+      if (v <= best_value + 1e-6 && (best < 0 || v < best_value)) {
+        best_value = v;
+        best = e->to;
+      }
+    }
+    if (best < 0) continue;
+    const Eigen::Vector3d d = grid->NodePosition(best) - grid->NodePosition(n);
+    g->nominal_direction[n] = static_cast<float>(std::atan2(d.y(), d.x()));
+  }
+  g->stair_edge = std::make_unique<GridDistances>(
+      *grid, g->goal_nodes, [nominal, o](const LayeredGrid& gr, int from, const LayeredGrid::Edge& e) {
+        const bool edge = e.ladder < 0 &&
+                          ((gr.flags(from) | gr.flags(e.to)) & LayeredGrid::kStairEdge);
+        return nominal(gr, from, e) * (edge ? o.stair_edge_factor : 1.0);
+      });
+  g->ladder = std::make_unique<GridDistances>(
+      *grid, g->goal_nodes, [nominal, o](const LayeredGrid& gr, int from, const LayeredGrid::Edge& e) {
+        return nominal(gr, from, e) + (e.ladder >= 0 ? o.ladder_penalty : 0.0);
+      });
+  return g;
+}
+
+double GoalHeuristicGrids::AnchorAt(const Eigen::Vector3d& p) const {
+  const int n = grid->NodeAt(p);
+  if (n < 0) return 0.0;  // off the grid: no claim (0 is always admissible)
+  const double d = anchor->at(n);
+  if (!std::isfinite(d)) return kInf;
+  const double diag = std::sqrt(2.0) * grid->cell();
+  const double v_start =
+      (grid->flags(n) & LayeredGrid::kCrawlCore) ? costs.max_crawl_speed : costs.max_speed;
+  // Snapping: the point is this far from its node (the grid bounds paths from node centres),
+  // and the goal region's boundary at most one cell from the nearest goal node.
+  const double snap = (grid->NodePosition(n) - p).head<2>().norm();
+  const double slack = snap / v_start + diag / costs.max_speed;
+  return std::max(0.0, (d - slack) / options.grid_stretch);
+}
+
+double GoalHeuristicGrids::FieldAt(const GridDistances& field, const Eigen::Vector3d& p) const {
+  return field.at(grid->NodeAt(p));
+}
+
+double AnchorHeuristic::Value(StateId id) {
+  const Eigen::Vector3d ref = graph_->Reference(id);
+  if (graph_->RepresentationOf(id) != Representation::kLadder) return grids_->AnchorAt(ref);
+  const Ladder& ladder = graph_->ladder_rep().ladders()[graph_->ladder(id).ladder];
+  double best = kInf;
+  if (ladder.top_height) {
+    const Eigen::Vector3d e(ladder.top_stance.x(), ladder.top_stance.y(), *ladder.top_height);
+    best = std::min(best, (ref - e).norm() / grids_->costs.max_speed + grids_->AnchorAt(e));
+  }
+  if (ladder.base_height) {
+    const Eigen::Vector3d e(ladder.base_stance.x(), ladder.base_stance.y(), *ladder.base_height);
+    best = std::min(best, (ref - e).norm() / grids_->costs.max_speed + grids_->AnchorAt(e));
+  }
+  return best;
+}
+
+double BipedFeetHeuristic::Value(StateId id) {
+  if (graph_->RepresentationOf(id) != Representation::kBiped) return kInf;
+  const BipedState& s = graph_->biped(id);
+  return 0.5 * (grids_->FieldAt(*field_, s.Foot(kLeft)) + grids_->FieldAt(*field_, s.Foot(kRight)));
+}
+
+double BipedHeadingHeuristic::Value(StateId id) {
+  if (graph_->RepresentationOf(id) != Representation::kBiped) return kInf;
+  const BipedState& s = graph_->biped(id);
+  const double feet = 0.5 * (grids_->FieldAt(*grids_->nominal, s.Foot(kLeft)) +
+                             grids_->FieldAt(*grids_->nominal, s.Foot(kRight)));
+  if (!std::isfinite(feet)) return feet;
+  const int n = grids_->grid->NodeAt(s.Reference());
+  if (n < 0) return feet;
+  const double direction = grids_->nominal_direction[n];
+  if (std::isnan(direction)) return feet;
+  const double yaw = std::atan2(std::sin(FromYawBin(s.yaw[0])) + std::sin(FromYawBin(s.yaw[1])),
+                                std::cos(FromYawBin(s.yaw[0])) + std::cos(FromYawBin(s.yaw[1])));
+  const double error = std::abs(std::remainder(yaw - direction, 2.0 * M_PI));
+  // Grid directions come in 45 degree steps: ignore errors below half of that.
+  const double turn = std::max(0.0, error - M_PI / 8);
+  constexpr double kTurnPerTwoSteps = 15.0 * M_PI / 180.0;
+  return feet + turn / kTurnPerTwoSteps * 2.0 * grids_->costs.step_time;
+}
+
+double CrawlComHeuristic::Value(StateId id) {
+  if (graph_->RepresentationOf(id) != Representation::kCrawl) return kInf;
+  return grids_->FieldAt(*grids_->nominal, graph_->Reference(id));
+}
+
+HeuristicSet MakePaperHeuristics(const MultiRepGraph* graph, const GoalHeuristicGrids* grids) {
+  HeuristicSet set;
+  set.anchor = std::make_unique<AnchorHeuristic>(graph, grids);
+  const RepresentationId biped = static_cast<int>(Representation::kBiped);
+  const RepresentationId crawl = static_cast<int>(Representation::kCrawl);
+  const RepresentationId ladder = static_cast<int>(Representation::kLadder);
+  auto add = [&set](std::unique_ptr<Heuristic> h, RepresentationId rep, const char* name) {
+    set.inadmissible.push_back({h.get(), {rep}});
+    set.owned.push_back(std::move(h));
+    set.names.push_back(name);
+  };
+  add(std::make_unique<BipedFeetHeuristic>(graph, grids, grids->nominal.get()), biped,
+      "biped_feet");
+  add(std::make_unique<BipedFeetHeuristic>(graph, grids, grids->stair_edge.get()), biped,
+      "biped_feet_stair_edge");
+  add(std::make_unique<BipedFeetHeuristic>(graph, grids, grids->ladder.get()), biped,
+      "biped_feet_ladder_penalty");
+  add(std::make_unique<BipedHeadingHeuristic>(graph, grids), biped, "biped_feet_heading");
+  add(std::make_unique<ZeroHeuristic>(), ladder, "ladder_zero");
+  add(std::make_unique<CrawlComHeuristic>(graph, grids), crawl, "crawl_com");
+  return set;
+}
+
+}  // namespace hmp::planner

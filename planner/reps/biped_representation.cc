@@ -1,0 +1,200 @@
+#include "planner/reps/biped_representation.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hmp::planner {
+namespace {
+
+double CircularMean(double a, double b) {
+  return std::atan2(std::sin(a) + std::sin(b), std::cos(a) + std::cos(b));
+}
+
+}  // namespace
+
+BipedRepresentation::BipedRepresentation(const Terrain& terrain, const RobotGeometry& geometry,
+                                         const CostModel& costs)
+    : terrain_(terrain), geometry_(geometry), costs_(costs) {
+  footholds_.reserve(1 << 16);
+}
+
+const std::vector<BipedPrimitive>& BipedRepresentation::Primitives() {
+  static const std::vector<BipedPrimitive> kPrimitives = [] {
+    std::vector<BipedPrimitive> p;
+    // Short steps are dense (2, 3, 4 cm) for precise placement on treads and at stances; long
+    // steps let the search cover distance quickly (the paper's trade-off).
+    for (double cm : {2.0, 3.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0, 18.0, 20.0, 22.0, 24.0}) {
+      p.push_back({cm / 100.0, 0.0, false});
+    }
+    const double turn = 15.0 * M_PI / 180.0;
+    p.push_back({0.04, turn, true});
+    p.push_back({0.04, -turn, true});
+    return p;
+  }();
+  return kPrimitives;
+}
+
+const BipedRepresentation::CachedFoothold& BipedRepresentation::Foothold(int cx, int cy,
+                                                                         int yaw_bin) {
+  const std::uint64_t key = (static_cast<std::uint64_t>(cx + (1 << 20)) << 29) ^
+                            (static_cast<std::uint64_t>(cy + (1 << 20)) << 7) ^
+                            static_cast<std::uint64_t>(yaw_bin);
+  auto [it, inserted] = footholds_.try_emplace(key);
+  if (inserted) {
+    CachedFoothold& f = it->second;
+    const double x = FromCell(cx), y = FromCell(cy), yaw = FromYawBin(yaw_bin);
+    if (auto z = terrain_.FlatPatchHeight(x, y, yaw, geometry_.sole_half)) {
+      f.z = *z;
+      if (auto check = terrain_.Foothold(x, y, yaw, geometry_.sole_half)) {
+        f.ok = true;
+        f.on_stair = check->on_stair;
+      } else {
+        // Distinguish "in a crawl zone but otherwise fine" (allowed for the start only).
+        const double c = std::cos(yaw), s = std::sin(yaw);
+        for (int i = 0; i < 5 && !f.in_zone; ++i) {
+          double lx = 0.0, ly = 0.0;
+          if (i > 0) {
+            lx = (i & 1) ? geometry_.sole_half.x() : -geometry_.sole_half.x();
+            ly = (i & 2) ? geometry_.sole_half.y() : -geometry_.sole_half.y();
+          }
+          f.in_zone = terrain_.InCrawlZone(x + c * lx - s * ly, y + s * lx + c * ly);
+        }
+      }
+    }
+  }
+  return it->second;
+}
+
+double BipedRepresentation::LowerBoundTime(const Eigen::Vector3d& a,
+                                           const Eigen::Vector3d& b) const {
+  return planner::LowerBoundTime(terrain_, costs_, a, b);
+}
+
+bool BipedRepresentation::BodyFree(const BipedState& s) const {
+  const Eigen::Vector3d mid = s.Reference();
+  const double yaw = CircularMean(FromYawBin(s.yaw[0]), FromYawBin(s.yaw[1]));
+  const double z_lo = FromCell(std::min(s.z[0], s.z[1])) + geometry_.stand_body_bottom;
+  const double z_hi = FromCell(std::max(s.z[0], s.z[1])) + geometry_.stand_body_top;
+  return terrain_.BoxFree(mid.head<2>(), yaw, -geometry_.stand_body_half,
+                          geometry_.stand_body_half, z_lo, z_hi, /*include_bars=*/true);
+}
+
+bool BipedRepresentation::IsValid(const BipedState& s, bool allow_crawl_zone, const char** why) {
+  auto fail = [why](const char* reason) {
+    if (why != nullptr) *why = reason;
+    return false;
+  };
+  for (int f = 0; f < 2; ++f) {
+    const CachedFoothold& h = Foothold(s.x[f], s.y[f], s.yaw[f]);
+    if (!h.ok && !(allow_crawl_zone && h.in_zone)) {
+      return fail(h.in_zone ? "a foot is inside a crawl-only zone"
+                            : "a foot is not fully on one support surface (or hits a solid)");
+    }
+    if (ToCell(h.z) != s.z[f]) return fail("a foot's height does not match its support");
+  }
+  const double dx = FromCell(s.x[0] - s.x[1]), dy = FromCell(s.y[0] - s.y[1]);
+  const double separation = std::hypot(dx, dy);
+  if (separation > kMaxFeetSeparation) return fail("feet too far apart");
+  if (separation < 2.0 * geometry_.sole_half.y() + 0.01) return fail("feet overlap");
+  if (FromCell(std::abs(s.z[0] - s.z[1])) > kMaxStepHeight) return fail("feet heights differ");
+  if (YawBinDistance(s.yaw[0], s.yaw[1]) * kYawStep > M_PI / 4 + 1e-9) {
+    return fail("feet headings differ by more than 45 degrees");
+  }
+  if (!BodyFree(s)) return fail("the standing body collides with the world");
+  return true;
+}
+
+std::optional<BipedState> BipedRepresentation::MakeState(const FootPose& left,
+                                                         const FootPose& right, Foot pivot,
+                                                         bool free_pivot, const char** why) {
+  BipedState s;
+  const FootPose* feet[2] = {&left, &right};
+  for (int f = 0; f < 2; ++f) {
+    s.x[f] = ToCell(feet[f]->x);
+    s.y[f] = ToCell(feet[f]->y);
+    s.yaw[f] = ToYawBin(feet[f]->yaw);
+    const CachedFoothold& h = Foothold(s.x[f], s.y[f], s.yaw[f]);
+    if (!h.ok && !h.in_zone) {
+      if (why != nullptr) *why = "a foot is not fully on one support surface (or hits a solid)";
+      return std::nullopt;
+    }
+    s.z[f] = ToCell(h.z);
+  }
+  s.pivot = static_cast<std::int8_t>(pivot == Foot::kLeft ? kLeft : kRight);
+  s.free_pivot = free_pivot;
+  return s;
+}
+
+std::optional<BipedState> BipedRepresentation::Apply(const BipedState& s, int moving,
+                                                     const BipedPrimitive& p, ActionKind* kind,
+                                                     double* cost) {
+  const int stay = 1 - moving;
+  const double side = moving == kLeft ? 1.0 : -1.0;
+  const double theta = FromYawBin(s.yaw[stay]);
+  const double lx = p.forward, ly = side * geometry_.foot_separation;
+  const double x = FromCell(s.x[stay]) + std::cos(theta) * lx - std::sin(theta) * ly;
+  const double y = FromCell(s.y[stay]) + std::sin(theta) * lx + std::cos(theta) * ly;
+  BipedState n = s;
+  n.x[moving] = ToCell(x);
+  n.y[moving] = ToCell(y);
+  n.yaw[moving] = WrapYawBin(s.yaw[stay] + static_cast<int>(std::lround(p.yaw / kYawStep)));
+  const CachedFoothold& h = Foothold(n.x[moving], n.y[moving], n.yaw[moving]);
+  if (!h.ok) return std::nullopt;
+  n.z[moving] = ToCell(h.z);
+  n.pivot = static_cast<std::int8_t>(stay);
+  n.free_pivot = false;
+  n.special = BipedSpecial::kNone;
+  n.ladder = -1;
+  if (FromCell(std::abs(n.z[moving] - n.z[stay])) > kMaxStepHeight) return std::nullopt;
+  const double separation =
+      std::hypot(FromCell(n.x[0] - n.x[1]), FromCell(n.y[0] - n.y[1]));
+  if (separation > kMaxFeetSeparation) return std::nullopt;
+  if (!BodyFree(n)) return std::nullopt;
+  const bool flat = n.z[moving] == n.z[stay] && n.z[moving] == s.z[moving];
+  *kind = !flat ? ActionKind::kBipedStairStep
+                : (p.turning ? ActionKind::kBipedTurn : ActionKind::kBipedStep);
+  const double nominal = flat ? costs_.step_time : costs_.stair_step_time;
+  *cost = std::max(nominal, LowerBoundTime(s.Reference(), n.Reference()));
+  return n;
+}
+
+bool BipedRepresentation::IsSquared(const BipedState& s) const {
+  if (s.z[0] != s.z[1] || s.yaw[0] != s.yaw[1]) return false;
+  const double theta = FromYawBin(s.yaw[kRight]);
+  const double ex = FromCell(s.x[kRight]) - std::sin(theta) * geometry_.foot_separation;
+  const double ey = FromCell(s.y[kRight]) + std::cos(theta) * geometry_.foot_separation;
+  return std::hypot(ex - FromCell(s.x[kLeft]), ey - FromCell(s.y[kLeft])) <= 0.02;
+}
+
+std::optional<BipedState> BipedRepresentation::SquaredNextTo(const BipedState& s, int stay,
+                                                             double* cost) {
+  const int moving = 1 - stay;
+  if (s.z[0] != s.z[1]) return std::nullopt;
+  ActionKind kind;
+  double unused;
+  auto n = Apply(s, moving, BipedPrimitive{0.0, 0.0, false}, &kind, &unused);
+  if (!n || kind == ActionKind::kBipedStairStep) return std::nullopt;
+  n->special = BipedSpecial::kSquared;
+  *cost = std::max(costs_.stance_time, LowerBoundTime(s.Reference(), n->Reference()));
+  return n;
+}
+
+FootPose BipedRepresentation::Pose(const BipedState& s, int foot) const {
+  FootPose p;
+  p.x = FromCell(s.x[foot]);
+  p.y = FromCell(s.y[foot]);
+  p.yaw = FromYawBin(s.yaw[foot]);
+  const auto z = terrain_.world().SupportHeightAt(p.x, p.y);
+  p.z = z ? *z : FromCell(s.z[foot]);
+  return p;
+}
+
+FootstepWaypoint BipedRepresentation::Waypoint(const BipedState& s) const {
+  FootstepWaypoint w;
+  w.left = Pose(s, kLeft);
+  w.right = Pose(s, kRight);
+  w.pivot = s.pivot == kLeft ? Foot::kLeft : Foot::kRight;
+  return w;
+}
+
+}  // namespace hmp::planner

@@ -1,0 +1,228 @@
+#include "planner/reps/multi_rep_graph.h"
+
+#include <cmath>
+#include <limits>
+
+namespace hmp::planner {
+
+MultiRepGraph::MultiRepGraph(const Terrain& terrain, const RobotGeometry& geometry,
+                             const CostModel& costs, const GoalRegion& goal,
+                             const MultiRepGraphOptions& options)
+    : terrain_(terrain),
+      costs_(costs),
+      goal_(goal),
+      options_(options),
+      biped_(terrain, geometry, costs),
+      crawl_(terrain, geometry, costs),
+      ladder_(terrain, geometry, costs),
+      transitions_(&biped_, &crawl_, &ladder_, costs) {
+  entries_.reserve(1 << 16);
+  biped_ids_.reserve(1 << 16);
+  cache_.reserve(1 << 18);
+}
+
+StateId MultiRepGraph::AddBiped(const BipedState& s) {
+  auto [it, inserted] = biped_ids_.try_emplace(s, static_cast<StateId>(entries_.size()));
+  if (inserted) {
+    entries_.push_back({static_cast<std::int8_t>(Representation::kBiped),
+                        static_cast<std::int32_t>(biped_states_.size())});
+    biped_states_.push_back(s);
+    cache_begin_.push_back(-1);
+    cache_count_.push_back(0);
+  }
+  return it->second;
+}
+
+StateId MultiRepGraph::AddCrawl(const CrawlState& s) {
+  auto [it, inserted] = crawl_ids_.try_emplace(s, static_cast<StateId>(entries_.size()));
+  if (inserted) {
+    entries_.push_back({static_cast<std::int8_t>(Representation::kCrawl),
+                        static_cast<std::int32_t>(crawl_states_.size())});
+    crawl_states_.push_back(s);
+    cache_begin_.push_back(-1);
+    cache_count_.push_back(0);
+  }
+  return it->second;
+}
+
+StateId MultiRepGraph::AddLadder(const LadderState& s) {
+  auto [it, inserted] = ladder_ids_.try_emplace(s, static_cast<StateId>(entries_.size()));
+  if (inserted) {
+    entries_.push_back({static_cast<std::int8_t>(Representation::kLadder),
+                        static_cast<std::int32_t>(ladder_states_.size())});
+    ladder_states_.push_back(s);
+    cache_begin_.push_back(-1);
+    cache_count_.push_back(0);
+  }
+  return it->second;
+}
+
+StateId MultiRepGraph::AddStart(double x, double y, double yaw, std::string* why) {
+  const double sep = biped_.geometry().foot_separation;
+  const Eigen::Vector2d mid(x, y);
+  const Eigen::Vector2d left = mid + Eigen::Rotation2Dd(yaw) * Eigen::Vector2d(0, 0.5 * sep);
+  const Eigen::Vector2d right = mid - Eigen::Rotation2Dd(yaw) * Eigen::Vector2d(0, 0.5 * sep);
+  const char* reason = nullptr;
+  auto s = biped_.MakeState({left.x(), left.y(), 0.0, yaw}, {right.x(), right.y(), 0.0, yaw},
+                            Foot::kLeft, /*free_pivot=*/true, &reason);
+  if (s && biped_.IsValid(*s, /*allow_crawl_zone=*/true, &reason)) return AddBiped(*s);
+  if (why != nullptr) *why = reason != nullptr ? reason : "invalid stance";
+  return kInvalidStateId;
+}
+
+Eigen::Vector3d MultiRepGraph::Reference(StateId id) const {
+  switch (RepresentationOf(id)) {
+    case Representation::kBiped: return biped(id).Reference();
+    case Representation::kCrawl: return crawl_.Reference(crawl(id));
+    case Representation::kLadder: return ladder_.Reference(ladder(id));
+    default: return Eigen::Vector3d::Zero();
+  }
+}
+
+bool MultiRepGraph::IsGoal(StateId id) const {
+  if (RepresentationOf(id) != Representation::kBiped) return false;
+  const BipedState& s = biped(id);
+  if (s.special != BipedSpecial::kNone) return false;
+  for (int f = 0; f < 2; ++f) {
+    if (std::abs(FromCell(s.z[f]) - goal_.position.z()) > goal_.z_tolerance) return false;
+  }
+  return (s.Reference().head<2>() - goal_.position.head<2>()).norm() <= goal_.radius;
+}
+
+bool MultiRepGraph::NearCrawlZone(const Eigen::Vector3d& p) const {
+  return terrain_.world().InCrawlZone(p.x(), p.y(), options_.kneel_zone_distance);
+}
+
+void MultiRepGraph::GetSuccessors(StateId id, std::vector<Successor>* successors) {
+  if (cache_begin_[id] < 0) {
+    const std::size_t begin = cache_.size();
+    Generate(id, &cache_);
+    cache_begin_[id] = static_cast<std::int32_t>(begin);
+    cache_count_[id] = static_cast<std::int32_t>(cache_.size() - begin);
+  }
+  const Successor* first = cache_.data() + cache_begin_[id];
+  successors->insert(successors->end(), first, first + cache_count_[id]);
+}
+
+void MultiRepGraph::Generate(StateId id, std::vector<Successor>* out) {
+  // Copies: adding states may reallocate the state vectors.
+  switch (RepresentationOf(id)) {
+    case Representation::kBiped: BipedSuccessors(BipedState(biped(id)), out); break;
+    case Representation::kCrawl: CrawlSuccessors(CrawlState(crawl(id)), out); break;
+    case Representation::kLadder: LadderSuccessors(LadderState(ladder(id)), out); break;
+    default: break;
+  }
+}
+
+void MultiRepGraph::BipedSuccessors(const BipedState& s, std::vector<Successor>* out) {
+  double cost = 0.0;
+  ActionKind kind;
+  auto add = [out](StateId to, double c, ActionKind k) {
+    out->push_back({to, c, static_cast<int>(k)});
+  };
+  if (s.special == BipedSpecial::kSquared) {
+    if (auto c = transitions_.Kneel(s, &cost)) add(AddCrawl(*c), cost, ActionKind::kKneel);
+    return;
+  }
+  if (s.special == BipedSpecial::kLadderStance) {
+    const LadderState l = transitions_.Mount(s.ladder, s.Reference(), &cost);
+    if (ladder_.IsValid(l)) add(AddLadder(l), cost, ActionKind::kMount);
+    return;
+  }
+  // Footsteps. The pivot foot stayed on the last step, so it moves now (either, when free).
+  const int movers[2] = {s.pivot, 1 - s.pivot};
+  const int num_movers = s.free_pivot ? 2 : 1;
+  for (int m = 0; m < num_movers; ++m) {
+    for (const BipedPrimitive& p : BipedRepresentation::Primitives()) {
+      if (auto n = biped_.Apply(s, movers[m], p, &kind, &cost)) add(AddBiped(*n), cost, kind);
+    }
+  }
+  // Down to crawling near crawl-only zones (or when standing in one, e.g. the start).
+  const Eigen::Vector3d ref = s.Reference();
+  if (s.z[0] == s.z[1] && NearCrawlZone(ref)) {
+    if (biped_.IsSquared(s)) {
+      BipedState squared = s;
+      squared.special = BipedSpecial::kSquared;
+      squared.free_pivot = false;
+      // Already squared: the special state is the same stance; reaching it costs nothing real,
+      // but edges must cost > 0, so it costs one control tick.
+      add(AddBiped(squared), 1e-3, ActionKind::kSquareUp);
+    } else {
+      // The foot that just moved stays; the other comes beside it.
+      const int stay = 1 - s.pivot;
+      if (auto n = biped_.SquaredNextTo(s, stay, &cost)) add(AddBiped(*n), cost, ActionKind::kSquareUp);
+    }
+  }
+  for (int l = 0; l < static_cast<int>(ladder_.ladders().size()); ++l) {
+    if (auto n = transitions_.LadderStance(s, l, &cost)) {
+      add(AddBiped(*n), cost, ActionKind::kLadderStance);
+    }
+  }
+}
+
+void MultiRepGraph::CrawlSuccessors(const CrawlState& s, std::vector<Successor>* out) {
+  double cost = 0.0;
+  ActionKind kind;
+  auto add = [out](StateId to, double c, ActionKind k) {
+    out->push_back({to, c, static_cast<int>(k)});
+  };
+  if (s.special == CrawlSpecial::kLadderStance) {
+    const LadderState l = transitions_.Mount(s.ladder, crawl_.Reference(s), &cost);
+    if (ladder_.IsValid(l)) add(AddLadder(l), cost, ActionKind::kMount);
+    return;
+  }
+  for (const CrawlPrimitive& p : CrawlRepresentation::Primitives()) {
+    if (auto n = crawl_.Apply(s, p, &kind, &cost)) add(AddCrawl(*n), cost, kind);
+  }
+  if (auto b = transitions_.StandUp(s, &cost)) add(AddBiped(*b), cost, ActionKind::kStandUp);
+  for (int l = 0; l < static_cast<int>(ladder_.ladders().size()); ++l) {
+    if (auto n = transitions_.CrawlLadderStance(s, l, &cost)) {
+      add(AddCrawl(*n), cost, ActionKind::kCrawlLadderStance);
+    }
+  }
+}
+
+void MultiRepGraph::LadderSuccessors(const LadderState& s, std::vector<Successor>* out) {
+  double cost = 0.0;
+  ActionKind kind;
+  for (int direction : {1, -1}) {
+    if (auto n = ladder_.Apply(s, direction, &kind, &cost)) {
+      out->push_back({AddLadder(*n), cost, static_cast<int>(kind)});
+    }
+  }
+  if (auto b = transitions_.DismountTop(s, &cost)) {
+    out->push_back({AddBiped(*b), cost, static_cast<int>(ActionKind::kDismountTop)});
+  }
+  if (auto b = transitions_.DismountBottom(s, &cost)) {
+    out->push_back({AddBiped(*b), cost, static_cast<int>(ActionKind::kDismountBottom)});
+  }
+}
+
+HybridPath MultiRepGraph::ToHybridPath(const std::vector<StateId>& path,
+                                       const std::vector<int>& actions) const {
+  HybridPath out;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const StateId id = path[i];
+    bool executable = true;
+    if (i > 0) {
+      executable = IsExecutable(static_cast<ActionKind>(actions[i - 1]));
+    } else if (path.size() > 1 && RepresentationOf(path[1]) == RepresentationOf(id)) {
+      executable = IsExecutable(static_cast<ActionKind>(actions[0]));
+    }
+    switch (RepresentationOf(id)) {
+      case Representation::kBiped:
+        out.AppendWaypoints(std::vector<FootstepWaypoint>{biped_.Waypoint(biped(id))}, executable);
+        break;
+      case Representation::kCrawl:
+        out.AppendWaypoints(std::vector<CrawlPose>{crawl_.Waypoint(crawl(id))}, executable);
+        break;
+      case Representation::kLadder:
+        out.AppendWaypoints(std::vector<LadderGrasp>{ladder_.Waypoint(ladder(id))}, executable);
+        break;
+      default: break;
+    }
+  }
+  return out;
+}
+
+}  // namespace hmp::planner

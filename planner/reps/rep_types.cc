@@ -1,0 +1,62 @@
+#include "planner/reps/rep_types.h"
+
+#include <algorithm>
+
+#include "planner/kinematics/forward_kinematics.h"
+#include "planner/kinematics/robot_model.h"
+
+namespace hmp::planner {
+
+const char* ToString(ActionKind kind) {
+  switch (kind) {
+    case ActionKind::kBipedStep: return "biped_step";
+    case ActionKind::kBipedTurn: return "biped_turn";
+    case ActionKind::kBipedStairStep: return "biped_stair_step";
+    case ActionKind::kSquareUp: return "square_up";
+    case ActionKind::kLadderStance: return "ladder_stance";
+    case ActionKind::kKneel: return "kneel";
+    case ActionKind::kCrawlForward: return "crawl_forward";
+    case ActionKind::kCrawlBackward: return "crawl_backward";
+    case ActionKind::kCrawlTurn: return "crawl_turn";
+    case ActionKind::kCrawlLadderStance: return "crawl_ladder_stance";
+    case ActionKind::kStandUp: return "stand_up";
+    case ActionKind::kLadderUp: return "ladder_up";
+    case ActionKind::kLadderDown: return "ladder_down";
+    case ActionKind::kMount: return "mount";
+    case ActionKind::kDismountTop: return "dismount_top";
+    case ActionKind::kDismountBottom: return "dismount_bottom";
+    case ActionKind::kNumKinds: break;
+  }
+  return "unknown";
+}
+
+RobotGeometry RobotGeometry::FromRobot(const RobotModel& robot) {
+  RobotGeometry g;
+  KinematicsData data(robot);
+  const Keyframe crawl = CrawlKeyframe();
+  ForwardKinematics(robot, crawl.root, crawl.q, &data);
+  // The crawl keyframe faces +x with the soles on z = 0 (the support).
+  const Eigen::Vector3d com = data.com;
+  g.crawl_com_height = com.z();
+  for (int l = 0; l < kNumLimbs; ++l) {
+    const Eigen::Vector3d sole = data.SolePose(static_cast<Limb>(l)).translation();
+    g.crawl_sole[l] = (sole - com).head<2>();
+  }
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e9), hi = -lo;
+  double top = 0.0;
+  for (const auto& pose : data.link_pose) {
+    const Eigen::Vector2d p = (pose.translation() - com).head<2>();
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+    top = std::max(top, pose.translation().z());
+  }
+  // Link origins are joint centres; the geometry around them reaches ~0.1 m further (sole
+  // plates 0.12 forward of the ankle, capsule radii 0.06, the head box and torso shell).
+  constexpr double kGeometryMargin = 0.12;
+  g.crawl_box_min = lo - Eigen::Vector2d::Constant(kGeometryMargin);
+  g.crawl_box_max = hi + Eigen::Vector2d::Constant(kGeometryMargin);
+  g.crawl_box_top = std::max(top + 0.15, 0.8);
+  return g;
+}
+
+}  // namespace hmp::planner

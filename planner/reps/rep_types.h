@@ -1,0 +1,122 @@
+#pragma once
+// What the low-dimensional representations share: the paper's discretisation (1 cm, 5 degrees),
+// the cost model (seconds, see docs/planner.md), the robot's nominal geometry in each mode, and
+// the action kinds with their executability.
+
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+namespace hmp::planner {
+
+class RobotModel;
+
+// Discretisation of every representation (paper, Section "Low-Dimensional Representations").
+inline constexpr double kCellSize = 0.01;                 // m
+inline constexpr int kNumYawBins = 72;                    // 5 degrees
+inline constexpr double kYawStep = 2.0 * M_PI / kNumYawBins;
+
+inline int ToCell(double v) { return static_cast<int>(std::lround(v / kCellSize)); }
+inline double FromCell(int c) { return c * kCellSize; }
+inline int ToYawBin(double yaw) {
+  int b = static_cast<int>(std::lround(yaw / kYawStep)) % kNumYawBins;
+  return b < 0 ? b + kNumYawBins : b;
+}
+inline double FromYawBin(int b) { return b * kYawStep; }
+inline int WrapYawBin(int b) { return ((b % kNumYawBins) + kNumYawBins) % kNumYawBins; }
+// Smallest absolute difference of two yaw bins, in bins.
+inline int YawBinDistance(int a, int b) {
+  const int d = WrapYawBin(a - b);
+  return d > kNumYawBins / 2 ? kNumYawBins - d : d;
+}
+
+// Cost model: every edge costs the time (s) its controller needs, and never less than the time
+// the representation's reference point needs at the fastest speed allowed where it moves
+// (CostModel::LowerBoundTime). That floor is what makes the grid anchor heuristic admissible
+// across representations (docs/planner.md, "Admissibility").
+struct CostModel {
+  double max_speed = 0.45;        // m/s, bound on any reference point's speed outside crawl zones
+  double max_crawl_speed = 0.025;  // m/s, bound inside crawl-only zones (crawling is 1.5 m/min)
+  // Crawl-only zones shrunk by this margin (their "core") are where no biped reference point
+  // (feet midpoint) can be: the soles stay outside zones and the feet at most kMaxFeetSeparation
+  // apart, so a midpoint is at most 0.25 - 0.065 m deep. Any margin keeps the anchor admissible;
+  // this one is the smallest that never inflates a footstep's cost.
+  double crawl_core_margin = 0.2;
+
+  double step_time = 0.6;         // one flat footstep or turning step
+  double stair_step_time = 1.2;   // one footstep that changes height (stairs)
+  double stance_time = 1.2;       // squaring up / walking into a ladder stance (special states)
+  double crawl_move_time = 4.0;   // 10 cm crawling forward or back
+  double crawl_turn_time = 6.0;   // 45 degrees turn in place on all fours
+  double kneel_time = 12.0;       // biped -> crawl
+  double stand_time = 12.0;       // crawl -> biped
+  double rung_time = 4.0;         // all four limbs one rung up or down
+  double mount_time = 8.0;        // biped (or crawl) stance -> hooks on the lowest rung
+  double dismount_time = 10.0;    // top of the ladder -> standing on the platform
+};
+
+// Nominal geometry of the robot in each mode, in the mode's heading frame (x forward, y left,
+// z up from the support). Defaults follow tools/model/gen_mhi_humanoid.py; FromRobot() measures
+// them by forward kinematics of the stand and crawl keyframes.
+struct RobotGeometry {
+  // Standing.
+  double foot_separation = 0.22;                  // lateral distance of the sole centres
+  Eigen::Vector2d sole_half{0.12, 0.065};          // sole plate half extents (x, y)
+  // Upright box around the feet midpoint: torso and hips (arms kept in), so it fits between the
+  // handrails of a 1.2 m staircase.
+  Eigen::Vector2d stand_body_half{0.16, 0.25};
+  double stand_body_bottom = 0.35;                // above the lower foot
+  double stand_body_top = 1.75;                   // above the higher foot
+  // Crawling. Offsets from the COM (the crawl state) to things, heading frame.
+  std::array<Eigen::Vector2d, 4> crawl_sole{{{-0.31, 0.11}, {-0.31, -0.11}, {0.23, 0.27},
+                                             {0.23, -0.27}}};  // legs then arms (limb order)
+  double crawl_com_height = 0.51;                 // COM above the support
+  Eigen::Vector2d crawl_box_min{-0.44, -0.38};     // body + limbs bounding box
+  Eigen::Vector2d crawl_box_max{0.56, 0.38};
+  double crawl_box_bottom = 0.12;                 // above the support (clear of the floor)
+  double crawl_box_top = 0.82;
+  // Ladder: hands this many rungs above the feet; hook offsets along the rung from its middle.
+  int hand_rung_offset = 3;
+  double ladder_foot_spread = 0.11;
+  double ladder_hand_spread = 0.27;
+  double ladder_stance_distance = 0.40;  // feet midpoint in front of the rung line at the base
+  double ladder_top_distance = 0.45;     // feet midpoint behind the rung line after dismount
+
+  static RobotGeometry FromRobot(const RobotModel& robot);
+};
+
+// Which foot or limb.
+inline constexpr int kLeft = 0;
+inline constexpr int kRight = 1;
+inline constexpr double kMaxFeetSeparation = 0.5;  // m, checked for every biped state
+inline constexpr double kMaxStepHeight = 0.21;     // m, one stair riser (1/6 m) with slack
+
+// Every edge of the multi-representation graph is one of these. Executability (can a controller
+// run it as is) is a property of the kind.
+enum class ActionKind : std::int8_t {
+  kBipedStep,         // forward primitive on flat ground
+  kBipedTurn,         // turning primitive on flat ground
+  kBipedStairStep,    // either primitive changing height (stairs): phase 2 resolves it
+  kSquareUp,          // biped -> special squared stance (projects into crawl)
+  kLadderStance,      // biped -> special stance at a ladder's foot (projects into ladder)
+  kKneel,             // special squared stance -> crawl
+  kCrawlForward,
+  kCrawlBackward,
+  kCrawlTurn,
+  kCrawlLadderStance,  // crawl -> special crawl pose at a ladder's foot (projects into ladder)
+  kStandUp,            // crawl -> biped
+  kLadderUp,
+  kLadderDown,
+  kMount,          // special stance (biped or crawl) -> ladder, lowest rung
+  kDismountTop,    // ladder -> biped on the platform the ladder leads to
+  kDismountBottom,  // ladder, lowest rung -> biped at its foot
+  kNumKinds
+};
+
+const char* ToString(ActionKind kind);
+// True when a controller (walking, crawling, ladder) executes the action directly. Only steps
+// that change height are not: the walking controller needs even terrain.
+inline bool IsExecutable(ActionKind kind) { return kind != ActionKind::kBipedStairStep; }
+
+}  // namespace hmp::planner

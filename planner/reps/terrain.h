@@ -1,0 +1,72 @@
+#pragma once
+// Geometric queries the representations share, precomputed from a WorldModel: is a sole fully on
+// one support face, is an upright (yaw-only) box around the robot free of world solids, is a
+// point inside a crawl-only zone's core. Immutable after construction, shared across threads.
+//
+// Bodies are tested as upright boxes against each world solid's upright footprint (boxes rotated
+// about z) or its axis-aligned bounds (cylinders, capsules, spheres, tilted boxes): exact for the
+// facility's walls, treads and platforms, conservative for bars.
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "planner/world/world_model.h"
+
+namespace hmp::planner {
+
+struct FootholdCheck {
+  double z = 0.0;  // height of the face the whole sole is on
+  bool on_stair = false;
+};
+
+class Terrain {
+ public:
+  explicit Terrain(const WorldModel& world);
+
+  const WorldModel& world() const { return world_; }
+
+  // The sole (half extents `sole_half`, centre (x, y), heading yaw) lies on one walkable face:
+  // its centre and corners all see the same highest face, none is in a crawl-only zone, and
+  // the sole's volume (5 mm to 15 cm above the face) is free of solids. nullopt otherwise.
+  std::optional<FootholdCheck> Foothold(double x, double y, double yaw,
+                                        const Eigen::Vector2d& sole_half) const;
+
+  // Height of the face under (x, y) if a sole-sized patch there is flat (used for crawl limbs,
+  // which may stand in crawl zones). nullopt if off support or not flat.
+  std::optional<double> FlatPatchHeight(double x, double y, double yaw,
+                                        const Eigen::Vector2d& half) const;
+
+  // True if the box {centre c, heading yaw, local x in [lo.x, hi.x], y in [lo.y, hi.y], world z
+  // in [z_lo, z_hi]} overlaps no world solid. Bars (rungs, handrails) count only with
+  // include_bars.
+  bool BoxFree(const Eigen::Vector2d& c, double yaw, const Eigen::Vector2d& lo,
+               const Eigen::Vector2d& hi, double z_lo, double z_hi, bool include_bars) const;
+
+  // Inside a crawl-only zone shrunk by `margin` (the CostModel's "crawl core").
+  bool InCrawlCore(double x, double y, double margin) const;
+  bool InCrawlZone(double x, double y) const { return world_.InCrawlZone(x, y); }
+  // Length of the segment a-b (3D length, clipped in the horizontal plane) inside crawl-only
+  // zones shrunk by `margin`.
+  double CoreLength(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double margin) const;
+
+ private:
+  struct Solid {
+    Rect2 area;
+    double z_min = 0.0, z_max = 0.0;
+    bool bar = false;
+  };
+  const WorldModel& world_;
+  std::vector<Solid> solids_;
+};
+
+}  // namespace hmp::planner
+
+namespace hmp::planner {
+struct CostModel;
+// The least time a representation's reference point needs to move along the segment a-b: its
+// part inside crawl-only zone cores at CostModel::max_crawl_speed, the rest at max_speed.
+// Every edge of the multi-representation graph costs at least this (docs/planner.md).
+double LowerBoundTime(const Terrain& terrain, const CostModel& costs, const Eigen::Vector3d& a,
+                      const Eigen::Vector3d& b);
+}  // namespace hmp::planner

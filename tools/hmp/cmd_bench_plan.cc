@@ -1,0 +1,249 @@
+// hmp bench plan: phase 1 over many starts x goals (the paper's Table I protocol), one JSON line
+// per query as it finishes, a summary at the end, progress on stderr.
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <numeric>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "planner/adaptive/adaptive_planner.h"
+#include "sim/mujoco_model.h"
+#include "sim/plan_query.h"
+#include "tools/hmp/commands.h"
+#include "tools/hmp/plan_output.h"
+
+namespace hmp::cli {
+namespace {
+
+struct BenchArgs {
+  std::string world = "worlds/facility.xml";
+  std::string starts = "worlds/facility_starts.yaml";
+  std::string goals = "goal_mid,goal_top";
+  int sample = 0;
+  unsigned seed = 0;
+  double time_limit = 80.0;
+  double w1 = 5.0, w2 = 5.0;
+  int jobs = 1;
+  std::string output;
+  bool json = false;
+  std::string source_dir = ".";
+};
+
+struct Start {
+  int id = 0, cell = 0;
+  double x = 0, y = 0, yaw = 0;
+  std::string crawl_zone;
+};
+
+struct Job {
+  Start start;
+  std::string goal;
+};
+
+double Percentile(std::vector<double> v, double p) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double idx = p * (v.size() - 1);
+  const size_t lo = static_cast<size_t>(std::floor(idx)), hi = static_cast<size_t>(std::ceil(idx));
+  return v[lo] + (v[hi] - v[lo]) * (idx - lo);
+}
+
+nlohmann::json Stats(const std::vector<double>& v) {
+  if (v.empty()) return {{"n", 0}};
+  const double mean = std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+  return {{"n", v.size()},
+          {"median", Percentile(v, 0.5)},
+          {"p95", Percentile(v, 0.95)},
+          {"mean", mean},
+          {"max", *std::max_element(v.begin(), v.end())}};
+}
+
+}  // namespace
+
+Command AddBenchPlanCommand(CLI::App& app) {
+  auto* bench = app.add_subcommand("bench", "Benchmarks (bench plan: phase-1 planning)");
+  bench->require_subcommand(1);
+  auto* cmd = bench->add_subcommand("plan", "Phase-1 planning over starts x goals (Table I)");
+  auto a = std::make_shared<BenchArgs>();
+  cmd->add_option("--world", a->world, "world MJCF")->capture_default_str();
+  cmd->add_option("--starts", a->starts, "starts YAML (worlds/facility_starts.yaml format)")
+      ->capture_default_str();
+  cmd->add_option("--goals", a->goals, "comma-separated goal sites")->capture_default_str();
+  cmd->add_option("--sample", a->sample, "plan only N starts drawn with --seed (0: all)");
+  cmd->add_option("--seed", a->seed, "seed for --sample")->capture_default_str();
+  cmd->add_option("--time-limit", a->time_limit, "per-query search limit (s)")
+      ->capture_default_str();
+  cmd->add_option("--w1", a->w1, "MR-MHA* w1")->check(CLI::Range(1.0, 1e6))->capture_default_str();
+  cmd->add_option("--w2", a->w2, "MR-MHA* w2")->check(CLI::Range(1.0, 1e6))->capture_default_str();
+  cmd->add_option("--jobs", a->jobs, "worker threads, each with its own graph and search")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  cmd->add_option("--output", a->output, "JSON Lines, one per query")->required();
+  cmd->add_flag("--json", a->json, "print the summary as JSON");
+  cmd->add_option("--source-dir", a->source_dir, "project root (models/)")->capture_default_str();
+  return [a]() -> int {
+    std::vector<Start> starts;
+    try {
+      const YAML::Node root = YAML::LoadFile(a->starts);
+      for (const auto& n : root["starts"]) {
+        Start s;
+        s.id = n["id"].as<int>();
+        s.cell = n["cell"] ? n["cell"].as<int>() : s.id;
+        s.x = n["x"].as<double>();
+        s.y = n["y"].as<double>();
+        s.yaw = n["yaw"].as<double>();
+        if (n["crawl_zone"] && !n["crawl_zone"].IsNull()) s.crawl_zone = n["crawl_zone"].as<std::string>();
+        starts.push_back(s);
+      }
+    } catch (const std::exception& e) {
+      throw sim::InputError("--starts " + a->starts + ": " + e.what());
+    }
+    if (starts.empty()) throw sim::InputError("--starts " + a->starts + ": no starts");
+    if (a->sample > 0 && a->sample < static_cast<int>(starts.size())) {
+      std::mt19937 rng(a->seed);
+      std::shuffle(starts.begin(), starts.end(), rng);
+      starts.resize(a->sample);
+      std::sort(starts.begin(), starts.end(), [](const Start& l, const Start& r) { return l.id < r.id; });
+    }
+    std::vector<std::string> goals;
+    {
+      std::stringstream in(a->goals);
+      std::string g;
+      while (std::getline(in, g, ',')) if (!g.empty()) goals.push_back(g);
+    }
+    sim::PlanningWorld world;
+    try {
+      world = sim::LoadPlanningWorld(a->world, a->source_dir);
+    } catch (const std::exception& e) {
+      throw sim::InputError(std::string("world ") + a->world + ": " + e.what());
+    }
+    for (const auto& g : goals) {
+      if (!world.world.goals.count(g)) throw sim::InputError("unknown goal '" + g + "' in " + a->world);
+    }
+    const auto setup_start = std::chrono::steady_clock::now();
+    const planner::AdaptivePlanner planner(world.world, world.robot.get());
+    nlohmann::json grid_seconds = nlohmann::json::object();
+    for (const auto& g : goals) {
+      planner::GoalRegion region;
+      region.position = world.world.goals.at(g);
+      double s = 0.0;
+      planner.GoalGrids(region, &s);
+      grid_seconds[g] = s;
+    }
+    const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
+
+    std::vector<Job> jobs;
+    for (const auto& g : goals) for (const auto& s : starts) jobs.push_back({s, g});
+    std::ofstream out(a->output);
+    if (!out) throw sim::InputError("--output " + a->output + ": cannot open for writing");
+    std::mutex mutex;
+    std::atomic<size_t> next{0};
+    size_t done = 0;
+    std::map<std::string, std::vector<nlohmann::json>> records;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto worker = [&]() {
+      for (;;) {
+        const size_t i = next.fetch_add(1);
+        if (i >= jobs.size()) return;
+        const Job& job = jobs[i];
+        planner::PlanQuery q;
+        q.x = job.start.x;
+        q.y = job.start.y;
+        q.yaw = job.start.yaw;
+        q.goal_name = job.goal;
+        planner::PlannerOptions o;
+        o.time_limit = a->time_limit;
+        o.w1 = a->w1;
+        o.w2 = a->w2;
+        const planner::PlanResult r = planner.Plan(q, o);
+        nlohmann::json j = PlanResultJson(r);
+        j["start"] = {{"id", job.start.id}, {"cell", job.start.cell}, {"x", job.start.x},
+                      {"y", job.start.y},   {"yaw", job.start.yaw},
+                      {"crawl_zone", job.start.crawl_zone.empty() ? nlohmann::json(nullptr)
+                                                                 : nlohmann::json(job.start.crawl_zone)}};
+        j["goal"] = job.goal;
+        std::lock_guard<std::mutex> lock(mutex);
+        out << j.dump() << "\n";
+        out.flush();
+        records[job.goal].push_back(j);
+        ++done;
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double rate = done / std::max(el, 1e-9);
+        std::fprintf(stderr, "\r[%zu/%zu] %.1f queries/s, ETA %.0f s   ", done, jobs.size(), rate,
+                     (jobs.size() - done) / std::max(rate, 1e-9));
+        std::fflush(stderr);
+      }
+    };
+    std::vector<std::thread> threads;
+    for (int t = 0; t < a->jobs; ++t) threads.emplace_back(worker);
+    for (auto& t : threads) t.join();
+    std::fprintf(stderr, "\n");
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    char date[64];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    nlohmann::json summary = {{"world", a->world}, {"starts", a->starts}, {"queries", jobs.size()},
+                              {"time_limit", a->time_limit}, {"w1", a->w1}, {"w2", a->w2},
+                              {"jobs", a->jobs}, {"wall_time", wall}, {"setup_time", setup},
+                              {"heuristic_grid_seconds", grid_seconds}, {"date", date},
+                              {"hardware_concurrency", std::thread::hardware_concurrency()}};
+    nlohmann::json per_goal = nlohmann::json::object();
+    bool all_ok = true;
+    for (const auto& g : goals) {
+      const auto& rs = records[g];
+      std::vector<double> times, ok_times, expansions;
+      std::map<std::string, int> statuses;
+      nlohmann::json failures = nlohmann::json::array();
+      for (const auto& r : rs) {
+        times.push_back(r["planning_time"].get<double>());
+        expansions.push_back(r["expansions"].get<double>());
+        statuses[r["status"].get<std::string>()]++;
+        if (r["status"] == "success") {
+          ok_times.push_back(r["planning_time"].get<double>());
+        } else {
+          failures.push_back({{"start", r["start"]["id"]}, {"status", r["status"]}});
+        }
+      }
+      all_ok = all_ok && failures.empty();
+      per_goal[g] = {{"queries", rs.size()},
+                     {"success", ok_times.size()},
+                     {"success_rate", rs.empty() ? 0.0 : double(ok_times.size()) / rs.size()},
+                     {"statuses", statuses},
+                     {"planning_time_all", Stats(times)},
+                     {"planning_time_success", Stats(ok_times)},
+                     {"expansions", Stats(expansions)},
+                     {"failures", failures}};
+    }
+    summary["per_goal"] = per_goal;
+    if (a->json) {
+      std::cout << summary.dump(2) << "\n";
+    } else {
+      std::printf("%-10s %8s %9s %9s %9s %9s %11s\n", "goal", "queries", "success%", "median_s",
+                  "p95_s", "mean_s", "mean_exp");
+      for (const auto& g : goals) {
+        const auto& s = per_goal[g];
+        const auto& t = s["planning_time_all"];
+        std::printf("%-10s %8d %9.1f %9.3f %9.3f %9.3f %11.0f\n", g.c_str(), s["queries"].get<int>(),
+                    100.0 * s["success_rate"].get<double>(), t.value("median", NAN),
+                    t.value("p95", NAN), t.value("mean", NAN), s["expansions"].value("mean", NAN));
+      }
+      std::printf("wall %.1f s, setup %.2f s, %d jobs, output %s\n", wall, setup, a->jobs,
+                  a->output.c_str());
+    }
+    return all_ok ? 0 : 1;
+  };
+}
+
+}  // namespace hmp::cli

@@ -1,0 +1,136 @@
+// hmp plan: phase 1 of the planner (MR-MHA* over biped / crawl / ladder) for one query.
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "planner/adaptive/adaptive_planner.h"
+#include "planner/path/path_json.h"
+#include "sim/mujoco_model.h"
+#include "sim/plan_query.h"
+#include "sim/world_loader.h"
+#include "tools/hmp/commands.h"
+#include "tools/hmp/plan_output.h"
+
+namespace hmp::cli {
+namespace {
+
+struct PlanArgs {
+  std::string world;
+  std::string start;
+  std::string goal;
+  double time_limit = 80.0;
+  double w1 = 5.0;
+  double w2 = 5.0;
+  std::string out;
+  bool json = false;
+  std::string source_dir = ".";
+};
+
+bool ParseNumbers(const std::string& text, int count, std::vector<double>* values) {
+  std::stringstream in(text);
+  std::string item;
+  values->clear();
+  while (std::getline(in, item, ',')) {
+    try {
+      size_t used = 0;
+      values->push_back(std::stod(item, &used));
+      if (used != item.size()) return false;
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+  return static_cast<int>(values->size()) == count;
+}
+
+int Report(const PlanArgs& a, const nlohmann::json& j, int code) {
+  if (a.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "status: " << j["status"].get<std::string>() << "\n";
+    if (!j["message"].get<std::string>().empty()) {
+      std::cout << "message: " << j["message"].get<std::string>() << "\n";
+    }
+    if (j.contains("cost")) std::cout << "cost: " << j["cost"].dump() << "\n";
+    if (j.contains("modes")) std::cout << "modes: " << j["modes"].dump() << "\n";
+    if (j.contains("expansions_per_representation")) {
+      std::cout << "expansions: " << j["expansions"] << " "
+                << j["expansions_per_representation"].dump() << "\n";
+    }
+    if (j.contains("planning_time")) {
+      std::cout << "planning_time: " << j["planning_time"].get<double>() << " s\n";
+    }
+    if (j.contains("segments")) std::cout << "segments: " << j["segments"].dump() << "\n";
+    if (j.contains("out")) std::cout << "out: " << j["out"].get<std::string>() << "\n";
+  }
+  if (code == 2 && !a.json) {
+    std::fprintf(stderr, "hmp plan: error: %s\n", j["message"].get<std::string>().c_str());
+  }
+  return code;
+}
+
+}  // namespace
+
+Command AddPlanCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "plan", "Phase 1: adaptively-dimensional path (biped / crawl / ladder) by MR-MHA*");
+  auto a = std::make_shared<PlanArgs>();
+  cmd->add_option("WORLD", a->world, "world MJCF, e.g. worlds/facility.xml")->required();
+  cmd->add_option("--start", a->start, "X,Y,YAW: standing start (m, m, rad)")->required();
+  cmd->add_option("--goal", a->goal, "goal site name (goal_top, goal_mid, ...) or X,Y,Z")
+      ->required();
+  cmd->add_option("--time-limit", a->time_limit, "search time limit (s)")->capture_default_str();
+  cmd->add_option("--w1", a->w1, "MR-MHA* heuristic inflation (>= 1)")
+      ->check(CLI::Range(1.0, 1e6))
+      ->capture_default_str();
+  cmd->add_option("--w2", a->w2, "MR-MHA* anchor factor (>= 1)")
+      ->check(CLI::Range(1.0, 1e6))
+      ->capture_default_str();
+  cmd->add_option("--out", a->out, "write the hybrid path (JSON) here");
+  cmd->add_flag("--json", a->json, "print the result as JSON");
+  cmd->add_option("--source-dir", a->source_dir, "project root (models/)")->capture_default_str();
+  return [a]() {
+    nlohmann::json j;
+    auto bad = [&](planner::PlanStatus status, const std::string& message) {
+      j["status"] = planner::ToString(status);
+      j["message"] = message;
+      return Report(*a, j, planner::ExitCode(status));
+    };
+    std::vector<double> start;
+    if (!ParseNumbers(a->start, 3, &start)) {
+      return bad(planner::PlanStatus::kInvalidStart,
+                 "--start '" + a->start + "': expected X,Y,YAW (three numbers)");
+    }
+    planner::PlanQuery query;
+    query.x = start[0];
+    query.y = start[1];
+    query.yaw = start[2];
+    std::vector<double> goal;
+    if (ParseNumbers(a->goal, 3, &goal)) {
+      query.goal_position = Eigen::Vector3d(goal[0], goal[1], goal[2]);
+    } else {
+      query.goal_name = a->goal;
+    }
+    sim::PlanningWorld world;
+    try {
+      world = sim::LoadPlanningWorld(a->world, a->source_dir);
+    } catch (const std::exception& e) {
+      return bad(planner::PlanStatus::kInvalidWorld, std::string("world ") + a->world + ": " + e.what());
+    }
+    planner::PlannerOptions options;
+    options.time_limit = a->time_limit;
+    options.w1 = a->w1;
+    options.w2 = a->w2;
+    const planner::PlanResult result = planner::Plan(world.world, world.robot.get(), query, options);
+    j = PlanResultJson(result);
+    if (result.ok() && !a->out.empty()) {
+      planner::HybridPath path = result.path;
+      path.metadata.world_file = a->world;
+      planner::SavePathFile(a->out, path);
+      j["out"] = a->out;
+    }
+    return Report(*a, j, planner::ExitCode(result.status));
+  };
+}
+
+}  // namespace hmp::cli
