@@ -131,7 +131,8 @@ CrawlController::CrawlController(CrawlConfig config, const planner::RobotModel& 
 bool CrawlController::CheckPose(const CrawlPose& p, const Pose& before, int index,
                                 ControllerResult* failure) const {
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(p.yaw)) {
-    *failure = ControllerResult::Failed(reason::kInvalidSegment, Where(index) + ": non-finite pose");
+    *failure =
+        ControllerResult::Failed(reason::kInvalidSegment, Where(index) + ": non-finite pose");
     return false;
   }
   auto unreachable = [&](const std::string& why) {
@@ -159,8 +160,9 @@ void CrawlController::QueuePose(const CrawlPose& p, const Pose& before) {
   const Eigen::Vector3d to(p.x, p.y, p.z);
   const double turn = WrapAngle(p.yaw - before.yaw);
   const double move = (to - before.com).head<2>().norm();
-  const int n = std::max({1, static_cast<int>(std::ceil(move / config_.max_cycle_translation - 1e-9)),
-                          static_cast<int>(std::ceil(std::abs(turn) / config_.max_cycle_yaw - 1e-9))});
+  const int n =
+      std::max({1, static_cast<int>(std::ceil(move / config_.max_cycle_translation - 1e-9)),
+                static_cast<int>(std::ceil(std::abs(turn) / config_.max_cycle_yaw - 1e-9))});
   for (int k = 1; k <= n; ++k) {
     const double f = static_cast<double>(k) / n;
     cycles_.push_back({before.com + f * (to - before.com), before.yaw + f * turn});
@@ -212,20 +214,22 @@ ControllerResult CrawlController::Accept(const planner::Segment& segment, const 
   }
   torso_offset_ = heading_inv * (state.torso_position - com_measured_);
   body_ = body_from_ = start;
+  pending_yaw_ = start.yaw;
   com_desired_ = start.com;
   com_integral_.setZero();
   swing_ = -1;
   phase_ = Phase::kStart;  // the first tick begins the first creep cycle
   clock_started_ = false;
   const double cycle = 4 * (config_.shift_time + config_.swing_time + config_.land_time);
-  allowed_time_ = config_.timeout_factor * (cycles_.size() * cycle + config_.body_time +
-                                            config_.final_hold_time) +
+  allowed_time_ = config_.timeout_factor *
+                      (cycles_.size() * cycle + config_.body_time + config_.final_hold_time) +
                   config_.timeout_margin;
   return ControllerResult::Running();
 }
 
 ControllerResult CrawlController::Append(const planner::Segment& more) {
-  if (!has_waypoints_) return ControllerResult::Failed(reason::kInvalidSegment, "Append before Accept");
+  if (!has_waypoints_)
+    return ControllerResult::Failed(reason::kInvalidSegment, "Append before Accept");
   if (!more.Holds<CrawlPose>() || !more.executable) {
     return ControllerResult::Failed(reason::kInvalidSegment,
                                     "appended waypoints must be executable crawl poses");
@@ -252,12 +256,18 @@ ControllerResult CrawlController::Append(const planner::Segment& more) {
 
 double CrawlController::PhaseDuration(Phase phase) const {
   switch (phase) {
-    case Phase::kShift: return config_.shift_time;
-    case Phase::kSwing: return config_.swing_time;
-    case Phase::kLand: return config_.land_time;
-    case Phase::kBody: return config_.body_time;
-    case Phase::kFinalHold: return config_.final_hold_time;
-    default: return 0.0;
+    case Phase::kShift:
+      return config_.shift_time;
+    case Phase::kSwing:
+      return config_.swing_time;
+    case Phase::kLand:
+      return config_.land_time;
+    case Phase::kBody:
+      return config_.body_time;
+    case Phase::kFinalHold:
+      return config_.final_hold_time;
+    default:
+      return 0.0;
   }
 }
 
@@ -290,6 +300,7 @@ void CrawlController::BeginShift(double now) {
   }
   body_from_ = body_;
   body_.com.head<2>() = centroid.head<2>();
+  body_.yaw = pending_yaw_;
   body_.com.z() = target_.com.z();
   phase_ = Phase::kShift;
   phase_start_ = now;
@@ -333,7 +344,7 @@ void CrawlController::AdvancePhases(double now) {
         } else if (!cycles_.empty()) {
           // The next cycle's first weight shift also carries the body onto this cycle's heading;
           // no separate body motion in between (it would only move the COM twice).
-          body_.yaw = target_.yaw;
+          pending_yaw_ = target_.yaw;
           BeginCycle(end);
         } else {
           body_from_ = body_;
@@ -372,9 +383,8 @@ JointVector CrawlController::ComputeCommand(const RobotState& s, double dt) {
   const double blend = Blend(u);
   const bool moving_body = phase_ == Phase::kShift || phase_ == Phase::kBody;
   com_desired_ = moving_body ? body_from_.com + blend * (body_.com - body_from_.com) : body_.com;
-  const double yaw = moving_body
-                         ? body_from_.yaw + blend * WrapAngle(body_.yaw - body_from_.yaw)
-                         : body_.yaw;
+  const double yaw =
+      moving_body ? body_from_.yaw + blend * WrapAngle(body_.yaw - body_from_.yaw) : body_.yaw;
 
   std::array<Eigen::Vector3d, kNumLimbs> feet = feet_;
   std::array<double, kNumLimbs> foot_yaw = foot_yaw_;
@@ -396,11 +406,11 @@ JointVector CrawlController::ComputeCommand(const RobotState& s, double dt) {
   // Tilt feedback: counter-rotate the commanded body by the measured tilt.
   const Eigen::Matrix3d measured = s.torso_orientation.toRotationMatrix();
   const Eigen::AngleAxisd tilt(measured * CrawlOrientation(CrawlHeading(measured)).transpose());
-  const double counter =
-      std::clamp(config_.tilt_kp * tilt.angle(), -config_.max_tilt_correction,
-                 config_.max_tilt_correction);
+  const double counter = std::clamp(config_.tilt_kp * tilt.angle(), -config_.max_tilt_correction,
+                                    config_.max_tilt_correction);
   Eigen::Isometry3d torso = Eigen::Isometry3d::Identity();
-  torso.linear() = Eigen::AngleAxisd(-counter, tilt.axis()).toRotationMatrix() * CrawlOrientation(yaw);
+  torso.linear() =
+      Eigen::AngleAxisd(-counter, tilt.axis()).toRotationMatrix() * CrawlOrientation(yaw);
   torso.translation() = com_desired_ + correction + Rz(yaw) * torso_offset_;
   const Eigen::Isometry3d torso_inv = torso.inverse();
 
@@ -411,9 +421,12 @@ JointVector CrawlController::ComputeCommand(const RobotState& s, double dt) {
     Eigen::Isometry3d sole = Eigen::Isometry3d::Identity();
     sole.translation() = feet[i];
     sole.linear() = Rz(foot_yaw[i]);
-    const planner::IkResult ik =
-        planner::SolveLimbPose(model_, limb, torso_inv * sole, planner::LimbSegment(nominal_, limb),
-                               IkSwivelOptions());
+    Eigen::Isometry3d target = torso_inv * sole;
+    // A swinging sole is oriented from the measured torso, so that it lands flat whatever the
+    // body's tilt (a toe-down sole would touch with its hook first; only 7 mm of clearance).
+    if (i == swing_) target.linear() = measured.transpose() * sole.linear();
+    const planner::IkResult ik = planner::SolveLimbPose(
+        model_, limb, target, planner::LimbSegment(nominal_, limb), IkSwivelOptions());
     planner::LimbSegment(command, limb) = ik.q;
     planner::LimbSegment(nominal_, limb) = ik.q;
     support[i] = i != swing_;
@@ -435,7 +448,8 @@ JointVector CrawlController::ComputeCommand(const RobotState& s, double dt) {
         constexpr double kEps = 1e-6;
         planner::LimbJoints qe = q;
         qe[j] += kEps;
-        const Eigen::Vector3d column = (planner::LimbFk(model_, limb, qe).translation() - p0) / kEps;
+        const Eigen::Vector3d column =
+            (planner::LimbFk(model_, limb, qe).translation() - p0) / kEps;
         command[base + j] += std::clamp(-column.dot(force) / config_.servo_kp[j],
                                         -config_.max_feedforward, config_.max_feedforward);
       }
@@ -460,8 +474,7 @@ ControllerResult CrawlController::Tick(RobotInterface& robot) {
   Measure(s);
 
   const Eigen::Matrix3d r = s.torso_orientation.toRotationMatrix();
-  const double tilt =
-      Eigen::AngleAxisd(r * CrawlOrientation(CrawlHeading(r)).transpose()).angle();
+  const double tilt = Eigen::AngleAxisd(r * CrawlOrientation(CrawlHeading(r)).transpose()).angle();
   double lowest = sole_measured_[0].z();
   for (const auto& p : sole_measured_) lowest = std::min(lowest, p.z());
   if (tilt > config_.fall_tilt || s.torso_position.z() - lowest < config_.fall_height) {
@@ -471,9 +484,9 @@ ControllerResult CrawlController::Tick(RobotInterface& robot) {
                                         " m above the lowest sole");
   }
   if (s.time - segment_start_ > allowed_time_) {
-    return ControllerResult::Failed(reason::kTimeout, std::to_string(cycles_.size()) +
-                                                          " creep cycles left after " +
-                                                          std::to_string(s.time - segment_start_) + " s");
+    return ControllerResult::Failed(reason::kTimeout,
+                                    std::to_string(cycles_.size()) + " creep cycles left after " +
+                                        std::to_string(s.time - segment_start_) + " s");
   }
   AdvancePhases(s.time);
   robot.CommandJointPositions(ComputeCommand(s, dt));
@@ -481,13 +494,14 @@ ControllerResult CrawlController::Tick(RobotInterface& robot) {
   if (phase_ == Phase::kFinalHold || phase_ == Phase::kDone) {
     const double held = s.time - phase_start_;
     const double error = (com_measured_.head<2>() - last_.com.head<2>()).norm();
-    if (phase_ == Phase::kDone || (held >= config_.final_hold_time && error <= config_.goal_tolerance)) {
+    if (phase_ == Phase::kDone ||
+        (held >= config_.final_hold_time && error <= config_.goal_tolerance)) {
       phase_ = Phase::kDone;
       return ControllerResult::Succeeded();
     }
     if (held >= config_.final_hold_time + 3.0) {
-      return ControllerResult::Failed(reason::kTrackingError,
-                                      "COM settled " + std::to_string(error) + " m from the last pose");
+      return ControllerResult::Failed(
+          reason::kTrackingError, "COM settled " + std::to_string(error) + " m from the last pose");
     }
   }
   return ControllerResult::Running();

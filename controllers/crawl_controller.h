@@ -38,34 +38,34 @@
 namespace hmp::controllers {
 
 struct CrawlConfig {
-  double lift_height = 0.06;           // m, swing sole clearance
-  double shift_time = 0.9;             // s, COM into the next support triangle
-  double swing_time = 1.0;             // s, one limb up, across and down
-  double land_time = 0.15;             // s, all four down before the next shift
-  double body_time = 1.2;              // s, body onto the last pose after its four limbs
-  double final_hold_time = 1.0;        // s, settle before judging success
+  double lift_height = 0.06;            // m, swing sole clearance
+  double shift_time = 0.9;              // s, COM into the next support triangle
+  double swing_time = 1.0;              // s, one limb up, across and down
+  double land_time = 0.15;              // s, all four down before the next shift
+  double body_time = 1.2;               // s, body onto the last pose after its four limbs
+  double final_hold_time = 1.0;         // s, settle before judging success
   double max_cycle_translation = 0.10;  // m per creep cycle
   double max_cycle_yaw = 0.3927;        // rad per creep cycle (22.5 deg)
   // Balance feedback.
   double com_kp = 0.3;
-  double com_ki = 1.0;                 // 1/s
-  double max_com_correction = 0.05;    // m
-  double tilt_kp = 0.8;                // rad of commanded body counter-rotation per rad of tilt
-  double max_tilt_correction = 0.15;   // rad
+  double com_ki = 1.0;                // 1/s
+  double max_com_correction = 0.05;   // m
+  double tilt_kp = 0.8;               // rad of commanded body counter-rotation per rad of tilt
+  double max_tilt_correction = 0.15;  // rad
   bool sag_feedforward = true;
   std::array<double, 7> servo_kp = {2000, 2500, 2500, 2500, 1500, 1500, 600};  // N m/rad
-  double max_feedforward = 0.25;       // rad
+  double max_feedforward = 0.25;                                               // rad
   // Reachability (Accept/Append refuse with waypoint_unreachable beyond these).
-  double max_translation = 0.15;       // m between consecutive poses
-  double max_yaw = 0.80;               // rad between consecutive poses (45 deg plus margin)
-  double max_height_change = 0.05;     // m of COM height between poses
-  double start_tolerance = 0.08;       // m, robot COM to where the first pose starts from
+  double max_translation = 0.15;    // m between consecutive poses
+  double max_yaw = 0.87;            // rad between poses (45 deg plus a 5 deg margin)
+  double max_height_change = 0.05;  // m of COM height between poses
+  double start_tolerance = 0.08;    // m, robot COM to where the first pose starts from
   // Judging.
-  double goal_tolerance = 0.05;        // m, measured COM xy to the last pose
-  double fall_tilt = 0.6;              // rad from the crawl orientation
-  double fall_height = 0.35;           // m, torso frame above the lowest sole
+  double goal_tolerance = 0.05;  // m, measured COM xy to the last pose
+  double fall_tilt = 0.6;        // rad from the crawl orientation
+  double fall_height = 0.35;     // m, torso frame above the lowest sole
   double timeout_factor = 1.5;
-  double timeout_margin = 10.0;        // s
+  double timeout_margin = 10.0;  // s
 
   // Reads the `crawl:` map (or the top level) of a YAML file; missing keys keep the defaults.
   static CrawlConfig FromYamlFile(const std::string& path);
@@ -116,16 +116,17 @@ class CrawlController : public SegmentController {
   double phase_start_ = 0.0, segment_start_ = 0.0, last_time_ = 0.0, allowed_time_ = 0.0;
   bool clock_started_ = false;
 
-  JointVector nominal_ = JointVector::Zero();  // head posture, IK seeds
+  JointVector nominal_ = JointVector::Zero();       // head posture, IK seeds
   std::array<Eigen::Vector3d, kNumLimbs> offsets_;  // sole - COM in the body heading frame
   std::array<Eigen::Vector3d, kNumLimbs> feet_;     // commanded sole positions (world)
   std::array<double, kNumLimbs> foot_yaw_{};
   Eigen::Vector3d torso_offset_ = Eigen::Vector3d::Zero();  // torso - COM, body heading frame
-  Pose body_;           // commanded body pose (COM, heading) at the end of the current motion
+  Pose body_;  // commanded body pose (COM, heading) at the end of the current motion
   Pose body_from_;
-  Pose target_;         // pose of the current creep cycle
+  Pose target_;               // pose of the current creep cycle
+  double pending_yaw_ = 0.0;  // heading the body turns to during the next weight shift
   std::array<int, kNumLimbs> order_{};
-  int limb_step_ = 0;   // index into order_ of the limb being moved
+  int limb_step_ = 0;  // index into order_ of the limb being moved
   int swing_ = -1;
   Eigen::Vector3d swing_from_ = Eigen::Vector3d::Zero(), swing_to_ = Eigen::Vector3d::Zero();
   double swing_yaw_from_ = 0.0, swing_yaw_to_ = 0.0;

@@ -137,7 +137,8 @@ bool WalkingController::CheckWaypoint(const FootstepWaypoint& w, const Foot& lef
                                       const Foot& right, int index,
                                       ControllerResult* failure) const {
   if (!Finite(w.left) || !Finite(w.right)) {
-    *failure = ControllerResult::Failed(reason::kInvalidSegment, Where(index) + ": non-finite foot pose");
+    *failure =
+        ControllerResult::Failed(reason::kInvalidSegment, Where(index) + ": non-finite foot pose");
     return false;
   }
   const bool pivot_left = w.pivot == planner::Foot::kLeft;
@@ -190,10 +191,9 @@ bool WalkingController::CheckWaypoint(const FootstepWaypoint& w, const Foot& lef
 ControllerResult WalkingController::Accept(const planner::Segment& segment,
                                            const RobotState& state) {
   if (!segment.Holds<FootstepWaypoint>()) {
-    return ControllerResult::Failed(
-        reason::kInvalidSegment,
-        std::string("walking controller takes biped segments, got ") +
-            planner::ToString(segment.representation()));
+    return ControllerResult::Failed(reason::kInvalidSegment,
+                                    std::string("walking controller takes biped segments, got ") +
+                                        planner::ToString(segment.representation()));
   }
   if (!segment.executable) {
     return ControllerResult::Failed(reason::kInvalidSegment,
@@ -263,8 +263,9 @@ ControllerResult WalkingController::Append(const planner::Segment& more) {
   last_ = list.back();
   last_left_ = left;
   last_right_ = right;
-  allowed_time_ += config_.timeout_factor * static_cast<double>(list.size()) *
-                   (config_.shift_time + config_.hold_time + config_.swing_time + config_.land_time);
+  allowed_time_ +=
+      config_.timeout_factor * static_cast<double>(list.size()) *
+      (config_.shift_time + config_.hold_time + config_.swing_time + config_.land_time);
   if (phase_ == Phase::kDone) phase_ = Phase::kFinalHold;  // resumes stepping on the next tick
   return ControllerResult::Running();
 }
@@ -277,14 +278,22 @@ double WalkingController::PlannedTime() const {
 
 double WalkingController::PhaseDuration(Phase phase) const {
   switch (phase) {
-    case Phase::kLower: return config_.lower_time;
-    case Phase::kShift: return config_.shift_time;
-    case Phase::kHold: return config_.hold_time;
-    case Phase::kSwing: return config_.swing_time;
-    case Phase::kLand: return config_.land_time;
-    case Phase::kFinal: return config_.final_time;
-    case Phase::kFinalHold: return config_.final_hold_time;
-    default: return 0.0;
+    case Phase::kLower:
+      return config_.lower_time;
+    case Phase::kShift:
+      return config_.shift_time;
+    case Phase::kHold:
+      return config_.hold_time;
+    case Phase::kSwing:
+      return config_.swing_time;
+    case Phase::kLand:
+      return config_.land_time;
+    case Phase::kFinal:
+      return config_.final_time;
+    case Phase::kFinalHold:
+      return config_.final_hold_time;
+    default:
+      return 0.0;
   }
 }
 
@@ -295,8 +304,8 @@ void WalkingController::StartPhase(Phase phase, double now) {
 
 void WalkingController::AdvancePhases(double now) {
   for (int guard = 0; guard < 8; ++guard) {
-    const bool waiting = phase_ == Phase::kFinal || phase_ == Phase::kFinalHold ||
-                         phase_ == Phase::kDone;
+    const bool waiting =
+        phase_ == Phase::kFinal || phase_ == Phase::kFinalHold || phase_ == Phase::kDone;
     if (waiting && !queue_.empty()) {
       // Appended waypoints: step on from wherever the COM is.
     } else if (now - phase_start_ < PhaseDuration(phase_) || phase_ == Phase::kFinalHold ||
@@ -532,14 +541,15 @@ ControllerResult WalkingController::Tick(RobotInterface& robot) {
   if (phase_ == Phase::kFinalHold || phase_ == Phase::kDone) {
     const double held = s.time - phase_start_;
     const double error = (s.torso_position.head<2>() - GoalTorsoXY()).norm();
-    if (phase_ == Phase::kDone || (held >= config_.final_hold_time && error <= config_.goal_tolerance)) {
+    if (phase_ == Phase::kDone ||
+        (held >= config_.final_hold_time && error <= config_.goal_tolerance)) {
       phase_ = Phase::kDone;
       return ControllerResult::Succeeded();
     }
     if (held >= config_.final_hold_time + 3.0) {
-      return ControllerResult::Failed(reason::kTrackingError,
-                                      "torso settled " + std::to_string(error) +
-                                          " m from the last waypoint's mid-point");
+      return ControllerResult::Failed(
+          reason::kTrackingError,
+          "torso settled " + std::to_string(error) + " m from the last waypoint's mid-point");
     }
   }
   return ControllerResult::Running();

@@ -48,27 +48,27 @@ struct WalkingConfig {
   double torso_height = 0.86;  // m, torso frame above the soles while walking (stand is 0.931)
   double lift_height = 0.05;   // m, swing foot clearance
   // Timing (s).
-  double lower_time = 1.5;         // from the start posture down to torso_height
-  double shift_time = 1.5;         // COM onto the pivot foot
-  double hold_time = 0.3;          // settle before lift-off
-  double swing_time = 1.4;         // lift, move, land
-  double land_time = 0.3;          // both feet down before the next weight shift
-  double final_time = 1.2;         // COM back between the feet
-  double final_hold_time = 1.5;    // settle before judging success
+  double lower_time = 1.5;          // from the start posture down to torso_height
+  double shift_time = 1.5;          // COM onto the pivot foot
+  double hold_time = 0.3;           // settle before lift-off
+  double swing_time = 1.4;          // lift, move, land
+  double land_time = 0.3;           // both feet down before the next weight shift
+  double final_time = 1.2;          // COM back between the feet
+  double final_hold_time = 1.5;     // settle before judging success
   double com_inward_offset = 0.01;  // m, COM target in single support, towards the other foot
   // Balance feedback.
-  double com_kp = 0.3;                // m of torso correction per m of COM error
-  double com_ki = 1.0;                // 1/s, integral of the same
-  double com_kd = 0.3;                // s, m of torso correction per m/s of COM velocity error
-  double max_com_correction = 0.06;   // m, clamp on the torso correction
-  double ankle_kp = 0.8;              // rad of ankle correction per rad of torso tilt
-  double ankle_kd = 0.08;             // rad per rad/s
+  double com_kp = 0.3;               // m of torso correction per m of COM error
+  double com_ki = 1.0;               // 1/s, integral of the same
+  double com_kd = 0.3;               // s, m of torso correction per m/s of COM velocity error
+  double max_com_correction = 0.06;  // m, clamp on the torso correction
+  double ankle_kp = 0.8;             // rad of ankle correction per rad of torso tilt
+  double ankle_kd = 0.08;            // rad per rad/s
   double hip_kp = 0.4;
   double hip_kd = 0.04;
-  double max_tilt_correction = 0.2;   // rad
-  bool sag_feedforward = true;        // static load compensation from the contact forces
+  double max_tilt_correction = 0.2;  // rad
+  bool sag_feedforward = true;       // static load compensation from the contact forces
   std::array<double, 7> servo_kp = {2000, 2500, 2500, 2500, 1500, 1500, 600};  // N m/rad per joint
-  double max_feedforward = 0.25;      // rad, clamp per joint
+  double max_feedforward = 0.25;  // rad, clamp per joint
   // Reachability (Accept/Append refuse with waypoint_unreachable beyond these).
   double nominal_width = 0.22;        // m, sole-to-sole distance of the stance posture
   double max_step_length = 0.30;      // m, active foot from its nominal spot beside the pivot
@@ -79,11 +79,11 @@ struct WalkingConfig {
   double max_step_height = 0.03;      // m, |z| difference (even terrain only)
   double pivot_tolerance = 0.05;      // m, pivot foot vs where that foot is
   // Judging.
-  double goal_tolerance = 0.05;       // m, torso xy to the mid-point of the last waypoint's feet
-  double fall_tilt = 0.6;             // rad, torso tilt taken as a fall
-  double fall_height = 0.55;          // m, torso frame above the lower sole taken as a fall
-  double timeout_factor = 1.5;        // allowed time = factor * planned time + timeout_margin
-  double timeout_margin = 10.0;       // s
+  double goal_tolerance = 0.05;  // m, torso xy to the mid-point of the last waypoint's feet
+  double fall_tilt = 0.6;        // rad, torso tilt taken as a fall
+  double fall_height = 0.55;     // m, torso frame above the lower sole taken as a fall
+  double timeout_factor = 1.5;   // allowed time = factor * planned time + timeout_margin
+  double timeout_margin = 10.0;  // s
 
   // Reads the `walking:` map (or the top level) of a YAML file; missing keys keep the defaults.
   // Throws std::runtime_error naming the file on a parse error.

@@ -18,5 +18,5 @@ crawl:
   servo_kp: [2000, 2500, 2500, 2500, 1500, 1500, 600]  # the model's position-servo gains
   max_feedforward: 0.25
   max_translation: 0.15       # m between poses
-  max_yaw: 0.80               # rad between poses
+  max_yaw: 0.87               # rad between poses (45 deg + margin)
   goal_tolerance: 0.05        # m
