@@ -177,22 +177,39 @@ ControllerResult LadderController::Append(const planner::Segment& more) {
   return ControllerResult::Running();
 }
 
+Eigen::Isometry3d LadderController::TorsoTarget(const LadderGrasp& grasp,
+                                                const Eigen::Isometry3d& now) const {
+  // The torso is carried by the latched hooks: until two hold, it stays where it is.
+  int holding = 0;
+  for (int l = 0; l < kNumLimbs; ++l) holding += current_.hooked[l] ? 1 : 0;
+  return holding >= 2 ? TorsoPoseFor(grasp) : now;
+}
+
 void LadderController::StartPhase(Phase phase, double now) {
   phase_ = phase;
   phase_start_ = now;
 }
 
 Eigen::Vector3d LadderController::HookTargetNow(double now) const {
+  // The hook's way from its bar to the next: up out of the bar (the bar sits under the hook's top
+  // and behind its tip), back clear of the ladder, along to behind-above the target, forward over
+  // it, down onto it. Lift covers the first two legs, move the middle one, seat the last two.
   const Move& mv = moves_.front();
   const Eigen::Vector3d target = grasps_[mv.waypoint].targets[LimbIndex(mv.limb)].position;
-  const Eigen::Vector3d back = -Forward(grasps_[mv.waypoint]);
-  const Eigen::Vector3d out = config_.clearance * Eigen::Vector3d::UnitZ() + config_.standoff * back;
+  const Eigen::Vector3d back = -Forward(grasps_[mv.waypoint]) * config_.standoff;
+  const Eigen::Vector3d up = config_.clearance * Eigen::Vector3d::UnitZ();
   const double t = now - phase_start_;
+  auto along = [](const std::vector<Eigen::Vector3d>& points, double u) {
+    u = Smooth(u) * (points.size() - 1);
+    const size_t i = std::min(points.size() - 2, static_cast<size_t>(u));
+    return points[i] + (u - i) * (points[i + 1] - points[i]);
+  };
   switch (phase_) {
-    case Phase::kLift: return move_from_ + Smooth(t / config_.lift_time) * out;
+    case Phase::kLift:
+      return along({move_from_, move_from_ + up, move_from_ + up + back}, t / config_.lift_time);
     case Phase::kMove:
-      return (move_from_ + out) + Smooth(t / config_.move_time) * (target - move_from_);
-    case Phase::kSeat: return (target + out) - Smooth(t / config_.seat_time) * out;
+      return along({move_from_ + up + back, target + up + back}, t / config_.move_time);
+    case Phase::kSeat: return along({target + up + back, target + up, target}, t / config_.seat_time);
     case Phase::kRelease: return move_from_;
     default: return target;
   }
@@ -206,25 +223,39 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
     torso_from_ = planner::MakePose(s.torso_position, s.torso_orientation);
     LadderGrasp next = current_;
     if (!moves_.empty()) next = grasps_[moves_.front().waypoint];
-    torso_to_ = TorsoPoseFor(next);
+    torso_to_ = TorsoTarget(next, torso_from_);
     StartPhase(Phase::kTorso, now);
   }
 
   // Phase transitions.
   const double t = now - phase_start_;
   switch (phase_) {
-    case Phase::kTorso:
-      if (t >= config_.torso_time) {
+    case Phase::kTorso: {
+      // No torso move to make (fewer than two hooks hold it): go on at once.
+      const bool still = (torso_to_.translation() - torso_from_.translation()).norm() < 1e-9;
+      if (t >= config_.torso_time || still) {
         if (moves_.empty()) {
           StartPhase(Phase::kDone, now);
         } else {
           const Limb limb = moves_.front().limb;
-          move_from_ = current_.targets[LimbIndex(limb)].position;
-          if (s.latched[LimbIndex(limb)]) robot.RequestRelease(limb);
-          StartPhase(Phase::kRelease, now);
+          const int l = LimbIndex(limb);
+          move_from_ = current_.targets[l].position;
+          // A hook already on its target (e.g. seated by the mount) only needs to latch.
+          planner::JointVector qm = s.q;
+          planner::ForwardKinematics(model_, planner::MakePose(s.torso_position, s.torso_orientation),
+                                     qm, &fk_);
+          const Eigen::Vector3d target = grasps_[moves_.front().waypoint].targets[l].position;
+          if ((fk_.HookPose(limb).translation() - target).norm() <= config_.reach_tolerance &&
+              !s.latched[l]) {
+            StartPhase(Phase::kLatch, now);
+          } else {
+            if (s.latched[l]) robot.RequestRelease(limb);
+            StartPhase(Phase::kRelease, now);
+          }
         }
       }
       break;
+    }
     case Phase::kRelease:
       if (t >= config_.release_time) StartPhase(Phase::kLift, now);
       break;
@@ -256,7 +287,14 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
         }
       }
       if (done) {
-        current_.targets[l] = grasps_[mv.waypoint].targets[l];
+        // The limb holds where it latched (its measured hook pose), not at the nominal target:
+        // pulling a latched hook elsewhere only loads the latch.
+        planner::JointVector qm = s.q;
+        planner::ForwardKinematics(model_, planner::MakePose(s.torso_position, s.torso_orientation),
+                                   qm, &fk_);
+        const Eigen::Isometry3d hook = fk_.HookPose(mv.limb);
+        current_.targets[l].position = hook.translation();
+        current_.targets[l].orientation = Eigen::Quaterniond(hook.linear());
         current_.hooked[l] = grasps_[mv.waypoint].hooked[l];
         moves_.erase(moves_.begin());
         if (moves_.empty()) {
@@ -264,7 +302,8 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
           PlanMoves(waypoint_);
         }
         torso_from_ = planner::MakePose(s.torso_position, s.torso_orientation);
-        torso_to_ = TorsoPoseFor(moves_.empty() ? current_ : grasps_[moves_.front().waypoint]);
+        torso_to_ = TorsoTarget(moves_.empty() ? current_ : grasps_[moves_.front().waypoint],
+                                torso_from_);
         StartPhase(Phase::kTorso, now);
       }
       break;
@@ -303,7 +342,15 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
     if (moving) {
       const auto& g = grasps_[moves_.front().waypoint].targets[l];
       target.translation() = HookTargetNow(now);
-      target.linear() = g.orientation.normalized().toRotationMatrix();
+      // The hook turns to its new orientation while it moves (lift to seat), never in a jump.
+      double u = 0.0;
+      const double tp = now - phase_start_;
+      if (phase_ == Phase::kLift) u = 0.2 * Smooth(tp / config_.lift_time);
+      if (phase_ == Phase::kMove) u = 0.2 + 0.8 * Smooth(tp / config_.move_time);
+      if (phase_ == Phase::kSeat || phase_ == Phase::kSettle || phase_ == Phase::kLatch) u = 1.0;
+      target.linear() = current_.targets[l].orientation.normalized()
+                            .slerp(u, g.orientation.normalized())
+                            .toRotationMatrix();
     } else {
       target.translation() = current_.targets[l].position;
       target.linear() = current_.targets[l].orientation.normalized().toRotationMatrix();

@@ -4,19 +4,21 @@
 // Between consecutive grasps the limbs whose targets change move one at a time, arms before legs
 // going up, legs before arms going down (the limbs that stay keep three points of contact):
 //   release  the limb's hook (if latched) and wait `release_time`;
-//   lift     the hook backs off the bar: out of the bar's mouth (`clearance` up and `standoff`
-//            away from the ladder, -x of the target's frame);
-//   move     over to above-and-out of the target;
-//   seat     down onto the target;
+//   lift     the hook goes `clearance` up out of the bar (the bar sits under the hook's top and
+//            behind its tip), then `standoff` back, clear of the ladder;
+//   move     along to behind-above the target;
+//   seat     forward over the target, then straight down onto it;
 //   latch    request the latch; retried until `latch_timeout`, then fails `latch_failed`.
-// All the while the torso is driven to the pose that keeps every limb in reach: the mean of the
-// four current hook targets plus `torso_offset` (expressed in the ladder frame: back from the
-// rungs, up), orientation upright facing the ladder. The torso is not actuated: its pose comes
-// from the limbs, so each tick every limb's joints are the analytic IK (planner/kinematics) of its
-// hook target relative to the desired torso pose; the latched limbs, fixed at their bars, push
-// and pull the torso there. Feedback: the measured torso pose replaces the desired one in the IK
-// of the moving limb (it reaches for its target from where the torso really is), and the holding
-// limbs integrate their servo tracking error as the joint trajectory controller does.
+// A hook already within `reach_tolerance` of its target (seated by the mount) only latches.
+// A latched limb then holds where it latched (its measured hook pose).
+// Between limb moves the torso is driven to the pose that keeps every limb in reach: the mean of
+// the four hook targets plus `torso_back` (away from the ladder) and `torso_up`, upright, facing
+// the ladder; it stays where it is until two hooks hold it. The torso is not actuated: its pose
+// comes from the limbs, so each tick every limb's joints are the analytic IK (planner/kinematics)
+// of its hook target relative to the desired torso pose; the latched limbs, fixed at their bars,
+// carry the torso there. Feedback: the moving limb reaches from the measured torso pose (from
+// where the torso really is); a hook that was holding and is no longer latched (overload) fails
+// the segment with latch_failed.
 //
 // Success: every target of the last grasp reached (hook site within `reach_tolerance`, by FK of
 // the measured state) and latched where `hooked` says so.
@@ -42,11 +44,14 @@ struct LadderConfig {
   double torso_time = 1.5;       // s for a torso shift between limb moves
   double clearance = 0.06;       // m, hook above the bar while moving
   double standoff = 0.08;        // m, hook away from the ladder while moving
-  double torso_back = 0.45;      // m, torso frame behind the mean hook target (ladder frame)
+  double torso_back = 0.6;       // m, torso frame behind the mean hook target (knees clear)
   double torso_up = -0.15;       // m, torso frame above the mean hook target
   double reach_tolerance = 0.03;  // m, hook site to target at the end
   double max_limb_step = 0.75;   // m, one limb's target change between grasps (reach check)
-  double integral_gain = 2.0;    // 1/s, servo sag correction of the holding limbs
+  // 1/s, servo sag correction of the holding limbs. Off: with three or four hooks latched the
+  // limbs form closed chains, and integrators on every joint wind up against each other into
+  // internal forces (measured: a 2.5 kN hook overload while a leg moved, with 2/s).
+  double integral_gain = 0.0;
   double max_correction = 0.15;  // rad
 
   // Reads the `ladder:` section of a YAML file (or its top level); missing keys keep defaults.
@@ -80,6 +85,8 @@ class LadderController : public SegmentController {
   };
   void PlanMoves(int waypoint);
   void StartPhase(Phase phase, double now);
+  Eigen::Isometry3d TorsoTarget(const planner::LadderGrasp& grasp,
+                                const Eigen::Isometry3d& now) const;
   Eigen::Vector3d HookTargetNow(double now) const;
   ControllerResult CheckGrasp(const planner::LadderGrasp& g, const std::string& where) const;
 

@@ -72,20 +72,25 @@ controllers::LatchResult HookLatch::Request(Limb limb) {
   int bar = -1;
   const double distance = NearestBar(limb, &bar);
   if (!available_ || bar < 0 || distance > config_.latch_radius) {
-    Log(limb, "refused", bar, distance, 0.0);
+    // A controller retries every tick: log the first refusal of a series only.
+    if (!refusing_[l]) Log(limb, "refused", bar, distance, 0.0);
+    refusing_[l] = true;
     return controllers::LatchResult::kTooFar;
   }
+  refusing_[l] = false;
   mjModel* m = sim_->mutable_model();
   const mjData* d = sim_->data();
   const int site = sim_->robot().hook_site[l];
   const int eq = eq_[l];
-  // body1 anchor: the hook site in its body's frame; body2 (world) anchor: the axis point.
+  // body1 anchor: the hook site in its body's frame; body2 (world) anchor: where the hook site
+  // is now, within latch_radius of the axis. The hook closes where it is: anchoring on the axis
+  // instead would snap the hook up to 2 cm against the servos (measured: a 2.8 kN spike, above
+  // the rated load, the instant two hooks latched 2 cm off).
   const Eigen::Vector3d p(d->site_xpos[3 * site], d->site_xpos[3 * site + 1],
                           d->site_xpos[3 * site + 2]);
-  const Eigen::Vector3d on_axis = bars_[bar].ClosestPointOnAxis(p);
   for (int k = 0; k < 3; ++k) {
     m->eq_data[mjNEQDATA * eq + k] = m->site_pos[3 * site + k];
-    m->eq_data[mjNEQDATA * eq + 3 + k] = on_axis[k];
+    m->eq_data[mjNEQDATA * eq + 3 + k] = p[k];
   }
   m->eq_active[eq] = 1;
   latched_[l] = true;
@@ -115,6 +120,7 @@ void HookLatch::Release(Limb limb) {
   const double force = Force(limb);
   sim_->mutable_model()->eq_active[eq_[l]] = 0;
   latched_[l] = false;
+  refusing_[l] = false;
   Log(limb, "release", bar_of_[l], distance, force);
   bar_of_[l] = -1;
 }

@@ -8,8 +8,8 @@
 //
 // Latches only on request and only when the hook site is within `latch_radius` (2 cm) of a
 // rung or handrail axis; releases on request or when the constraint force (the equality's
-// efc_force rows) exceeds `rated_load`. Every latch, refusal, release and overload is logged
-// with time, limb, bar, distance and force.
+// efc_force rows) exceeds `rated_load`. Every latch, release and overload is logged with time,
+// limb, bar, distance and force; refusals once per series of retries.
 
 #include <array>
 #include <string>
@@ -73,6 +73,7 @@ class HookLatch {
   bool available_ = false;
   std::array<int, kNumLimbs> eq_{};   // equality ids
   std::array<bool, kNumLimbs> latched_{};
+  std::array<bool, kNumLimbs> refusing_{};  // last request refused (logged once per series)
   std::array<int, kNumLimbs> bar_of_{};
   std::vector<LatchEvent> events_;
   double max_force_ = 0.0;

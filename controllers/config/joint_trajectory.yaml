@@ -12,6 +12,7 @@ joint_trajectory:
   balance_hip_kp: 0.4
   balance_hip_kd: 0.04
   max_balance_correction: 0.2  # rad
+  balance_com_gain: 1.0        # COM error (URDF FK, measured vs planned) as an equivalent lean
   joint_tolerance: 0.05        # rad, final joints
   root_position_tolerance: 0.10     # m, final torso vs the last root
   root_orientation_tolerance: 0.20  # rad

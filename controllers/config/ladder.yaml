@@ -9,9 +9,9 @@ ladder:
   torso_time: 1.5
   clearance: 0.06        # hook above the bar while it moves
   standoff: 0.08         # hook away from the ladder while it moves
-  torso_back: 0.45       # torso frame behind the mean hook target
+  torso_back: 0.6        # torso frame behind the mean hook target (knees clear of the rungs)
   torso_up: -0.15        # torso frame above the mean hook target
   reach_tolerance: 0.03
   max_limb_step: 0.75
-  integral_gain: 2.0
+  integral_gain: 0.0     # off: integrators in the closed chains of latched limbs wind up
   max_correction: 0.15
