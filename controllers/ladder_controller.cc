@@ -46,7 +46,8 @@ LadderConfig LadderConfig::FromYamlFile(const std::string& path) {
       {"standoff", &c.standoff},           {"torso_back", &c.torso_back},
       {"torso_up", &c.torso_up},           {"reach_tolerance", &c.reach_tolerance},
       {"max_limb_step", &c.max_limb_step}, {"integral_gain", &c.integral_gain},
-      {"max_correction", &c.max_correction}};
+      {"max_correction", &c.max_correction},
+      {"hook_gain", &c.hook_gain},         {"max_hook_correction", &c.max_hook_correction}};
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
     auto it = std::find_if(fields.begin(), fields.end(),
@@ -247,8 +248,10 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
           const Eigen::Vector3d target = grasps_[moves_.front().waypoint].targets[l].position;
           if ((fk_.HookPose(limb).translation() - target).norm() <= config_.reach_tolerance &&
               !s.latched[l]) {
+            hook_correction_.setZero();
             StartPhase(Phase::kLatch, now);
           } else {
+            hook_correction_.setZero();
             if (s.latched[l]) robot.RequestRelease(limb);
             StartPhase(Phase::kRelease, now);
           }
@@ -321,6 +324,22 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
     }
   }
 
+  // Task-space feedback on the moving hook while it settles and latches: the servos sag under
+  // the limb's weight, so the hook's measured position (FK of the measured state) is driven onto
+  // its target by integrating the error into the IK target (a free limb: no closed chain).
+  if (!moves_.empty() && (phase_ == Phase::kSettle || phase_ == Phase::kLatch)) {
+    const Move& mv = moves_.front();
+    planner::JointVector qm = s.q;
+    planner::ForwardKinematics(model_, planner::MakePose(s.torso_position, s.torso_orientation), qm,
+                               &fk_);
+    const Eigen::Vector3d error = grasps_[mv.waypoint].targets[LimbIndex(mv.limb)].position -
+                                  fk_.HookPose(mv.limb).translation();
+    hook_correction_ += config_.hook_gain * robot.ControlPeriod() * error;
+    if (hook_correction_.norm() > config_.max_hook_correction) {
+      hook_correction_ *= config_.max_hook_correction / hook_correction_.norm();
+    }
+  }
+
   // Desired torso pose.
   Eigen::Isometry3d torso = torso_to_;
   if (phase_ == Phase::kTorso) {
@@ -341,7 +360,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
     Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
     if (moving) {
       const auto& g = grasps_[moves_.front().waypoint].targets[l];
-      target.translation() = HookTargetNow(now);
+      target.translation() = HookTargetNow(now) + hook_correction_;
       // The hook turns to its new orientation while it moves (lift to seat), never in a jump.
       double u = 0.0;
       const double tp = now - phase_start_;

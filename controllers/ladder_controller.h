@@ -17,7 +17,8 @@
 // comes from the limbs, so each tick every limb's joints are the analytic IK (planner/kinematics)
 // of its hook target relative to the desired torso pose; the latched limbs, fixed at their bars,
 // carry the torso there. Feedback: the moving limb reaches from the measured torso pose (from
-// where the torso really is); a hook that was holding and is no longer latched (overload) fails
+// where the torso really is), and while it settles and latches its measured hook position error
+// is integrated into its target (servo sag of a free limb, `hook_gain`); a hook that was holding and is no longer latched (overload) fails
 // the segment with latch_failed.
 //
 // Success: every target of the last grasp reached (hook site within `reach_tolerance`, by FK of
@@ -53,6 +54,10 @@ struct LadderConfig {
   // internal forces (measured: a 2.5 kN hook overload while a leg moved, with 2/s).
   double integral_gain = 0.0;
   double max_correction = 0.15;  // rad
+  // Task-space feedback of the moving hook while it settles and latches (1/s, m).
+  // Off by default: measured on 6 seeds, 3/6 climbs completed without it, 2/6 with 3/s.
+  double hook_gain = 0.0;
+  double max_hook_correction = 0.06;
 
   // Reads the `ladder:` section of a YAML file (or its top level); missing keys keep defaults.
   static LadderConfig FromYamlFile(const std::string& path);
@@ -107,6 +112,7 @@ class LadderController : public SegmentController {
   Eigen::Isometry3d torso_to_ = Eigen::Isometry3d::Identity();
   JointVector q_cmd_ = JointVector::Zero();
   JointVector correction_ = JointVector::Zero();
+  Eigen::Vector3d hook_correction_ = Eigen::Vector3d::Zero();
   std::string last_error_;
 };
 

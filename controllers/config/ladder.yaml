@@ -15,3 +15,5 @@ ladder:
   max_limb_step: 0.75
   integral_gain: 0.0     # off: integrators in the closed chains of latched limbs wind up
   max_correction: 0.15
+  hook_gain: 0.0         # 1/s, moving hook error into its target while seating; off (3/6 vs 2/6 climbs)
+  max_hook_correction: 0.06  # m
