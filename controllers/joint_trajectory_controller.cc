@@ -59,6 +59,7 @@ JointTrajectoryConfig JointTrajectoryConfig::FromYamlFile(const std::string& pat
       {"balance_hip_kd", &c.balance_hip_kd},
       {"max_balance_correction", &c.max_balance_correction},
       {"balance_com_gain", &c.balance_com_gain},
+      {"max_feedforward", &c.max_feedforward},
       {"joint_tolerance", &c.joint_tolerance},
       {"root_position_tolerance", &c.root_position_tolerance},
       {"root_orientation_tolerance", &c.root_orientation_tolerance},
@@ -70,8 +71,12 @@ JointTrajectoryConfig JointTrajectoryConfig::FromYamlFile(const std::string& pat
   if (!node.IsMap()) return c;
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
-    auto it = std::find_if(fields.begin(), fields.end(),
-                           [&](const auto& f) { return key == f.first; });
+    if (key == "sag_feedforward") {
+      c.sag_feedforward = kv.second.as<bool>();
+      continue;
+    }
+    auto it =
+        std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return key == f.first; });
     if (it == fields.end()) {
       if (node == root && root["joint_trajectory"]) continue;
       // A file with sections for other controllers: only complain inside our own section.
@@ -296,6 +301,59 @@ JointVector JointTrajectoryController::BalanceCorrection(const RobotState& s, do
   return c;
 }
 
+JointVector JointTrajectoryController::SagFeedforward(const RobotState& s, double t,
+                                                      const JointVector& q_ref) const {
+  JointVector c = JointVector::Zero();
+  if (model_ == nullptr || !config_.sag_feedforward) return c;
+  if (s.contacts[LimbIndex(Limb::kLeftArm)].in_contact ||
+      s.contacts[LimbIndex(Limb::kRightArm)].in_contact) {
+    return c;
+  }
+  constexpr std::array<Limb, 2> kLegs = {Limb::kLeftLeg, Limb::kRightLeg};
+  const bool down[2] = {s.contacts[0].in_contact, s.contacts[1].in_contact};
+  if (!down[0] && !down[1]) return c;
+  // The planned pose: soles and COM.
+  const Eigen::Isometry3d torso = planner::MakePose(RootPositionAt(t), PlannedRootOrientation(t));
+  planner::ForwardKinematics(*model_, torso, q_ref, fk_.get());
+  const Eigen::Vector3d com = fk_->com;
+  const Eigen::Vector3d sole[2] = {fk_->SolePose(kLegs[0]).translation(),
+                                   fk_->SolePose(kLegs[1]).translation()};
+  std::array<double, 2> share = {down[0] ? 1.0 : 0.0, down[1] ? 1.0 : 0.0};
+  if (down[0] && down[1]) {
+    const Eigen::Vector2d a = sole[1].head<2>(), b = sole[0].head<2>();
+    const double len2 = std::max(1e-6, (b - a).squaredNorm());
+    share[0] = std::clamp((com.head<2>() - a).dot(b - a) / len2, 0.0, 1.0);
+    share[1] = 1.0 - share[0];
+  }
+  const bool single = down[0] != down[1];
+  constexpr double kLegMass = 21.0;  // kg, one limb (models/README.md)
+  const double weight = (model_->total_mass() - (single ? kLegMass : 0.0)) * 9.81;
+  const Eigen::Isometry3d torso_inv = torso.inverse();
+  for (int i = 0; i < 2; ++i) {
+    if (share[i] <= 0.0) continue;
+    const Eigen::Vector3d force =
+        torso.linear().transpose() * Eigen::Vector3d(0.0, 0.0, share[i] * weight);
+    const planner::LimbJoints q = planner::LimbSegment(q_ref, kLegs[i]);
+    const Eigen::Isometry3d sole0 = planner::LimbFk(*model_, kLegs[i], q);
+    // Single support: the centre of pressure lies under the COM; double: the sole centre.
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+    if (single)
+      point = sole0.inverse() * (torso_inv * Eigen::Vector3d(com.x(), com.y(), sole[i].z()));
+    const Eigen::Vector3d p0 = sole0 * point;
+    const int base = LimbIndex(kLegs[i]) * kJointsPerLimb;
+    for (int j = 0; j < kJointsPerLimb; ++j) {
+      constexpr double kEps = 1e-6;
+      planner::LimbJoints qe = q;
+      qe[j] += kEps;
+      const Eigen::Vector3d column = (planner::LimbFk(*model_, kLegs[i], qe) * point - p0) / kEps;
+      const double tau = -column.dot(force);
+      c[base + j] =
+          std::clamp(tau / config_.servo_kp[j], -config_.max_feedforward, config_.max_feedforward);
+    }
+  }
+  return c;
+}
+
 ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
   const RobotState& s = robot.State();
   if (knots_.empty()) {
@@ -311,9 +369,11 @@ ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
   const double dt = robot.ControlPeriod();
   correction_ += config_.integral_gain * dt * error;
   correction_ = correction_.cwiseMax(-config_.max_correction).cwiseMin(config_.max_correction);
-  const JointVector proportional =
-      (config_.error_gain * error).cwiseMax(-config_.max_correction).cwiseMin(config_.max_correction);
-  robot.CommandJointPositions(q_ref + correction_ + proportional + BalanceCorrection(s, t));
+  const JointVector proportional = (config_.error_gain * error)
+                                       .cwiseMax(-config_.max_correction)
+                                       .cwiseMin(config_.max_correction);
+  robot.CommandJointPositions(q_ref + correction_ + proportional + BalanceCorrection(s, t) +
+                              SagFeedforward(s, t, q_ref));
 
   // The root is checked against the interpolated waypoint roots, never commanded.
   last_root_error_ = (s.torso_position - RootPositionAt(t)).norm();
@@ -328,8 +388,9 @@ ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
   if (t < knot_times_.back()) return ControllerResult::Running();
   const double root_position_error = (s.torso_position - goal.root_position).norm();
   const double root_orientation_error = AngleBetween(s.torso_orientation, goal.root_orientation);
-  const bool at_rest = s.qd.head<kNumLimbJoints>().cwiseAbs().maxCoeff() < config_.settle_velocity &&
-                       s.torso_linear_velocity.norm() < config_.settle_velocity;
+  const bool at_rest =
+      s.qd.head<kNumLimbJoints>().cwiseAbs().maxCoeff() < config_.settle_velocity &&
+      s.torso_linear_velocity.norm() < config_.settle_velocity;
   if (last_joint_error_ <= config_.joint_tolerance &&
       root_position_error <= config_.root_position_tolerance &&
       root_orientation_error <= config_.root_orientation_tolerance && at_rest) {
@@ -337,12 +398,11 @@ ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
   }
   if (t > knot_times_.back() + config_.settle_timeout) {
     std::ostringstream m;
-    m << "last waypoint not reached " << config_.settle_timeout
-      << " s after its time: joint error " << last_joint_error_ << " rad (tolerance "
-      << config_.joint_tolerance << "), torso " << root_position_error << " m / "
-      << root_orientation_error << " rad from the waypoint root (tolerances "
-      << config_.root_position_tolerance << " m / " << config_.root_orientation_tolerance
-      << " rad)" << (at_rest ? "" : ", still moving");
+    m << "last waypoint not reached " << config_.settle_timeout << " s after its time: joint error "
+      << last_joint_error_ << " rad (tolerance " << config_.joint_tolerance << "), torso "
+      << root_position_error << " m / " << root_orientation_error
+      << " rad from the waypoint root (tolerances " << config_.root_position_tolerance << " m / "
+      << config_.root_orientation_tolerance << " rad)" << (at_rest ? "" : ", still moving");
     return ControllerResult::Failed(reason::kTimeout, m.str());
   }
   return ControllerResult::Running();

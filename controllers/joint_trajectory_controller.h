@@ -17,6 +17,7 @@
 // waypoint's joints are within `joint_tolerance` and the measured torso within
 // `root_position_tolerance` / `root_orientation_tolerance` of its root pose, at rest.
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -29,21 +30,21 @@
 namespace hmp::controllers {
 
 struct JointTrajectoryConfig {
-  double velocity_fraction = 0.5;   // of each joint's velocity limit, at the profile's peak
-  double min_duration = 0.4;        // s, per waypoint when none is given
+  double velocity_fraction = 0.5;  // of each joint's velocity limit, at the profile's peak
+  double min_duration = 0.4;       // s, per waypoint when none is given
   // Tracking-error correction: proportional (stiffens the servos by 1 + error_gain against their
   // gravity sag) and integral. The integral is off by default: on a standing robot it winds up
   // against the slow whole-body rocking mode about the toes and destabilises it (measured: the
   // stand -> crawl transition falls with 2/s, tracks with 0).
-  double error_gain = 0.5;          // rad of correction per rad of tracking error
-  double integral_gain = 0.0;       // 1/s: correction rate per rad of tracking error
-  double max_correction = 0.15;     // rad, clamp on each joint's correction
+  double error_gain = 0.5;       // rad of correction per rad of tracking error
+  double integral_gain = 0.0;    // 1/s: correction rate per rad of tracking error
+  double max_correction = 0.15;  // rad, clamp on each joint's correction
   // Balance feedback while only the legs support the robot (as the stand controller does): the
   // torso's tilt against the planned root orientation, and its rate, drive ankle and hip pitch and
   // roll corrections of the legs in contact. Damps the whole-body rocking about the soles that a
   // pure joint-space trajectory leaves undamped.
-  double balance_ankle_kp = 0.8;    // rad per rad of tilt error
-  double balance_ankle_kd = 0.08;   // rad per rad/s
+  double balance_ankle_kp = 0.8;   // rad per rad of tilt error
+  double balance_ankle_kd = 0.08;  // rad per rad/s
   double balance_hip_kp = 0.4;
   double balance_hip_kd = 0.04;
   double max_balance_correction = 0.2;  // rad
@@ -53,14 +54,21 @@ struct JointTrajectoryConfig {
   // catches the sideways drift that servo sag gives a body shifted over one foot, which the
   // tilt alone does not see (the legs sag as a parallelogram, the torso stays upright).
   double balance_com_gain = 1.0;
-  double joint_tolerance = 0.05;    // rad, final joints (max over limb joints)
-  double root_position_tolerance = 0.10;    // m, final torso position vs last root
+  // Servo-sag feedforward for the legs while only they support the robot (needs the robot
+  // model): a position servo needs tau/kp of offset to hold a static load; tau = -J^T F with F the
+  // share of the weight each supporting sole carries (the planned COM between the planned soles,
+  // all of it on a single support). Model-based, not the measured contact force, which rings.
+  bool sag_feedforward = true;
+  std::array<double, 7> servo_kp = {2000, 2500, 2500, 2500, 1500, 1500, 600};  // N m/rad (MJCF)
+  double max_feedforward = 0.25;                                               // rad per joint
+  double joint_tolerance = 0.05;             // rad, final joints (max over limb joints)
+  double root_position_tolerance = 0.10;     // m, final torso position vs last root
   double root_orientation_tolerance = 0.20;  // rad, final torso orientation vs last root
-  double settle_velocity = 0.2;     // rad/s (joints) and m/s (torso): "at rest"
-  double settle_timeout = 4.0;      // s after the last waypoint's time before failing
+  double settle_velocity = 0.2;              // rad/s (joints) and m/s (torso): "at rest"
+  double settle_timeout = 4.0;               // s after the last waypoint's time before failing
   double abort_root_distance = 0.35;  // m, measured torso vs interpolated root: tracking error
-  double max_root_step = 0.45;      // m, root translation between consecutive waypoints
-  double limit_margin = 1e-3;       // rad, joint targets may exceed the range by this much
+  double max_root_step = 0.45;        // m, root translation between consecutive waypoints
+  double limit_margin = 1e-3;         // rad, joint targets may exceed the range by this much
 
   // Reads the `joint_trajectory:` section of a YAML file (or its top level when there is none);
   // missing keys keep their defaults, unknown keys are an error naming the key.
@@ -110,6 +118,7 @@ class JointTrajectoryController : public SegmentController {
   double DurationFor(const JointVector& from, const JointVector& to,
                      const std::optional<double>& given) const;
   JointVector BalanceCorrection(const RobotState& s, double t) const;
+  JointVector SagFeedforward(const RobotState& s, double t, const JointVector& q_ref) const;
   void AddWaypoints(const std::vector<planner::FullBodyWaypoint>& waypoints);
   Eigen::Vector3d RootPositionAt(double t) const;
 
@@ -117,8 +126,8 @@ class JointTrajectoryController : public SegmentController {
   JointLimits limits_;
   const planner::RobotModel* model_ = nullptr;
   mutable std::unique_ptr<planner::KinematicsData> fk_;
-  std::vector<Knot> knots_;          // knots_[0] is the state at Accept
-  std::vector<double> knot_times_;   // s since Accept
+  std::vector<Knot> knots_;         // knots_[0] is the state at Accept
+  std::vector<double> knot_times_;  // s since Accept
   double start_time_ = 0.0;
   bool started_ = false;
   JointVector correction_ = JointVector::Zero();

@@ -39,19 +39,27 @@ LadderConfig LadderConfig::FromYamlFile(const std::string& path) {
   if (!root["ladder"]) return c;  // a file for other controllers only
   const YAML::Node node = root["ladder"];
   const std::vector<std::pair<const char*, double*>> fields = {
-      {"release_time", &c.release_time},   {"lift_time", &c.lift_time},
-      {"move_time", &c.move_time},         {"seat_time", &c.seat_time},
-      {"settle_time", &c.settle_time},     {"latch_timeout", &c.latch_timeout},
-      {"torso_time", &c.torso_time},       {"clearance", &c.clearance},
-      {"standoff", &c.standoff},           {"torso_back", &c.torso_back},
-      {"torso_up", &c.torso_up},           {"reach_tolerance", &c.reach_tolerance},
-      {"max_limb_step", &c.max_limb_step}, {"integral_gain", &c.integral_gain},
+      {"release_time", &c.release_time},
+      {"lift_time", &c.lift_time},
+      {"move_time", &c.move_time},
+      {"seat_time", &c.seat_time},
+      {"settle_time", &c.settle_time},
+      {"latch_timeout", &c.latch_timeout},
+      {"torso_time", &c.torso_time},
+      {"clearance", &c.clearance},
+      {"standoff", &c.standoff},
+      {"torso_back", &c.torso_back},
+      {"torso_up", &c.torso_up},
+      {"reach_tolerance", &c.reach_tolerance},
+      {"max_limb_step", &c.max_limb_step},
+      {"integral_gain", &c.integral_gain},
       {"max_correction", &c.max_correction},
-      {"hook_gain", &c.hook_gain},         {"max_hook_correction", &c.max_hook_correction}};
+      {"hook_gain", &c.hook_gain},
+      {"max_hook_correction", &c.max_hook_correction}};
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
-    auto it = std::find_if(fields.begin(), fields.end(),
-                           [&](const auto& f) { return key == f.first; });
+    auto it =
+        std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return key == f.first; });
     if (it == fields.end()) {
       throw std::runtime_error(path + ": ladder." + key + " is not a ladder controller setting");
     }
@@ -65,13 +73,15 @@ Eigen::Isometry3d LadderController::TorsoPoseFor(const LadderGrasp& grasp) const
   for (const auto& t : grasp.targets) mean += t.position / kNumLimbs;
   const Eigen::Vector3d forward = Forward(grasp);
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = mean - config_.torso_back * forward + config_.torso_up * Eigen::Vector3d::UnitZ();
+  pose.translation() =
+      mean - config_.torso_back * forward + config_.torso_up * Eigen::Vector3d::UnitZ();
   pose.linear() = Eigen::AngleAxisd(std::atan2(forward.y(), forward.x()), Eigen::Vector3d::UnitZ())
                       .toRotationMatrix();
   return pose;
 }
 
-ControllerResult LadderController::CheckGrasp(const LadderGrasp& g, const std::string& where) const {
+ControllerResult LadderController::CheckGrasp(const LadderGrasp& g,
+                                              const std::string& where) const {
   for (int l = 0; l < kNumLimbs; ++l) {
     const auto& t = g.targets[l];
     if (!t.position.allFinite() || !t.orientation.coeffs().allFinite()) {
@@ -144,14 +154,15 @@ void LadderController::PlanMoves(int waypoint) {
   }
 }
 
-ControllerResult LadderController::Accept(const planner::Segment& segment, const RobotState& state) {
+ControllerResult LadderController::Accept(const planner::Segment& segment,
+                                          const RobotState& state) {
   ControllerResult valid = Validate(segment);
   if (valid.status == ControllerStatus::kFailed) return valid;
   grasps_ = segment.As<LadderGrasp>();
   // Where the hooks are now, from the measured state.
   planner::JointVector q = state.q;
-  planner::ForwardKinematics(model_, planner::MakePose(state.torso_position, state.torso_orientation),
-                             q, &fk_);
+  planner::ForwardKinematics(
+      model_, planner::MakePose(state.torso_position, state.torso_orientation), q, &fk_);
   for (int l = 0; l < kNumLimbs; ++l) {
     const Eigen::Isometry3d& hook = fk_.HookPose(static_cast<Limb>(l));
     current_.targets[l].position = hook.translation();
@@ -210,9 +221,12 @@ Eigen::Vector3d LadderController::HookTargetNow(double now) const {
       return along({move_from_, move_from_ + up, move_from_ + up + back}, t / config_.lift_time);
     case Phase::kMove:
       return along({move_from_ + up + back, target + up + back}, t / config_.move_time);
-    case Phase::kSeat: return along({target + up + back, target + up, target}, t / config_.seat_time);
-    case Phase::kRelease: return move_from_;
-    default: return target;
+    case Phase::kSeat:
+      return along({target + up + back, target + up, target}, t / config_.seat_time);
+    case Phase::kRelease:
+      return move_from_;
+    default:
+      return target;
   }
 }
 
@@ -243,8 +257,8 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
           move_from_ = current_.targets[l].position;
           // A hook already on its target (e.g. seated by the mount) only needs to latch.
           planner::JointVector qm = s.q;
-          planner::ForwardKinematics(model_, planner::MakePose(s.torso_position, s.torso_orientation),
-                                     qm, &fk_);
+          planner::ForwardKinematics(
+              model_, planner::MakePose(s.torso_position, s.torso_orientation), qm, &fk_);
           const Eigen::Vector3d target = grasps_[moves_.front().waypoint].targets[l].position;
           if ((fk_.HookPose(limb).translation() - target).norm() <= config_.reach_tolerance &&
               !s.latched[l]) {
@@ -305,19 +319,20 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
           PlanMoves(waypoint_);
         }
         torso_from_ = planner::MakePose(s.torso_position, s.torso_orientation);
-        torso_to_ = TorsoTarget(moves_.empty() ? current_ : grasps_[moves_.front().waypoint],
-                                torso_from_);
+        torso_to_ =
+            TorsoTarget(moves_.empty() ? current_ : grasps_[moves_.front().waypoint], torso_from_);
         StartPhase(Phase::kTorso, now);
       }
       break;
     }
-    case Phase::kDone: break;
+    case Phase::kDone:
+      break;
   }
 
   // A hook that was holding and is not latched any more (overload): the climb has failed.
   for (int l = 0; l < kNumLimbs; ++l) {
-    const bool moving = !moves_.empty() && LimbIndex(moves_.front().limb) == l &&
-                        phase_ != Phase::kTorso;
+    const bool moving =
+        !moves_.empty() && LimbIndex(moves_.front().limb) == l && phase_ != Phase::kTorso;
     if (current_.hooked[l] && !moving && !s.latched[l]) {
       return ControllerResult::Failed(reason::kLatchFailed,
                                       std::string(kLimbNames[l]) + " hook let go (overload)");
@@ -367,7 +382,8 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
       if (phase_ == Phase::kLift) u = 0.2 * Smooth(tp / config_.lift_time);
       if (phase_ == Phase::kMove) u = 0.2 + 0.8 * Smooth(tp / config_.move_time);
       if (phase_ == Phase::kSeat || phase_ == Phase::kSettle || phase_ == Phase::kLatch) u = 1.0;
-      target.linear() = current_.targets[l].orientation.normalized()
+      target.linear() = current_.targets[l]
+                            .orientation.normalized()
                             .slerp(u, g.orientation.normalized())
                             .toRotationMatrix();
     } else {
@@ -397,8 +413,9 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
     const LadderGrasp& last = grasps_.back();
     double worst = 0.0;
     for (int l = 0; l < kNumLimbs; ++l) {
-      worst = std::max(worst,
-                       (fk_.HookPose(static_cast<Limb>(l)).translation() - last.targets[l].position).norm());
+      worst = std::max(
+          worst,
+          (fk_.HookPose(static_cast<Limb>(l)).translation() - last.targets[l].position).norm());
     }
     if (worst <= config_.reach_tolerance) return ControllerResult::Succeeded();
     if (now - phase_start_ > 3.0) {

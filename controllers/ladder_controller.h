@@ -17,9 +17,9 @@
 // comes from the limbs, so each tick every limb's joints are the analytic IK (planner/kinematics)
 // of its hook target relative to the desired torso pose; the latched limbs, fixed at their bars,
 // carry the torso there. Feedback: the moving limb reaches from the measured torso pose (from
-// where the torso really is), and while it settles and latches its measured hook position error
-// is integrated into its target (servo sag of a free limb, `hook_gain`); a hook that was holding and is no longer latched (overload) fails
-// the segment with latch_failed.
+// where the torso really is), optionally (`hook_gain`) its measured hook position error is
+// integrated into its target while it settles and latches; a hook that was holding and is no
+// longer latched (overload) fails the segment with latch_failed.
 //
 // Success: every target of the last grasp reached (hook site within `reach_tolerance`, by FK of
 // the measured state) and latched where `hooked` says so.
@@ -36,19 +36,19 @@
 namespace hmp::controllers {
 
 struct LadderConfig {
-  double release_time = 0.3;     // s after a release before the limb moves
-  double lift_time = 0.8;        // s
-  double move_time = 1.5;        // s
-  double seat_time = 0.8;        // s
-  double settle_time = 0.5;      // s after seating before latching
-  double latch_timeout = 1.5;    // s of latch retries
-  double torso_time = 1.5;       // s for a torso shift between limb moves
-  double clearance = 0.06;       // m, hook above the bar while moving
-  double standoff = 0.08;        // m, hook away from the ladder while moving
-  double torso_back = 0.6;       // m, torso frame behind the mean hook target (knees clear)
-  double torso_up = -0.15;       // m, torso frame above the mean hook target
+  double release_time = 0.3;      // s after a release before the limb moves
+  double lift_time = 0.8;         // s
+  double move_time = 1.5;         // s
+  double seat_time = 0.8;         // s
+  double settle_time = 0.5;       // s after seating before latching
+  double latch_timeout = 1.5;     // s of latch retries
+  double torso_time = 1.5;        // s for a torso shift between limb moves
+  double clearance = 0.06;        // m, hook above the bar while moving
+  double standoff = 0.08;         // m, hook away from the ladder while moving
+  double torso_back = 0.6;        // m, torso frame behind the mean hook target (knees clear)
+  double torso_up = -0.15;        // m, torso frame above the mean hook target
   double reach_tolerance = 0.03;  // m, hook site to target at the end
-  double max_limb_step = 0.75;   // m, one limb's target change between grasps (reach check)
+  double max_limb_step = 0.75;    // m, one limb's target change between grasps (reach check)
   // 1/s, servo sag correction of the holding limbs. Off: with three or four hooks latched the
   // limbs form closed chains, and integrators on every joint wind up against each other into
   // internal forces (measured: a 2.5 kN hook overload while a leg moved, with 2/s).
@@ -101,9 +101,9 @@ class LadderController : public SegmentController {
   mutable planner::KinematicsData fk_;
 
   std::vector<planner::LadderGrasp> grasps_;
-  int waypoint_ = 0;                 // the grasp being executed
-  std::vector<Move> moves_;          // pending limb moves of this grasp
-  planner::LadderGrasp current_;     // targets held now (updated as limbs arrive)
+  int waypoint_ = 0;              // the grasp being executed
+  std::vector<Move> moves_;       // pending limb moves of this grasp
+  planner::LadderGrasp current_;  // targets held now (updated as limbs arrive)
   Phase phase_ = Phase::kTorso;
   double phase_start_ = 0.0;
   bool started_ = false;

@@ -9,19 +9,26 @@ using planner::Segment;
 
 const char* ToString(MetaStatus status) {
   switch (status) {
-    case MetaStatus::kIdle: return "idle";
-    case MetaStatus::kRunning: return "running";
-    case MetaStatus::kSucceeded: return "succeeded";
-    case MetaStatus::kFailed: return "failed";
+    case MetaStatus::kIdle:
+      return "idle";
+    case MetaStatus::kRunning:
+      return "running";
+    case MetaStatus::kSucceeded:
+      return "succeeded";
+    case MetaStatus::kFailed:
+      return "failed";
   }
   return "?";
 }
 
 const char* ToString(ControllerStatus status) {
   switch (status) {
-    case ControllerStatus::kRunning: return "running";
-    case ControllerStatus::kSucceeded: return "succeeded";
-    case ControllerStatus::kFailed: return "failed";
+    case ControllerStatus::kRunning:
+      return "running";
+    case ControllerStatus::kSucceeded:
+      return "succeeded";
+    case ControllerStatus::kFailed:
+      return "failed";
   }
   return "?";
 }
@@ -31,8 +38,7 @@ void MetaController::Register(std::shared_ptr<SegmentController> controller) {
   controllers_[r] = std::move(controller);
 }
 
-void MetaController::RegisterValidator(Representation representation,
-                                       SegmentValidator validator) {
+void MetaController::RegisterValidator(Representation representation, SegmentValidator validator) {
   validators_[representation] = std::move(validator);
 }
 
@@ -44,9 +50,9 @@ ControllerResult MetaController::CheckSegment(const Segment& segment,
                                               const std::string& where) const {
   const char* mode = planner::ToString(segment.representation());
   if (segment.empty()) {
-    return ControllerResult::Failed(reason::kInvalidSegment,
-                                    where + ": empty " + mode + " segment (give it waypoints or "
-                                                                "leave it out)");
+    return ControllerResult::Failed(reason::kInvalidSegment, where + ": empty " + mode +
+                                                                 " segment (give it waypoints or "
+                                                                 "leave it out)");
   }
   if (!segment.executable) {
     return ControllerResult::Failed(
@@ -56,9 +62,8 @@ ControllerResult MetaController::CheckSegment(const Segment& segment,
             "full-body motion)");
   }
   if (!Handles(segment.representation())) {
-    return ControllerResult::Failed(
-        reason::kInvalidSegment,
-        where + ": no controller registered for " + mode + " segments");
+    return ControllerResult::Failed(reason::kInvalidSegment,
+                                    where + ": no controller registered for " + mode + " segments");
   }
   auto v = validators_.find(segment.representation());
   if (v != validators_.end()) {
@@ -96,8 +101,8 @@ ControllerResult MetaController::Start(const planner::HybridPath& path) {
   running_ = false;
   final_ = {};
   if (path.segments.empty()) {
-    return Fail(ControllerResult::Failed(reason::kInvalidSegment,
-                                         "empty path: no segments to execute"));
+    return Fail(
+        ControllerResult::Failed(reason::kInvalidSegment, "empty path: no segments to execute"));
   }
   const planner::PathStatus valid = planner::ValidatePath(path);
   if (!valid.ok()) {
@@ -114,9 +119,8 @@ ControllerResult MetaController::Start(const planner::HybridPath& path) {
 
 ControllerResult MetaController::Append(const Segment& segment) {
   if (status_ == MetaStatus::kFailed) {
-    return ControllerResult::Failed(reason::kInvalidSegment,
-                                    "append refused: the run already stopped (" + final_.reason +
-                                        ")");
+    return ControllerResult::Failed(
+        reason::kInvalidSegment, "append refused: the run already stopped (" + final_.reason + ")");
   }
   planner::HybridPath one;
   one.segments.push_back(segment);
@@ -154,9 +158,9 @@ ControllerResult MetaController::AppendPath(const planner::HybridPath& path) {
 ControllerResult MetaController::Tick(RobotInterface& robot) {
   if (status_ == MetaStatus::kFailed) return final_;
   if (status_ == MetaStatus::kSucceeded || status_ == MetaStatus::kIdle) {
-    return status_ == MetaStatus::kSucceeded ? ControllerResult::Succeeded()
-                                             : ControllerResult::Failed(reason::kInvalidSegment,
-                                                                        "no path started");
+    return status_ == MetaStatus::kSucceeded
+               ? ControllerResult::Succeeded()
+               : ControllerResult::Failed(reason::kInvalidSegment, "no path started");
   }
   const RobotState& state = robot.State();
   if (!running_) {
@@ -183,8 +187,8 @@ ControllerResult MetaController::Tick(RobotInterface& robot) {
       r.reason = accepted.reason;
       r.message = accepted.message;
       r.end_time = state.time;
-      accepted.message = "segment " + std::to_string(r.index) + " (" + r.representation +
-                         ", " + r.controller + ") refused: " + accepted.message;
+      accepted.message = "segment " + std::to_string(r.index) + " (" + r.representation + ", " +
+                         r.controller + ") refused: " + accepted.message;
       return Fail(std::move(accepted));
     }
   }

@@ -28,8 +28,8 @@ struct SegmentReport {
   std::string controller;      // Name() of the controller that ran it; empty if none
   int waypoints = 0;           // including any appended while it ran
   ControllerStatus status = ControllerStatus::kRunning;
-  std::string reason;   // reason::k* on failure
-  std::string message;  // detail on failure
+  std::string reason;        // reason::k* on failure
+  std::string message;       // detail on failure
   double start_time = -1.0;  // s, robot time of dispatch; -1 if never dispatched
   double end_time = -1.0;    // s, robot time of success or failure; -1 while running
 };

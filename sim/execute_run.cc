@@ -13,8 +13,8 @@
 #include <random>
 #include <thread>
 
-#include "controllers/joint_trajectory_controller.h"
 #include "controllers/crawl_controller.h"
+#include "controllers/joint_trajectory_controller.h"
 #include "controllers/ladder_controller.h"
 #include "controllers/walking_controller.h"
 #include "planner/kinematics/robot_model.h"
@@ -48,10 +48,14 @@ struct ModeBounds {
 };
 ModeBounds BoundsFor(Representation mode) {
   switch (mode) {
-    case Representation::kBiped: return {0.45, 0.7};
-    case Representation::kCrawl: return {0.30, 0.7};
-    case Representation::kLadder: return {0.30, 0.7};
-    case Representation::kFullBody: return {0.20, 0.7};
+    case Representation::kBiped:
+      return {0.45, 0.7};
+    case Representation::kCrawl:
+      return {0.30, 0.7};
+    case Representation::kLadder:
+      return {0.30, 0.7};
+    case Representation::kFullBody:
+      return {0.20, 0.7};
   }
   return {0.3, 0.7};
 }
@@ -150,9 +154,12 @@ double ErrorToLastWaypoint(const Simulation& sim, const planner::HybridPath& pat
 double GoalToleranceFor(const ExecuteOptions& o, Representation r) {
   switch (r) {
     case Representation::kBiped:
-    case Representation::kCrawl: return o.goal_tolerance;
-    case Representation::kLadder: return o.ladder_goal_tolerance;
-    case Representation::kFullBody: return o.fullbody_goal_tolerance;
+    case Representation::kCrawl:
+      return o.goal_tolerance;
+    case Representation::kLadder:
+      return o.ladder_goal_tolerance;
+    case Representation::kFullBody:
+      return o.fullbody_goal_tolerance;
   }
   return o.goal_tolerance;
 }
@@ -209,8 +216,7 @@ bool OnGoalSupport(const Simulation& sim, const planner::WorldModel& world,
     const auto support = world.SupportHeightAt(p.x(), p.y(), 0.0, p.z() + 0.1);
     if (!support || std::abs(*support - goal_z) > 0.03 || std::abs(p.z() - goal_z) > 0.05) {
       *why = std::string(kLimbNames[LimbIndex(leg)]) + " sole at z=" + std::to_string(p.z()) +
-             " is not on the support of goal " + goal_name + " (z=" + std::to_string(goal_z) +
-             ")";
+             " is not on the support of goal " + goal_name + " (z=" + std::to_string(goal_z) + ")";
       return false;
     }
   }
@@ -251,7 +257,8 @@ nlohmann::json ExecuteResult::ToJson() const {
       {"keyframe", keyframe},
       {"perturbation", perturbation.ToJson()},
       {"final_torso",
-       {{"position", {final_torso_position.x(), final_torso_position.y(), final_torso_position.z()}},
+       {{"position",
+         {final_torso_position.x(), final_torso_position.y(), final_torso_position.z()}},
         {"rpy", {final_torso_rpy.x(), final_torso_rpy.y(), final_torso_rpy.z()}}}},
       {"error_to_last_waypoint", error_to_last_waypoint},
       {"error_measure", error_measure},
@@ -273,9 +280,15 @@ double ExecuteBudget(const planner::HybridPath& path) {
   double budget = 20.0;
   for (const planner::Segment& s : path.segments) {
     switch (s.representation()) {
-      case Representation::kBiped: budget += 8.0 * s.size(); break;
-      case Representation::kCrawl: budget += 12.0 * s.size(); break;
-      case Representation::kLadder: budget += 30.0 * s.size(); break;
+      case Representation::kBiped:
+        budget += 8.0 * s.size();
+        break;
+      case Representation::kCrawl:
+        budget += 12.0 * s.size();
+        break;
+      case Representation::kLadder:
+        budget += 30.0 * s.size();
+        break;
       case Representation::kFullBody:
         for (const auto& w : s.As<planner::FullBodyWaypoint>()) {
           budget += w.duration ? *w.duration + 4.0 : 6.0;
@@ -323,7 +336,8 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   // mj_loadXML keeps global parser state in MuJoCo 2.2: one load at a time across bench threads.
   static std::mutex load_mutex;
   std::unique_lock<std::mutex> load_lock(load_mutex);
-  Simulation sim(LoadWorldWithLatches(options.world, (root / "models/mhi_hook_latches.xml").string()));
+  Simulation sim(
+      LoadWorldWithLatches(options.world, (root / "models/mhi_hook_latches.xml").string()));
   load_lock.unlock();
   planner::WorldModel world;
   try {
@@ -378,20 +392,18 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
       throw InputError(options.controller_config + ": " + e.what());
     }
   }
-  auto joint_trajectory =
-      std::make_shared<controllers::JointTrajectoryController>(jt_config, robot.Limits(),
-                                                           &robot_model);
-  auto ladder = std::make_shared<controllers::LadderController>(ladder_config, robot_model,
-                                                                robot.Limits());
+  auto joint_trajectory = std::make_shared<controllers::JointTrajectoryController>(
+      jt_config, robot.Limits(), &robot_model);
+  auto ladder =
+      std::make_shared<controllers::LadderController>(ladder_config, robot_model, robot.Limits());
   controllers::MetaController meta;
   meta.Register(std::make_shared<controllers::WalkingController>(walking_config, robot_model));
   meta.Register(std::make_shared<controllers::CrawlController>(crawl_config, robot_model));
   meta.Register(joint_trajectory);
   meta.Register(ladder);
-  meta.RegisterValidator(Representation::kFullBody, [jt = joint_trajectory.get()](
-                                                        const planner::Segment& s) {
-    return jt->Validate(s);
-  });
+  meta.RegisterValidator(
+      Representation::kFullBody,
+      [jt = joint_trajectory.get()](const planner::Segment& s) { return jt->Validate(s); });
   meta.RegisterValidator(Representation::kLadder,
                          [l = ladder.get()](const planner::Segment& s) { return l->Validate(s); });
 
@@ -451,10 +463,10 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
     // Tilt reference of the running segment; between segments (and after the last) the one of
     // the segment that just ended.
     if (meta.current_index() >= 0) {
-      reference = mode == Representation::kFullBody
-                      ? joint_trajectory->PlannedRootOrientation(
-                            joint_trajectory->SegmentTime(sim.time()))
-                      : ModeReference(mode, sim.TorsoOrientation());
+      reference =
+          mode == Representation::kFullBody
+              ? joint_trajectory->PlannedRootOrientation(joint_trajectory->SegmentTime(sim.time()))
+              : ModeReference(mode, sim.TorsoOrientation());
     }
     const FallReport fall = CheckModeFall(sim, mode, reference);
     if (fall.fallen) {
@@ -472,21 +484,22 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
       const Eigen::Vector3d planned = joint_trajectory->PlannedRootPosition(ts);
       const mjData* d = sim.data();
       const int rb = sim.robot().root_body;
-      spdlog::debug("t={:.2f} torso ({:.3f} {:.3f} {:.3f}) planned ({:.3f} {:.3f} {:.3f}) com "
-                    "({:.3f} {:.3f}) joint_err {:.3f}",
-                    sim.time(), sim.TorsoPosition().x(), sim.TorsoPosition().y(),
-                    sim.TorsoPosition().z(), planned.x(), planned.y(), planned.z(),
-                    d->subtree_com[3 * rb], d->subtree_com[3 * rb + 1],
-                    joint_trajectory->last_joint_error());
+      spdlog::debug(
+          "t={:.2f} torso ({:.3f} {:.3f} {:.3f}) planned ({:.3f} {:.3f} {:.3f}) com "
+          "({:.3f} {:.3f}) joint_err {:.3f}",
+          sim.time(), sim.TorsoPosition().x(), sim.TorsoPosition().y(), sim.TorsoPosition().z(),
+          planned.x(), planned.y(), planned.z(), d->subtree_com[3 * rb], d->subtree_com[3 * rb + 1],
+          joint_trajectory->last_joint_error());
       const int ls = sim.robot().sole_site[0];
       const auto& st = robot.State();
       const controllers::JointVector ref = joint_trajectory->ReferenceAt(ts);
-      spdlog::debug("   sole ({:.3f} {:.3f} {:.3f}) leg err hp {:.3f} kn {:.3f} ap {:.3f} arm sp {:.3f} "
-                    "contacts {} {} {} {}",
-                    d->site_xpos[3 * ls], d->site_xpos[3 * ls + 1], d->site_xpos[3 * ls + 2],
-                    ref[2] - st.q[2], ref[3] - st.q[3], ref[4] - st.q[4], ref[16] - st.q[16],
-                    st.contacts[0].in_contact, st.contacts[1].in_contact, st.contacts[2].in_contact,
-                    st.contacts[3].in_contact);
+      spdlog::debug(
+          "   sole ({:.3f} {:.3f} {:.3f}) leg err hp {:.3f} kn {:.3f} ap {:.3f} arm sp {:.3f} "
+          "contacts {} {} {} {}",
+          d->site_xpos[3 * ls], d->site_xpos[3 * ls + 1], d->site_xpos[3 * ls + 2],
+          ref[2] - st.q[2], ref[3] - st.q[3], ref[4] - st.q[4], ref[16] - st.q[16],
+          st.contacts[0].in_contact, st.contacts[1].in_contact, st.contacts[2].in_contact,
+          st.contacts[3].in_contact);
     }
     record();
     if (sim.time() > budget) {
@@ -564,13 +577,15 @@ std::vector<BenchFixtureResult> RunBenchControllers(const BenchOptions& options,
       throw InputError(e.what());
     }
     if (path.metadata.world_file.empty()) {
-      throw InputError(options.fixtures[f] + ": metadata.world_file is empty: the bench needs the "
-                                             "fixture's world");
+      throw InputError(options.fixtures[f] +
+                       ": metadata.world_file is empty: the bench needs the "
+                       "fixture's world");
     }
     results[f].name = fs::path(options.fixtures[f]).stem().string();
     results[f].world = path.metadata.world_file;
     paths.push_back(std::move(path));
-    for (int s = 1; s <= options.seeds; ++s) jobs.push_back({static_cast<int>(f), static_cast<std::uint64_t>(s)});
+    for (int s = 1; s <= options.seeds; ++s)
+      jobs.push_back({static_cast<int>(f), static_cast<std::uint64_t>(s)});
   }
   std::vector<ExecuteResult> runs(jobs.size());
   std::vector<std::string> errors(jobs.size());

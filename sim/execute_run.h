@@ -38,12 +38,12 @@ struct ExecuteOptions {
   std::optional<std::uint64_t> seed;  // none: the nominal start, model and gains
   std::string controller_config;      // YAML with per-controller sections; empty: defaults
   std::optional<RecorderOptions> recording;
-  std::string source_dir = ".";       // where models/ lives (URDF twin, latch file)
-  std::string keyframe;               // start posture; empty: path metadata, else "stand"
-  double control_period = 0.002;      // s
-  double hold_time = 1.0;             // s held after the last segment before judging
-  double max_sim_time = 0.0;          // s; 0: a budget from the path (see ExecuteBudget)
-  double goal_tolerance = 0.05;       // m, walking and crawling
+  std::string source_dir = ".";           // where models/ lives (URDF twin, latch file)
+  std::string keyframe;                   // start posture; empty: path metadata, else "stand"
+  double control_period = 0.002;          // s
+  double hold_time = 1.0;                 // s held after the last segment before judging
+  double max_sim_time = 0.0;              // s; 0: a budget from the path (see ExecuteBudget)
+  double goal_tolerance = 0.05;           // m, walking and crawling
   double fullbody_goal_tolerance = 0.10;  // m, torso vs the last full-body root
   double ladder_goal_tolerance = 0.05;    // m, hook sites vs the last grasp's targets
   HookLatchConfig latch;
@@ -66,8 +66,8 @@ struct ExecuteResult {
   Perturbation perturbation;
   Eigen::Vector3d final_torso_position = Eigen::Vector3d::Zero();
   Eigen::Vector3d final_torso_rpy = Eigen::Vector3d::Zero();  // roll, pitch, yaw (RootPose's)
-  double error_to_last_waypoint = -1.0;  // m
-  std::string error_measure;             // what was compared, e.g. "com_xy"
+  double error_to_last_waypoint = -1.0;                       // m
+  std::string error_measure;                                  // what was compared, e.g. "com_xy"
   bool fallen = false;
   std::string fall_reason;
   double fall_time = -1.0;
@@ -114,9 +114,9 @@ struct BenchFixtureResult {
   int runs = 0;
   int successes = 0;
   double success_rate = 0.0;
-  double realtime_factor = 0.0;  // mean over runs
-  double sim_time = 0.0;         // mean, s
-  double wall_time = 0.0;        // mean, s
+  double realtime_factor = 0.0;         // mean over runs
+  double sim_time = 0.0;                // mean, s
+  double wall_time = 0.0;               // mean, s
   double error_to_last_waypoint = 0.0;  // mean, m
   std::map<std::string, int> reasons;   // failure reason -> count
   nlohmann::json ToJson() const;

@@ -61,8 +61,8 @@ void HookLatch::Log(Limb limb, const char* event, int bar, double distance, doub
   e.bar = bar >= 0 ? bars_[bar].name : "";
   e.distance = std::isfinite(distance) ? distance : -1.0;
   e.force = force;
-  spdlog::debug("latch t={:.3f} {} {} bar={} distance={:.4f} force={:.1f}", e.time, e.limb,
-                e.event, e.bar, e.distance, e.force);
+  spdlog::debug("latch t={:.3f} {} {} bar={} distance={:.4f} force={:.1f}", e.time, e.limb, e.event,
+                e.bar, e.distance, e.force);
   events_.push_back(std::move(e));
 }
 

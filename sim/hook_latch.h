@@ -12,10 +12,9 @@
 // limb, bar, distance and force; refusals once per series of retries.
 
 #include <array>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "controllers/robot_interface.h"
 #include "planner/world/world_model.h"
@@ -32,10 +31,10 @@ struct HookLatchConfig {
 };
 
 struct LatchEvent {
-  double time = 0.0;   // s
-  std::string limb;    // "left_arm", ...
-  std::string event;   // "latch", "refused", "release", "overload"
-  std::string bar;     // rung/handrail name (nearest bar for refusals); empty if none
+  double time = 0.0;      // s
+  std::string limb;       // "left_arm", ...
+  std::string event;      // "latch", "refused", "release", "overload"
+  std::string bar;        // rung/handrail name (nearest bar for refusals); empty if none
   double distance = 0.0;  // m, hook site to the bar axis when the event happened
   double force = 0.0;     // N, constraint force (release/overload); 0 for latch/refused
   nlohmann::json ToJson() const;
@@ -71,7 +70,7 @@ class HookLatch {
   std::vector<planner::Bar> bars_;
   HookLatchConfig config_;
   bool available_ = false;
-  std::array<int, kNumLimbs> eq_{};   // equality ids
+  std::array<int, kNumLimbs> eq_{};  // equality ids
   std::array<bool, kNumLimbs> latched_{};
   std::array<bool, kNumLimbs> refusing_{};  // last request refused (logged once per series)
   std::array<int, kNumLimbs> bar_of_{};

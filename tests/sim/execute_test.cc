@@ -1,8 +1,6 @@
 // hmp execute end to end: fixtures succeed from the physics state on fixed seeds, bad paths are
 // refused before anything moves, and the hook latch obeys its 2 cm radius and rated load.
 
-#include "sim/execute_run.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +9,7 @@
 
 #include "controllers/stand_controller.h"
 #include "planner/path/path_json.h"
+#include "sim/execute_run.h"
 #include "sim/hook_latch.h"
 #include "sim/sim_robot_interface.h"
 #include "sim/world_loader.h"
@@ -42,12 +41,16 @@ void ExpectSucceedsOnSeeds(const std::string& fixture) {
   }
 }
 
-TEST(ExecuteTest, StandCrawlStandSucceedsOnThreeSeeds) { ExpectSucceedsOnSeeds("stand_crawl_stand"); }
+TEST(ExecuteTest, StandCrawlStandSucceedsOnThreeSeeds) {
+  ExpectSucceedsOnSeeds("stand_crawl_stand");
+}
 
 // Ladder and stairs do not execute reliably yet (see the controller report in the README); their
 // tests stay here, disabled, so the gap is visible and the check is ready.
 TEST(ExecuteTest, DISABLED_StairsUpSucceedsOnThreeSeeds) { ExpectSucceedsOnSeeds("stairs_up"); }
-TEST(ExecuteTest, DISABLED_LadderClimbSucceedsOnThreeSeeds) { ExpectSucceedsOnSeeds("ladder_climb"); }
+TEST(ExecuteTest, DISABLED_LadderClimbSucceedsOnThreeSeeds) {
+  ExpectSucceedsOnSeeds("ladder_climb");
+}
 
 // A refused path: rejected, nothing simulated.
 void ExpectRejected(const planner::HybridPath& path, const std::string& needle) {
@@ -177,8 +180,8 @@ TEST(HookLatchTest, RefusesFartherThanTwoCentimetres) {
   LatchRig rig(0.025);
   EXPECT_EQ(rig.robot->RequestLatch(Limb::kLeftArm), controllers::LatchResult::kTooFar);
   EXPECT_FALSE(rig.latch->latched(Limb::kLeftArm));
-  EXPECT_EQ(rig.sim.model()->eq_active[mj_name2id(rig.sim.model(), mjOBJ_EQUALITY,
-                                                  "left_arm_hook_latch")],
+  EXPECT_EQ(rig.sim.model()
+                ->eq_active[mj_name2id(rig.sim.model(), mjOBJ_EQUALITY, "left_arm_hook_latch")],
             0);
   ASSERT_EQ(rig.latch->events().size(), 1u);
   EXPECT_EQ(rig.latch->events()[0].event, "refused");
@@ -208,7 +211,8 @@ TEST(HookLatchTest, WorldWithoutLatchFileGetsItAtLoad) {
   Simulation sim(LoadWorldWithLatches(test::SourcePath("worlds/ladder.xml"),
                                       test::SourcePath("models/mhi_hook_latches.xml")));
   for (int l = 0; l < kNumLimbs; ++l) {
-    const int eq = mj_name2id(sim.model(), mjOBJ_EQUALITY, HookLatchName(static_cast<Limb>(l)).c_str());
+    const int eq =
+        mj_name2id(sim.model(), mjOBJ_EQUALITY, HookLatchName(static_cast<Limb>(l)).c_str());
     ASSERT_GE(eq, 0);
     EXPECT_EQ(sim.model()->eq_active[eq], 0);
   }

@@ -130,8 +130,8 @@ TEST(MetaControllerTest, DispatchesSegmentsInOrderToTheirControllers) {
   EXPECT_EQ(r.status, ControllerStatus::kSucceeded);
   EXPECT_EQ(f.meta.status(), MetaStatus::kSucceeded);
   const std::vector<std::string> expected = {
-      "walk:accept:2",   "walk:done",   "joints:accept:1", "joints:done",  "crawl:accept:3",
-      "crawl:done",      "joints:accept:2", "joints:done", "ladder:accept:1", "ladder:done"};
+      "walk:accept:2", "walk:done",       "joints:accept:1", "joints:done",     "crawl:accept:3",
+      "crawl:done",    "joints:accept:2", "joints:done",     "ladder:accept:1", "ladder:done"};
   EXPECT_EQ(f.log, expected);
   ASSERT_EQ(f.meta.reports().size(), 5u);
   const std::vector<std::string> modes = {"biped", "fullbody", "crawl", "fullbody", "ladder"};
@@ -225,8 +225,7 @@ TEST(MetaControllerTest, UnhandledNonExecutableOrInvalidSegmentsAreRejectedBefor
     only_joints.Register(f.joints);
     const ControllerResult r = only_joints.Start(PathOf({Fullbody(1), Ladder(1)}));
     EXPECT_EQ(r.status, ControllerStatus::kFailed);
-    EXPECT_NE(r.message.find("segments[1]: no controller registered for ladder"),
-              std::string::npos)
+    EXPECT_NE(r.message.find("segments[1]: no controller registered for ladder"), std::string::npos)
         << r.message;
     EXPECT_EQ(only_joints.Tick(f.robot).status, ControllerStatus::kFailed);
     EXPECT_EQ(f.robot.commands, 0);

@@ -23,9 +23,11 @@ Command AddBenchControllersCommand(CLI::App& app) {
       "bench-controllers",
       "Execute every path fixture over N perturbed seeds (pose, friction, gains); success rates");
   cmd->add_option("--seeds", a->seeds, "seeds per fixture (1..N)")
-      ->capture_default_str()->check(CLI::Range(1, 100000));
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   cmd->add_option("--jobs", a->jobs, "worker threads, one Simulation each")
-      ->capture_default_str()->check(CLI::Range(1, 64));
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
   cmd->add_flag("--json", a->json, "print JSON instead of the table");
   cmd->add_option("--fixtures-dir", a->fixtures_dir, "folder of *.json path fixtures")
       ->capture_default_str();
@@ -64,7 +66,8 @@ Command AddBenchControllersCommand(CLI::App& app) {
                    name.c_str(), rate, (total - done) / std::max(1e-9, rate));
     };
     const auto results = sim::RunBenchControllers(options, progress);
-    nlohmann::json doc = {{"seeds", a->seeds}, {"jobs", a->jobs}, {"fixtures", nlohmann::json::array()}};
+    nlohmann::json doc = {
+        {"seeds", a->seeds}, {"jobs", a->jobs}, {"fixtures", nlohmann::json::array()}};
     for (const auto& r : results) doc["fixtures"].push_back(r.ToJson());
     if (a->json) {
       std::cout << doc.dump(2) << "\n";
@@ -75,8 +78,8 @@ Command AddBenchControllersCommand(CLI::App& app) {
         std::string failures;
         for (const auto& [why, n] : r.reasons) failures += why + ":" + std::to_string(n) + " ";
         std::printf("%-20s %-20s %5d %7.0f%% %8.1fx %9.1f %9.3f  %s\n", r.name.c_str(),
-                    r.world.c_str(), r.runs, 100.0 * r.success_rate, r.realtime_factor,
-                    r.sim_time, r.error_to_last_waypoint, failures.c_str());
+                    r.world.c_str(), r.runs, 100.0 * r.success_rate, r.realtime_factor, r.sim_time,
+                    r.error_to_last_waypoint, failures.c_str());
       }
     }
     for (const auto& r : results) {

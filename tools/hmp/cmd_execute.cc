@@ -33,9 +33,14 @@ Command AddExecuteCommand(CLI::App& app) {
   cmd->add_option("--keyframe", a->keyframe, "start posture (default: the path's metadata)");
   cmd->add_option("--video", a->video, "MP4 to record (H.264, yuv420p)");
   cmd->add_option("--fps", a->fps, "video frames per simulated second")
-      ->capture_default_str()->check(CLI::Range(1.0, 240.0));
-  cmd->add_option("--width", a->width, "video width")->capture_default_str()->check(CLI::Range(16, 4096));
-  cmd->add_option("--height", a->height, "video height")->capture_default_str()->check(CLI::Range(16, 4096));
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 240.0));
+  cmd->add_option("--width", a->width, "video width")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 4096));
+  cmd->add_option("--height", a->height, "video height")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 4096));
   cmd->add_option("--camera", a->camera, "'tracking', 'free' or a world camera name")
       ->capture_default_str();
   cmd->add_option("--metrics", a->metrics, "write metrics JSON here (also printed)");
