@@ -107,6 +107,8 @@ WalkingConfig WalkingConfig::FromYamlFile(const std::string& path) {
       std::copy(kp.begin(), kp.end(), c.servo_kp.begin());
     }
     ReadIfPresent(n, "max_feedforward", &c.max_feedforward);
+    ReadIfPresent(n, "feedforward_scale", &c.feedforward_scale);
+    ReadIfPresent(n, "joint_damping_time", &c.joint_damping_time);
     ReadIfPresent(n, "nominal_width", &c.nominal_width);
     ReadIfPresent(n, "max_step_length", &c.max_step_length);
     ReadIfPresent(n, "min_foot_separation", &c.min_foot_separation);
@@ -496,11 +498,18 @@ JointVector WalkingController::ComputeCommand(const RobotState& s, double dt) {
         planner::LimbJoints qe = q;
         qe[j] += kEps;
         const Eigen::Vector3d column = (planner::LimbFk(model_, kLegs[i], qe) * point - p0) / kEps;
-        const double tau = -column.dot(force);
+        const double tau = -config_.feedforward_scale * column.dot(force);
         command[base + j] += std::clamp(tau / config_.servo_kp[j], -config_.max_feedforward,
                                         config_.max_feedforward);
       }
     }
+  }
+  // Extra joint damping through the position servos (tau = -kp * joint_damping_time * qd): the
+  // model's own joint damping leaves the 150 kg body's sway on stiff servos lightly damped.
+  for (Limb leg : kLegs) {
+    const int base = LimbIndex(leg) * kJointsPerLimb;
+    command.segment<kJointsPerLimb>(base) -=
+        config_.joint_damping_time * s.qd.segment<kJointsPerLimb>(base);
   }
   return command;
 }

@@ -66,9 +66,13 @@ struct WalkingConfig {
   double hip_kp = 0.4;
   double hip_kd = 0.04;
   double max_tilt_correction = 0.2;  // rad
-  bool sag_feedforward = true;       // static load compensation from the contact forces
+  bool sag_feedforward = true;       // static load compensation from the planned load share
   std::array<double, 7> servo_kp = {2000, 2500, 2500, 2500, 1500, 1500, 600};  // N m/rad per joint
   double max_feedforward = 0.25;  // rad, clamp per joint
+  // Fraction of the modelled sag that is fed forward. Over-compensating destabilises the stance
+  // (measured: +10% servo-gain error falls, -10% walks), so stay below 1 for gain uncertainty.
+  double feedforward_scale = 0.8;
+  double joint_damping_time = 0.01;  // s, leg joint velocity feedback (damping = kp * this)
   // Reachability (Accept/Append refuse with waypoint_unreachable beyond these).
   double nominal_width = 0.22;        // m, sole-to-sole distance of the stance posture
   double max_step_length = 0.30;      // m, active foot from its nominal spot beside the pivot

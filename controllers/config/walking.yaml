@@ -23,6 +23,8 @@ walking:
   sag_feedforward: true
   servo_kp: [2000, 2500, 2500, 2500, 1500, 1500, 600]  # the model's position-servo gains
   max_feedforward: 0.25
+  feedforward_scale: 0.8  # fraction of the modelled sag fed forward (over-compensation tips it)
+  joint_damping_time: 0.01  # s, extra leg joint damping through the servos
   max_step_length: 0.30   # m, active foot from its nominal spot beside the pivot
   max_relative_yaw: 0.5236  # rad
   max_swing_yaw: 1.0472     # rad
