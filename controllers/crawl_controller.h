@@ -21,7 +21,9 @@
 // Closed loop every tick on the measured state: PI on the measured COM (URDF FK of the measured
 // torso pose and joints) in x, y and z moves the commanded body; the measured body tilt against
 // the crawl orientation rotates the commanded body the other way (the limbs push it back); the
-// planned weight share of each supporting limb gives a servo-sag feedforward (tau/kp).
+// planned weight share of each supporting limb gives a servo-sag feedforward (tau/kp); a
+// swinging sole is oriented from the measured torso so that it lands flat (its hook has 7 mm of
+// clearance below a flat sole). Limb joints: analytic per-limb IK of planner/kinematics.
 //
 // Construct with CrawlController(CrawlConfig, const planner::RobotModel&); the model must outlive
 // the controller.

@@ -8,7 +8,7 @@
 // would be tracked poorly and leave little margin on a 13 cm wide sole. Quasi-statically the COM
 // is moved over the pivot (stance) foot while both feet hold, the other foot then swings slowly
 // (lift ~5 cm, land flat) while the COM stays over the stance sole, so the robot is statically
-// stable at every instant and a pause anywhere is safe. It is slower (about 2.5 s per step); the
+// stable at every instant and a pause anywhere is safe. It is slower (about 3.9 s per step); the
 // paper's steps of 2-24 cm and turns in place need no more.
 //
 // Per waypoint (pivot foot stays, the other foot moves to its pose):
@@ -22,12 +22,19 @@
 // torso position (within goal_tolerance of the mid-point of the last waypoint's feet).
 //
 // Closed loop every tick, from the measured state only (RobotState): the measured COM (URDF FK of
-// the measured torso pose and joints) is driven to the planned COM by a PI correction of the
-// commanded torso position; torso tilt feeds ankle (stance legs) and hip corrections as in the
-// stand controller; the measured foot contact forces give a static servo-sag feedforward
-// (q_cmd = q + tau/kp with tau = -J^T F) so the stance leg keeps its planned shape under load.
-// Leg joints come from the analytic per-limb IK of planner/kinematics for the desired torso pose
-// and the world poses of both soles; arms and head hold the posture the segment started in.
+// the measured torso pose and joints) is driven to the planned COM by a PID correction of the
+// commanded torso position (the D term damps the body's sway on the servos), and the measured
+// torso height above the stance soles by a PI; torso tilt feeds ankle (stance legs) and hip
+// corrections as in the stand controller; the planned weight share of each sole (all of it on
+// the stance sole in single support, acting at the COM's ground projection) gives a static
+// servo-sag feedforward, q_cmd = q + s tau/kp with tau = -J^T F and s = feedforward_scale < 1
+// (over-compensation tips the stance; 0.8 walks at servo gains 0.85-1.15x the model's); leg joint
+// velocities add damping through the servos. Leg joints come from the analytic per-limb IK of
+// planner/kinematics (swivel 0) for the commanded torso pose and the world poses of both soles;
+// landed soles are re-anchored to where they measurably are; arms and head hold the posture the
+// segment started in. With 20 cm steps, 3 m take 60 s (3 m/min).
+//
+// Contacts: only the two sole plates touch the world (the tests check it every tick).
 //
 // Construct with WalkingController(WalkingConfig, const planner::RobotModel&); the model must
 // outlive the controller.
