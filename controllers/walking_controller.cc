@@ -117,6 +117,7 @@ WalkingConfig WalkingConfig::FromYamlFile(const std::string& path) {
     ReadIfPresent(n, "max_swing_yaw", &c.max_swing_yaw);
     ReadIfPresent(n, "max_step_height", &c.max_step_height);
     ReadIfPresent(n, "pivot_tolerance", &c.pivot_tolerance);
+    ReadIfPresent(n, "pivot_yaw_tolerance", &c.pivot_yaw_tolerance);
     ReadIfPresent(n, "goal_tolerance", &c.goal_tolerance);
     ReadIfPresent(n, "fall_tilt", &c.fall_tilt);
     ReadIfPresent(n, "fall_height", &c.fall_height);
@@ -154,7 +155,7 @@ bool WalkingController::CheckWaypoint(const FootstepWaypoint& w, const Foot& lef
   };
   const double pivot_moved = std::hypot(pivot.x - pivot_before.p.x(), pivot.y - pivot_before.p.y());
   if (pivot_moved > config_.pivot_tolerance ||
-      std::abs(WrapAngle(pivot.yaw - pivot_before.yaw)) > 0.1) {
+      std::abs(WrapAngle(pivot.yaw - pivot_before.yaw)) > config_.pivot_yaw_tolerance) {
     return unreachable("the pivot foot must stay put but is " + std::to_string(pivot_moved) +
                        " m from where that foot is (one foot moves per waypoint)");
   }

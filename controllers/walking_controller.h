@@ -89,6 +89,7 @@ struct WalkingConfig {
   double max_swing_yaw = 1.0472;      // rad (60 deg), heading change of the swinging foot
   double max_step_height = 0.03;      // m, |z| difference (even terrain only)
   double pivot_tolerance = 0.05;      // m, pivot foot vs where that foot is
+  double pivot_yaw_tolerance = 0.15;  // rad (lattice bins of 5 deg plus start perturbations)
   // Judging.
   double goal_tolerance = 0.05;  // m, torso xy to the mid-point of the last waypoint's feet
   double fall_tilt = 0.6;        // rad, torso tilt taken as a fall
