@@ -51,7 +51,7 @@ struct PlanQuery {
 
 struct PlannerOptions {
   double w1 = 5.0;
-  double w2 = 5.0;
+  double w2 = 10.0;
   double time_limit = 80.0;                 // s, wall clock of the search
   std::optional<std::int64_t> max_expansions;  // deterministic budget (tests)
   const std::atomic<bool>* stop_flag = nullptr;

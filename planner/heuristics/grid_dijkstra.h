@@ -88,6 +88,7 @@ class GridDistances {
  public:
   GridDistances(const LayeredGrid& grid, const std::vector<int>& goal_nodes,
                 const GridEdgeCost& cost);
+  explicit GridDistances(std::vector<float> values) : distance_(std::move(values)) {}
   double at(int node) const {
     return node < 0 ? std::numeric_limits<double>::infinity() : distance_[node];
   }

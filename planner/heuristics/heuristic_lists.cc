@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <queue>
+#include <utility>
 
 namespace hmp::planner {
 namespace {
@@ -15,6 +17,59 @@ int RungsToTop(const Ladder& ladder) {
     if (ladder.CanDismountTop(k)) return k;
   }
   return ladder.num_rungs();
+}
+
+// Dijkstra from the goal over two copies of the grid: standing (walking) and crawling, joined
+// at every node by kneeling / standing up. Walking may not enter crawl-only zones, crawling may
+// not take stairs. Returns {standing values, crawling values}. `walk` prices a standing edge.
+std::pair<std::vector<float>, std::vector<float>> TwoLayerDijkstra(
+    const LayeredGrid& grid, const std::vector<int>& goal_nodes, const CostModel& c,
+    const GridEdgeCost& walk) {
+  const int n = grid.num_nodes();
+  std::vector<double> d(2 * static_cast<std::size_t>(n), kInf);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  for (int g : goal_nodes) {
+    d[g] = 0.0;  // the goal is reached standing
+    open.push({0.0, g});
+  }
+  const double switch_cost = 0.5 * (c.kneel_time + c.stand_time);
+  auto relax = [&](int to, double value) {
+    if (value < d[to]) {
+      d[to] = value;
+      open.push({value, to});
+    }
+  };
+  while (!open.empty()) {
+    const auto [dist, v] = open.top();
+    open.pop();
+    if (dist > d[v]) continue;
+    const bool crawling = v >= n;
+    const int node = crawling ? v - n : v;
+    const std::uint8_t f = grid.flags(node);
+    if (!(f & LayeredGrid::kStair)) relax(crawling ? node : node + n, dist + switch_cost);
+    for (const LayeredGrid::Edge* e = grid.EdgesBegin(node); e != grid.EdgesEnd(node); ++e) {
+      const std::uint8_t g = grid.flags(e->to);
+      double cost = kInf;
+      if (crawling) {
+        if (e->ladder < 0 && !((f | g) & (LayeredGrid::kStair | LayeredGrid::kMarginal)) &&
+            std::abs(grid.NodePosition(node).z() - grid.NodePosition(e->to).z()) < 0.01) {
+          cost = e->length / c.max_crawl_speed;
+        }
+      } else if (!((f | g) & LayeredGrid::kNearZone)) {
+        cost = walk(grid, node, *e);
+      }
+      if (std::isfinite(cost)) relax(crawling ? e->to + n : e->to, dist + cost);
+    }
+  }
+  std::pair<std::vector<float>, std::vector<float>> out;
+  out.first.resize(n);
+  out.second.resize(n);
+  for (int i = 0; i < n; ++i) {
+    out.first[i] = static_cast<float>(d[i]);
+    out.second[i] = static_cast<float>(d[i + n]);
+  }
+  return out;
 }
 
 }  // namespace
@@ -51,27 +106,22 @@ std::shared_ptr<const GoalHeuristicGrids> MakeGoalHeuristicGrids(
                       (gr.flags(e.to) & LayeredGrid::kCrawlCore) && e.ladder < 0;
     return e.length / (slow ? c.max_crawl_speed : c.max_speed);
   };
+  // Standing edges of the guiding fields: walking 0.35 m/s, stairs 0.125 m/s, ladder links
+  // their climb; crawl-only zones are reached only through the crawling layer.
   auto nominal = [c, o](const LayeredGrid& gr, int from, const LayeredGrid::Edge& e) {
     if (e.ladder >= 0) {
       return c.mount_time + RungsToTop(gr.ladders()[e.ladder]) * c.rung_time + c.dismount_time;
     }
     const std::uint8_t a = gr.flags(from), b = gr.flags(e.to);
     if ((a | b) & LayeredGrid::kMarginal) return kInf;
-    const bool zone_a = a & LayeredGrid::kNearZone, zone_b = b & LayeredGrid::kNearZone;
-    double speed = o.walk_speed;
-    if (zone_a || zone_b) {
-      speed = c.max_crawl_speed;
-    } else if ((a | b) & LayeredGrid::kStair) {
-      speed = o.stair_speed;
-    }
-    double t = e.length / speed;
-    // Entering a zone means kneeling, leaving it standing up (symmetric: either direction).
-    if (zone_a != zone_b) t += 0.5 * (c.kneel_time + c.stand_time);
-    return t;
+    const double speed = ((a | b) & LayeredGrid::kStair) ? o.stair_speed : o.walk_speed;
+    return e.length / speed;
   };
   g->anchor = std::make_unique<GridDistances>(*grid, g->goal_nodes, anchor);
-  g->nominal = std::make_unique<GridDistances>(*grid, g->goal_nodes, nominal);
-  // Direction of descent of the nominal field.
+  auto two = TwoLayerDijkstra(*grid, g->goal_nodes, c, nominal);
+  g->nominal = std::make_unique<GridDistances>(std::move(two.first));
+  g->crawl = std::make_unique<GridDistances>(std::move(two.second));
+  // Direction of descent of the standing field.
   g->nominal_direction.assign(grid->num_nodes(), std::numeric_limits<float>::quiet_NaN());
   for (int n = 0; n < grid->num_nodes(); ++n) {
     const double here = g->nominal->at(n);
@@ -91,15 +141,19 @@ std::shared_ptr<const GoalHeuristicGrids> MakeGoalHeuristicGrids(
     g->nominal_direction[n] = static_cast<float>(std::atan2(d.y(), d.x()));
   }
   g->stair_edge = std::make_unique<GridDistances>(
-      *grid, g->goal_nodes, [nominal, o](const LayeredGrid& gr, int from, const LayeredGrid::Edge& e) {
-        const bool edge = e.ladder < 0 &&
-                          ((gr.flags(from) | gr.flags(e.to)) & LayeredGrid::kStairEdge);
-        return nominal(gr, from, e) * (edge ? o.stair_edge_factor : 1.0);
-      });
+      TwoLayerDijkstra(*grid, g->goal_nodes, c,
+                       [nominal, o](const LayeredGrid& gr, int from, const LayeredGrid::Edge& e) {
+                         const bool edge = e.ladder < 0 && ((gr.flags(from) | gr.flags(e.to)) &
+                                                            LayeredGrid::kStairEdge);
+                         return nominal(gr, from, e) * (edge ? o.stair_edge_factor : 1.0);
+                       })
+          .first);
   g->ladder = std::make_unique<GridDistances>(
-      *grid, g->goal_nodes, [nominal, o](const LayeredGrid& gr, int from, const LayeredGrid::Edge& e) {
-        return nominal(gr, from, e) + (e.ladder >= 0 ? o.ladder_penalty : 0.0);
-      });
+      TwoLayerDijkstra(*grid, g->goal_nodes, c,
+                       [nominal, o](const LayeredGrid& gr, int from, const LayeredGrid::Edge& e) {
+                         return nominal(gr, from, e) + (e.ladder >= 0 ? o.ladder_penalty : 0.0);
+                       })
+          .first);
   return g;
 }
 
@@ -165,7 +219,7 @@ double BipedHeadingHeuristic::Value(StateId id) {
 
 double CrawlComHeuristic::Value(StateId id) {
   if (graph_->RepresentationOf(id) != Representation::kCrawl) return kInf;
-  return grids_->FieldAt(*grids_->nominal, graph_->Reference(id));
+  return grids_->FieldAt(*grids_->crawl, graph_->Reference(id));
 }
 
 HeuristicSet MakePaperHeuristics(const MultiRepGraph* graph, const GoalHeuristicGrids* grids) {

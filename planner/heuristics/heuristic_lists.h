@@ -10,10 +10,12 @@
 //   ladder h4: 0 (expands ladder states in order of g)
 //   crawl  h5: grid cost of the COM (projected onto its support) on the nominal field
 //
-// The nominal field charges each grid edge its expected time: walking 0.35 m/s, stairs
-// 0.125 m/s, crawl-only zones at the crawl speed plus kneeling / standing where a zone boundary is
-// crossed, a ladder link its mount + rungs + dismount. It is not admissible (crawl speed in a
-// whole zone, where the robot may be standing at its edge), which is why h0 exists.
+// The nominal field is a Dijkstra over two copies of the grid, standing and crawling, joined at
+// every node by kneeling / standing up (12 s): standing edges cost walking (0.35 m/s) or stair
+// (0.125 m/s) time and may not enter crawl-only zones, crawling edges cost crawl time (1.5 m/min)
+// and may not take stairs, a ladder link costs its mount + rungs + dismount. Biped heuristics
+// read the standing layer, the crawl heuristic the crawling one. Not admissible (nominal speeds,
+// cells instead of footprints), which is why h0 exists.
 
 #include <memory>
 #include <vector>
@@ -49,7 +51,8 @@ struct GoalHeuristicGrids {
   GoalRegion goal;
   std::vector<int> goal_nodes;
   std::unique_ptr<GridDistances> anchor;      // lower-bound field
-  std::unique_ptr<GridDistances> nominal;     // h1, h5
+  std::unique_ptr<GridDistances> nominal;     // h1: standing layer of the nominal field
+  std::unique_ptr<GridDistances> crawl;       // h5: crawling layer of the nominal field
   std::unique_ptr<GridDistances> stair_edge;  // h2
   std::unique_ptr<GridDistances> ladder;      // h3
   // Per node, the heading (rad) of the first grid edge of its cheapest path on the nominal

@@ -34,7 +34,7 @@ struct MultiRepGraphOptions {
   // Kneeling (biped -> crawl) is offered only within this distance (m) of a crawl-only zone:
   // elsewhere crawling is never cheaper than walking, and offering it everywhere doubles the
   // states. +inf offers it everywhere.
-  double kneel_zone_distance = 0.8;
+  double kneel_zone_distance = 0.45;
 };
 
 class MultiRepGraph final : public Graph {

@@ -8,21 +8,17 @@ namespace {
 
 constexpr double kTouchTolerance = 1e-3;  // boxes touching within 1 mm do not overlap
 
-// Separating-axis test of two rectangles in the plane.
-bool RectsOverlap(const Rect2& a, const Rect2& b) {
-  if (!b.half_extents.allFinite() || !a.half_extents.allFinite()) return true;
-  const Eigen::Vector2d d = b.center - a.center;
-  const Eigen::Vector2d ax[2] = {{std::cos(a.yaw), std::sin(a.yaw)},
-                                 {-std::sin(a.yaw), std::cos(a.yaw)}};
-  const Eigen::Vector2d bx[2] = {{std::cos(b.yaw), std::sin(b.yaw)},
-                                 {-std::sin(b.yaw), std::cos(b.yaw)}};
+// Separating-axis test of two rectangles in the plane, given their centres, unit axes and half
+// extents.
+bool RectsOverlap(const Eigen::Vector2d& ca, const Eigen::Vector2d* ax, const Eigen::Vector2d& ha,
+                  const Eigen::Vector2d& cb, const Eigen::Vector2d* bx,
+                  const Eigen::Vector2d& hb) {
+  const Eigen::Vector2d d = cb - ca;
   for (const Eigen::Vector2d* axes : {ax, bx}) {
     for (int i = 0; i < 2; ++i) {
       const Eigen::Vector2d& n = axes[i];
-      const double ra = a.half_extents.x() * std::abs(ax[0].dot(n)) +
-                        a.half_extents.y() * std::abs(ax[1].dot(n));
-      const double rb = b.half_extents.x() * std::abs(bx[0].dot(n)) +
-                        b.half_extents.y() * std::abs(bx[1].dot(n));
+      const double ra = ha.x() * std::abs(ax[0].dot(n)) + ha.y() * std::abs(ax[1].dot(n));
+      const double rb = hb.x() * std::abs(bx[0].dot(n)) + hb.y() * std::abs(bx[1].dot(n));
       if (std::abs(d.dot(n)) >= ra + rb - kTouchTolerance) return false;
     }
   }
@@ -49,6 +45,12 @@ Terrain::Terrain(const WorldModel& world) : world_(world) {
       solid.z_min = bounds.min().z();
       solid.z_max = bounds.max().z();
     }
+    if (!solid.area.half_extents.allFinite()) continue;
+    solid.axis[0] = {std::cos(solid.area.yaw), std::sin(solid.area.yaw)};
+    solid.axis[1] = {-std::sin(solid.area.yaw), std::cos(solid.area.yaw)};
+    const Eigen::AlignedBox2d b = solid.area.Bounds();
+    solid.lo = b.min();
+    solid.hi = b.max();
     solids_.push_back(solid);
   }
 }
@@ -102,16 +104,24 @@ std::optional<FootholdCheck> Terrain::Foothold(double x, double y, double yaw,
 bool Terrain::BoxFree(const Eigen::Vector2d& c, double yaw, const Eigen::Vector2d& lo,
                       const Eigen::Vector2d& hi, double z_lo, double z_hi,
                       bool include_bars) const {
-  Rect2 box;
+  const Eigen::Vector2d axes[2] = {{std::cos(yaw), std::sin(yaw)},
+                                   {-std::sin(yaw), std::cos(yaw)}};
   const Eigen::Vector2d mid = 0.5 * (lo + hi);
-  box.center = c + Eigen::Vector2d(std::cos(yaw) * mid.x() - std::sin(yaw) * mid.y(),
-                                   std::sin(yaw) * mid.x() + std::cos(yaw) * mid.y());
-  box.half_extents = 0.5 * (hi - lo);
-  box.yaw = yaw;
+  const Eigen::Vector2d center = c + axes[0] * mid.x() + axes[1] * mid.y();
+  const Eigen::Vector2d half = 0.5 * (hi - lo);
+  const Eigen::Vector2d extent(std::abs(axes[0].x()) * half.x() + std::abs(axes[1].x()) * half.y(),
+                               std::abs(axes[0].y()) * half.x() + std::abs(axes[1].y()) * half.y());
+  const Eigen::Vector2d box_lo = center - extent, box_hi = center + extent;
   for (const Solid& solid : solids_) {
     if (solid.bar && !include_bars) continue;
     if (solid.z_max <= z_lo + kTouchTolerance || solid.z_min >= z_hi - kTouchTolerance) continue;
-    if (RectsOverlap(box, solid.area)) return false;
+    if ((box_lo.array() >= solid.hi.array()).any() || (box_hi.array() <= solid.lo.array()).any()) {
+      continue;
+    }
+    if (RectsOverlap(center, axes, half, solid.area.center, solid.axis,
+                     solid.area.half_extents)) {
+      return false;
+    }
   }
   return true;
 }

@@ -53,6 +53,8 @@ class Terrain {
  private:
   struct Solid {
     Rect2 area;
+    Eigen::Vector2d axis[2];  // the rectangle's unit axes (precomputed: BoxFree is hot)
+    Eigen::Vector2d lo, hi;   // its axis-aligned bounds, for a quick reject
     double z_min = 0.0, z_max = 0.0;
     bool bar = false;
   };

@@ -33,7 +33,7 @@ struct BenchArgs {
   int sample = 0;
   unsigned seed = 0;
   double time_limit = 80.0;
-  double w1 = 5.0, w2 = 5.0;
+  double w1 = 5.0, w2 = 10.0;
   int jobs = 1;
   std::string output;
   bool json = false;

@@ -21,7 +21,7 @@ struct PlanArgs {
   std::string goal;
   double time_limit = 80.0;
   double w1 = 5.0;
-  double w2 = 5.0;
+  double w2 = 10.0;
   std::string out;
   bool json = false;
   std::string source_dir = ".";
