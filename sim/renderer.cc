@@ -190,6 +190,7 @@ void Renderer::Render(const mjData* data, const mjvCamera& camera, Image* out) {
   }
   mjv_updateScene(model_, const_cast<mjData*>(data), &vis_options_, nullptr, &cam, mjCAT_ALL,
                   &scene_);
+  if (overlay_) overlay_(&scene_);
   mjr_render(viewport_, &scene_, &gl_context_);
   mjr_readPixels(bottom_up_.data(), nullptr, viewport_, &gl_context_);
 

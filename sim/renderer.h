@@ -3,6 +3,7 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -100,9 +101,15 @@ class Renderer {
   // Renderer/driver string, for logs and benchmark records.
   std::string GlDescription() { return context_.Description(); }
 
+  // Decorations added to every frame after the model's geoms (markers of a plan, say): called
+  // with the updated scene, it may append geoms up to scene->maxgeom. Empty: none.
+  using Overlay = std::function<void(mjvScene*)>;
+  void SetOverlay(Overlay overlay) { overlay_ = std::move(overlay); }
+
  private:
   const mjModel* model_;
   RenderOptions options_;
+  Overlay overlay_;
   OffscreenContext context_;  // Declared before the MuJoCo objects: destroyed after them.
   mjvScene scene_;
   mjrContext gl_context_;

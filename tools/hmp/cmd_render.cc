@@ -1,7 +1,10 @@
 #include <spdlog/spdlog.h>
 
 #include <iostream>
+#include <optional>
 
+#include "planner/path/path_json.h"
+#include "sim/path_overlay.h"
 #include "sim/renderer.h"
 #include "sim/simulation.h"
 #include "tools/hmp/cli_checks.h"
@@ -11,7 +14,7 @@ namespace hmp::cli {
 
 Command AddRenderCommand(CLI::App& app) {
   struct Args {
-    std::string world, out, camera = "track", keyframe = "stand";
+    std::string world, out, camera = "track", keyframe = "stand", path;
     int width = 640, height = 480;
   };
   auto a = std::make_shared<Args>();
@@ -24,6 +27,7 @@ Command AddRenderCommand(CLI::App& app) {
                   "'track' (follows the torso), 'track:BODY', 'free', or a camera name of the world")
       ->capture_default_str();
   cmd->add_option("--keyframe", a->keyframe, "robot posture")->capture_default_str();
+  cmd->add_option("--path", a->path, "hybrid path JSON to draw over the world (e.g. from hmp plan)");
   return [a]() {
     sim::Simulation simulation = sim::Simulation::FromFile(a->world);
     simulation.ResetToKeyframe(a->keyframe);
@@ -32,7 +36,16 @@ Command AddRenderCommand(CLI::App& app) {
     options.height = a->height;
     const sim::CameraSpec camera = sim::CameraSpec::Parse(a->camera);
     RequireCamera(simulation.model(), camera, a->world);
+    std::optional<planner::HybridPath> path;
+    if (!a->path.empty()) {
+      try {
+        path = planner::LoadPathFile(a->path);
+      } catch (const planner::PathFormatError& e) {
+        throw sim::InputError(e.what());
+      }
+    }
     sim::Renderer renderer(simulation.model(), options);
+    if (path) renderer.SetOverlay([&](mjvScene* scene) { sim::AddPathMarkers(*path, scene); });
     sim::WritePng(renderer.Render(simulation.data(), camera), a->out);
     spdlog::info("wrote {} ({}x{})", a->out, a->width, a->height);
     return 0;
