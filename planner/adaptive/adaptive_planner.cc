@@ -1,6 +1,7 @@
 #include "planner/adaptive/adaptive_planner.h"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <sstream>
 
@@ -9,6 +10,12 @@
 
 namespace hmp::planner {
 namespace {
+
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
@@ -58,6 +65,7 @@ std::shared_ptr<const GoalHeuristicGrids> AdaptivePlanner::GoalGrids(const GoalR
 
 PlanResult AdaptivePlanner::Plan(const PlanQuery& query, const PlannerOptions& options) const {
   const auto start_time = std::chrono::steady_clock::now();
+  const double cpu_start = ThreadCpuSeconds();
   PlanResult result;
   if (world_.supports.empty() && world_.stair_treads.empty()) {
     result.status = PlanStatus::kInvalidWorld;
@@ -142,6 +150,7 @@ PlanResult AdaptivePlanner::Plan(const PlanQuery& query, const PlannerOptions& o
         {"suboptimality_bound", stats.suboptimality_bound}};
   }
   result.planning_time = Seconds(start_time);
+  result.cpu_time = ThreadCpuSeconds() - cpu_start;
   return result;
 }
 

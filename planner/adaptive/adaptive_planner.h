@@ -72,6 +72,9 @@ struct PlanResult {
   std::int64_t generated = 0;
   double planning_time = 0.0;  // s: graph + search (+ heuristic grids when built by this call)
   double heuristic_time = 0.0;  // s spent computing goal grids in this call (0 when cached)
+  // CPU time of the calling thread over the same span: what one core spends, whatever the
+  // machine's load (wall time on a shared machine includes waiting for a core).
+  double cpu_time = 0.0;
   double suboptimality_bound = 0.0;
   bool ok() const { return status == PlanStatus::kSuccess; }
 };

@@ -6,17 +6,12 @@
 namespace hmp::planner {
 namespace {
 
-double CircularMean(double a, double b) {
-  return std::atan2(std::sin(a) + std::sin(b), std::cos(a) + std::cos(b));
-}
 
 }  // namespace
 
 BipedRepresentation::BipedRepresentation(const Terrain& terrain, const RobotGeometry& geometry,
                                          const CostModel& costs)
-    : terrain_(terrain), geometry_(geometry), costs_(costs) {
-  footholds_.reserve(1 << 16);
-}
+    : terrain_(terrain), geometry_(geometry), costs_(costs) {}
 
 const std::vector<BipedPrimitive>& BipedRepresentation::Primitives() {
   static const std::vector<BipedPrimitive> kPrimitives = [] {
@@ -39,9 +34,9 @@ const BipedRepresentation::CachedFoothold& BipedRepresentation::Foothold(int cx,
   const std::uint64_t key = (static_cast<std::uint64_t>(cx + (1 << 20)) << 29) ^
                             (static_cast<std::uint64_t>(cy + (1 << 20)) << 7) ^
                             static_cast<std::uint64_t>(yaw_bin);
-  auto [it, inserted] = footholds_.try_emplace(key);
+  bool inserted = false;
+  CachedFoothold& f = footholds_.FindOrInsert(key, &inserted);
   if (inserted) {
-    CachedFoothold& f = it->second;
     const double x = FromCell(cx), y = FromCell(cy), yaw = FromYawBin(yaw_bin);
     if (auto z = terrain_.FlatPatchHeight(x, y, yaw, geometry_.sole_half)) {
       f.z = *z;
@@ -62,7 +57,7 @@ const BipedRepresentation::CachedFoothold& BipedRepresentation::Foothold(int cx,
       }
     }
   }
-  return it->second;
+  return f;
 }
 
 double BipedRepresentation::LowerBoundTime(const Eigen::Vector3d& a,
@@ -72,11 +67,16 @@ double BipedRepresentation::LowerBoundTime(const Eigen::Vector3d& a,
 
 bool BipedRepresentation::BodyFree(const BipedState& s) const {
   const Eigen::Vector3d mid = s.Reference();
-  const double yaw = CircularMean(FromYawBin(s.yaw[0]), FromYawBin(s.yaw[1]));
+  // Mean heading in half bins (feet differ by at most 45 degrees, so no wrap ambiguity).
+  int d = WrapYawBin(s.yaw[1] - s.yaw[0]);
+  if (d > kNumYawBins / 2) d -= kNumYawBins;
+  const int half_bin = (2 * s.yaw[0] + d + 2 * kNumYawBins) % (2 * kNumYawBins);
+  const YawTrig& trig = HalfBinTrig();
   const double z_lo = FromCell(std::min(s.z[0], s.z[1])) + geometry_.stand_body_bottom;
   const double z_hi = FromCell(std::max(s.z[0], s.z[1])) + geometry_.stand_body_top;
-  return terrain_.BoxFree(mid.head<2>(), yaw, -geometry_.stand_body_half,
-                          geometry_.stand_body_half, z_lo, z_hi, /*include_bars=*/true);
+  return terrain_.BoxFree(mid.head<2>(), trig.cos[half_bin], trig.sin[half_bin],
+                          -geometry_.stand_body_half, geometry_.stand_body_half, z_lo, z_hi,
+                          /*include_bars=*/true);
 }
 
 bool BipedRepresentation::IsValid(const BipedState& s, bool allow_crawl_zone, const char** why) {
@@ -130,10 +130,11 @@ std::optional<BipedState> BipedRepresentation::Apply(const BipedState& s, int mo
                                                      double* cost) {
   const int stay = 1 - moving;
   const double side = moving == kLeft ? 1.0 : -1.0;
-  const double theta = FromYawBin(s.yaw[stay]);
+  const YawTrig& trig = HalfBinTrig();
+  const double ct = trig.cos[2 * s.yaw[stay]], st = trig.sin[2 * s.yaw[stay]];
   const double lx = p.forward, ly = side * geometry_.foot_separation;
-  const double x = FromCell(s.x[stay]) + std::cos(theta) * lx - std::sin(theta) * ly;
-  const double y = FromCell(s.y[stay]) + std::sin(theta) * lx + std::cos(theta) * ly;
+  const double x = FromCell(s.x[stay]) + ct * lx - st * ly;
+  const double y = FromCell(s.y[stay]) + st * lx + ct * ly;
   BipedState n = s;
   n.x[moving] = ToCell(x);
   n.y[moving] = ToCell(y);

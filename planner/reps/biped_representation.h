@@ -13,11 +13,11 @@
 #include <cstdint>
 #include <cstddef>
 #include <optional>
-#include <unordered_map>
 #include <vector>
 
 #include "planner/path/hybrid_path.h"
 #include "planner/reps/rep_types.h"
+#include "planner/reps/state_table.h"
 #include "planner/reps/terrain.h"
 
 namespace hmp::planner {
@@ -49,17 +49,17 @@ struct BipedState {
 };
 
 struct BipedStateHash {
-  std::size_t operator()(const BipedState& s) const {
-    std::uint64_t h = 1469598103934665603ull;
-    auto mix = [&h](std::int64_t v) { h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ull; };
-    for (int f = 0; f < 2; ++f) {
-      mix(s.x[f]);
-      mix(s.y[f]);
-      mix(s.z[f]);
-      mix(s.yaw[f]);
-    }
-    mix(s.pivot | (s.free_pivot << 2) | (static_cast<int>(s.special) << 3) | (s.ladder << 6));
-    return static_cast<std::size_t>(h);
+  std::uint64_t operator()(const BipedState& s) const {
+    // 16 bits per coordinate (cells), 10 per height, 7 per yaw bin: exact for worlds within
+    // +-327 m; collisions beyond only cost probing.
+    auto foot = [&s](int f) {
+      return (static_cast<std::uint64_t>(s.x[f] & 0xffff) << 33) ^
+             (static_cast<std::uint64_t>(s.y[f] & 0xffff) << 17) ^
+             (static_cast<std::uint64_t>(s.z[f] & 0x3ff) << 7) ^ static_cast<std::uint64_t>(s.yaw[f]);
+    };
+    const std::uint64_t flags = static_cast<std::uint64_t>(
+        s.pivot | (s.free_pivot << 1) | (static_cast<int>(s.special) << 2) | ((s.ladder + 1) << 4));
+    return foot(0) * 0x9e3779b97f4a7c15ull + (foot(1) ^ (flags << 50));
   }
 };
 
@@ -121,7 +121,7 @@ class BipedRepresentation {
   const Terrain& terrain_;
   RobotGeometry geometry_;
   CostModel costs_;
-  std::unordered_map<std::uint64_t, CachedFoothold> footholds_;
+  FlatMap64<CachedFoothold> footholds_;
 };
 
 }  // namespace hmp::planner

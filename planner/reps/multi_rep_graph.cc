@@ -17,20 +17,20 @@ MultiRepGraph::MultiRepGraph(const Terrain& terrain, const RobotGeometry& geomet
       ladder_(terrain, geometry, costs),
       transitions_(&biped_, &crawl_, &ladder_, costs) {
   entries_.reserve(1 << 16);
-  biped_ids_.reserve(1 << 16);
   cache_.reserve(1 << 18);
 }
 
 StateId MultiRepGraph::AddBiped(const BipedState& s) {
-  auto [it, inserted] = biped_ids_.try_emplace(s, static_cast<StateId>(entries_.size()));
+  bool inserted = false;
+  const std::size_t index = biped_index_.FindOrInsert(s, &biped_states_, &inserted);
   if (inserted) {
+    biped_ids_.push_back(static_cast<StateId>(entries_.size()));
     entries_.push_back({static_cast<std::int8_t>(Representation::kBiped),
-                        static_cast<std::int32_t>(biped_states_.size())});
-    biped_states_.push_back(s);
+                        static_cast<std::int32_t>(index)});
     cache_begin_.push_back(-1);
     cache_count_.push_back(0);
   }
-  return it->second;
+  return biped_ids_[index];
 }
 
 StateId MultiRepGraph::AddCrawl(const CrawlState& s) {

@@ -101,7 +101,8 @@ class MultiRepGraph final : public Graph {
   std::vector<BipedState> biped_states_;
   std::vector<CrawlState> crawl_states_;
   std::vector<LadderState> ladder_states_;
-  std::unordered_map<BipedState, StateId, BipedStateHash> biped_ids_;
+  StateIndexTable<BipedState, BipedStateHash> biped_index_;
+  std::vector<StateId> biped_ids_;  // [index in biped_states_]
   std::unordered_map<CrawlState, StateId, CrawlStateHash> crawl_ids_;
   std::unordered_map<LadderState, StateId, LadderStateHash> ladder_ids_;
   // Successor cache: MHA* may expand a state twice (anchor and an inadmissible queue).

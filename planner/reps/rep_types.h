@@ -25,6 +25,23 @@ inline int ToYawBin(double yaw) {
 }
 inline double FromYawBin(int b) { return b * kYawStep; }
 inline int WrapYawBin(int b) { return ((b % kNumYawBins) + kNumYawBins) % kNumYawBins; }
+// cos and sin of half-bin headings (index 2 * bin or 2 * bin + 1), precomputed: successor
+// generation evaluates them for every footstep.
+struct YawTrig {
+  std::array<double, 2 * kNumYawBins> cos, sin;
+};
+inline const YawTrig& HalfBinTrig() {
+  static const YawTrig table = [] {
+    YawTrig t;
+    for (int i = 0; i < 2 * kNumYawBins; ++i) {
+      t.cos[i] = std::cos(0.5 * i * kYawStep);
+      t.sin[i] = std::sin(0.5 * i * kYawStep);
+    }
+    return t;
+  }();
+  return table;
+}
+
 // Smallest absolute difference of two yaw bins, in bins.
 inline int YawBinDistance(int a, int b) {
   const int d = WrapYawBin(a - b);

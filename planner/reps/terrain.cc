@@ -27,7 +27,31 @@ bool RectsOverlap(const Eigen::Vector2d& ca, const Eigen::Vector2d* ax, const Ei
 
 }  // namespace
 
+int Terrain::FaceAt(double x, double y) const {
+  int best = -1;
+  for (int i = 0; i < static_cast<int>(faces_.size()); ++i) {
+    const Face& f = faces_[i];
+    const double dx = x - f.center.x(), dy = y - f.center.y();
+    const double lx = f.axis_x.x() * dx + f.axis_x.y() * dy;
+    const double ly = -f.axis_x.y() * dx + f.axis_x.x() * dy;
+    if (std::abs(lx) > f.half.x() || std::abs(ly) > f.half.y()) continue;
+    if (best < 0 || f.top_z > faces_[best].top_z) best = i;
+  }
+  return best;
+}
+
 Terrain::Terrain(const WorldModel& world) : world_(world) {
+  for (const auto* list : {&world.supports, &world.stair_treads}) {
+    for (const Surface& surface : *list) {
+      Face f;
+      f.center = surface.area.center;
+      f.axis_x = {std::cos(surface.area.yaw), std::sin(surface.area.yaw)};
+      f.half = surface.area.half_extents;
+      f.top_z = surface.top_z;
+      f.stair = list == &world.stair_treads;
+      faces_.push_back(f);
+    }
+  }
   for (const CollisionObject& object : world.collision_geometry) {
     if (object.shape.type == ShapeType::kPlane) continue;  // a floor: nothing stands in it
     Solid solid;
@@ -58,7 +82,7 @@ Terrain::Terrain(const WorldModel& world) : world_(world) {
 std::optional<double> Terrain::FlatPatchHeight(double x, double y, double yaw,
                                                const Eigen::Vector2d& half) const {
   const double c = std::cos(yaw), s = std::sin(yaw);
-  const Surface* face = nullptr;
+  int face = -1;
   for (int i = 0; i < 5; ++i) {
     double lx = 0.0, ly = 0.0;
     if (i > 0) {
@@ -66,15 +90,15 @@ std::optional<double> Terrain::FlatPatchHeight(double x, double y, double yaw,
       ly = (i & 2) ? half.y() : -half.y();
     }
     const double px = x + c * lx - s * ly, py = y + s * lx + c * ly;
-    const Surface* here = world_.SupportAt(px, py);
-    if (here == nullptr) return std::nullopt;
-    if (face == nullptr) {
+    const int here = FaceAt(px, py);
+    if (here < 0) return std::nullopt;
+    if (face < 0) {
       face = here;
-    } else if (std::abs(here->top_z - face->top_z) > 1e-6) {
+    } else if (std::abs(faces_[here].top_z - faces_[face].top_z) > 1e-6) {
       return std::nullopt;
     }
   }
-  return face->top_z;
+  return faces_[face].top_z;
 }
 
 std::optional<FootholdCheck> Terrain::Foothold(double x, double y, double yaw,
@@ -95,17 +119,21 @@ std::optional<FootholdCheck> Terrain::Foothold(double x, double y, double yaw,
   }
   FootholdCheck check;
   check.z = *z;
-  const Surface* face = world_.SupportAt(x, y);
-  check.on_stair = face >= world_.stair_treads.data() &&
-                   face < world_.stair_treads.data() + world_.stair_treads.size();
+  const int face = FaceAt(x, y);
+  check.on_stair = face >= 0 && faces_[face].stair;
   return check;
 }
 
 bool Terrain::BoxFree(const Eigen::Vector2d& c, double yaw, const Eigen::Vector2d& lo,
                       const Eigen::Vector2d& hi, double z_lo, double z_hi,
                       bool include_bars) const {
-  const Eigen::Vector2d axes[2] = {{std::cos(yaw), std::sin(yaw)},
-                                   {-std::sin(yaw), std::cos(yaw)}};
+  return BoxFree(c, std::cos(yaw), std::sin(yaw), lo, hi, z_lo, z_hi, include_bars);
+}
+
+bool Terrain::BoxFree(const Eigen::Vector2d& c, double cos_yaw, double sin_yaw,
+                      const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double z_lo,
+                      double z_hi, bool include_bars) const {
+  const Eigen::Vector2d axes[2] = {{cos_yaw, sin_yaw}, {-sin_yaw, cos_yaw}};
   const Eigen::Vector2d mid = 0.5 * (lo + hi);
   const Eigen::Vector2d center = c + axes[0] * mid.x() + axes[1] * mid.y();
   const Eigen::Vector2d half = 0.5 * (hi - lo);

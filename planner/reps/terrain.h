@@ -42,6 +42,9 @@ class Terrain {
   // include_bars.
   bool BoxFree(const Eigen::Vector2d& c, double yaw, const Eigen::Vector2d& lo,
                const Eigen::Vector2d& hi, double z_lo, double z_hi, bool include_bars) const;
+  // The same with the heading given as its cosine and sine.
+  bool BoxFree(const Eigen::Vector2d& c, double cos_yaw, double sin_yaw, const Eigen::Vector2d& lo,
+               const Eigen::Vector2d& hi, double z_lo, double z_hi, bool include_bars) const;
 
   // Inside a crawl-only zone shrunk by `margin` (the CostModel's "crawl core").
   bool InCrawlCore(double x, double y, double margin) const;
@@ -58,8 +61,18 @@ class Terrain {
     double z_min = 0.0, z_max = 0.0;
     bool bar = false;
   };
+  // Walkable faces (supports and treads) with precomputed axes: SupportAt is the hottest query.
+  struct Face {
+    Eigen::Vector2d center, axis_x, half;
+    double top_z = 0.0;
+    bool stair = false;
+  };
+  // The highest face containing p (WorldModel::SupportAt without the trigonometry); -1 if none.
+  int FaceAt(double x, double y) const;
+
   const WorldModel& world_;
   std::vector<Solid> solids_;
+  std::vector<Face> faces_;
 };
 
 }  // namespace hmp::planner

@@ -203,11 +203,12 @@ Command AddBenchPlanCommand(CLI::App& app) {
     bool all_ok = true;
     for (const auto& g : goals) {
       const auto& rs = records[g];
-      std::vector<double> times, ok_times, expansions;
+      std::vector<double> times, ok_times, expansions, cpu;
       std::map<std::string, int> statuses;
       nlohmann::json failures = nlohmann::json::array();
       for (const auto& r : rs) {
         times.push_back(r["planning_time"].get<double>());
+        cpu.push_back(r["cpu_time"].get<double>());
         expansions.push_back(r["expansions"].get<double>());
         statuses[r["status"].get<std::string>()]++;
         if (r["status"] == "success") {
@@ -223,6 +224,7 @@ Command AddBenchPlanCommand(CLI::App& app) {
                      {"statuses", statuses},
                      {"planning_time_all", Stats(times)},
                      {"planning_time_success", Stats(ok_times)},
+                     {"cpu_time_all", Stats(cpu)},
                      {"expansions", Stats(expansions)},
                      {"failures", failures}};
     }
@@ -230,14 +232,17 @@ Command AddBenchPlanCommand(CLI::App& app) {
     if (a->json) {
       std::cout << summary.dump(2) << "\n";
     } else {
-      std::printf("%-10s %8s %9s %9s %9s %9s %11s\n", "goal", "queries", "success%", "median_s",
-                  "p95_s", "mean_s", "mean_exp");
+      std::printf("%-10s %8s %9s %9s %9s %9s %11s %9s %9s\n", "goal", "queries", "success%",
+                  "median_s", "p95_s", "mean_s", "mean_exp", "cpu_med", "cpu_p95");
       for (const auto& g : goals) {
         const auto& s = per_goal[g];
         const auto& t = s["planning_time_all"];
-        std::printf("%-10s %8d %9.1f %9.3f %9.3f %9.3f %11.0f\n", g.c_str(), s["queries"].get<int>(),
-                    100.0 * s["success_rate"].get<double>(), t.value("median", NAN),
-                    t.value("p95", NAN), t.value("mean", NAN), s["expansions"].value("mean", NAN));
+        const auto& cpu_stats = s["cpu_time_all"];
+        std::printf("%-10s %8d %9.1f %9.3f %9.3f %9.3f %11.0f %9.3f %9.3f\n", g.c_str(),
+                    s["queries"].get<int>(), 100.0 * s["success_rate"].get<double>(),
+                    t.value("median", NAN), t.value("p95", NAN), t.value("mean", NAN),
+                    s["expansions"].value("mean", NAN), cpu_stats.value("median", NAN),
+                    cpu_stats.value("p95", NAN));
       }
       std::printf("wall %.1f s, setup %.2f s, %d jobs, output %s\n", wall, setup, a->jobs,
                   a->output.c_str());

@@ -14,6 +14,7 @@ inline nlohmann::json PlanResultJson(const planner::PlanResult& r) {
   j["cost"] = r.ok() ? nlohmann::json(r.cost) : nlohmann::json(nullptr);
   j["modes"] = r.modes;
   j["planning_time"] = r.planning_time;
+  j["cpu_time"] = r.cpu_time;
   j["expansions"] = r.expansions;
   j["expansions_per_representation"] = {{"biped", r.expansions_per_representation[0]},
                                         {"crawl", r.expansions_per_representation[1]},
