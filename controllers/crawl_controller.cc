@@ -1,34 +1,22 @@
 #include "controllers/crawl_controller.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+#include <vector>
 
-#include "planner/kinematics/inverse_kinematics.h"
+#include "controllers/quasi_static_gait.h"
 
 namespace hmp::controllers {
 namespace {
 
+using gait::Blend;
+using gait::ReadIfPresent;
+using gait::Rz;
+using gait::Where;
+using gait::WrapAngle;
 using planner::CrawlPose;
 
 constexpr double kGravity = 9.81;
-
-void ReadIfPresent(const YAML::Node& node, const char* key, double* value) {
-  if (node[key]) *value = node[key].as<double>();
-}
-
-double WrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
-
-double Blend(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
-}
-
-Eigen::Matrix3d Rz(double yaw) {
-  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-}
 
 // The crawl orientation for a heading: torso pitched 90 degrees forward (its z axis, the head
 // direction, along the heading).
@@ -38,8 +26,6 @@ Eigen::Matrix3d CrawlOrientation(double yaw) {
 
 // Heading of a crawling torso: where its z axis points, projected on the floor.
 double CrawlHeading(const Eigen::Matrix3d& r) { return std::atan2(r(1, 2), r(0, 2)); }
-
-double SoleHeading(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
 
 // Weight share of each support so that the shares' centroid is the COM (barycentric for three,
 // minimum norm for four), clipped to >= 0 and renormalised.
@@ -62,32 +48,11 @@ std::array<double, kNumLimbs> Shares(const std::array<Eigen::Vector3d, kNumLimbs
   return share;
 }
 
-std::string Where(int index) { return "waypoint " + std::to_string(index); }
-
-// The analytic IK with the swivel fixed at 0 (the limb plane closest to the unrotated limb's):
-// it reproduces the keyframes exactly, is continuous in the target, and costs ~2 us instead of
-// ~20 us for the nearest-to-seed search, which keeps the 500 Hz loop cheap.
-const planner::IkOptions& IkSwivelOptions() {
-  static const planner::IkOptions options = [] {
-    planner::IkOptions o;
-    o.swivel = 0.0;
-    return o;
-  }();
-  return options;
-}
-
 }  // namespace
 
 CrawlConfig CrawlConfig::FromYamlFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("cannot read crawl controller config " + path + ": " + e.what());
-  }
-  const YAML::Node n = root["crawl"] ? root["crawl"] : root;
   CrawlConfig c;
-  try {
+  gait::ReadConfigFile(path, "crawl", [&](const YAML::Node& n) {
     ReadIfPresent(n, "lift_height", &c.lift_height);
     ReadIfPresent(n, "shift_time", &c.shift_time);
     ReadIfPresent(n, "swing_time", &c.swing_time);
@@ -101,14 +66,8 @@ CrawlConfig CrawlConfig::FromYamlFile(const std::string& path) {
     ReadIfPresent(n, "max_com_correction", &c.max_com_correction);
     ReadIfPresent(n, "tilt_kp", &c.tilt_kp);
     ReadIfPresent(n, "max_tilt_correction", &c.max_tilt_correction);
-    if (n["sag_feedforward"]) c.sag_feedforward = n["sag_feedforward"].as<bool>();
-    if (n["servo_kp"]) {
-      const auto kp = n["servo_kp"].as<std::vector<double>>();
-      if (kp.size() != c.servo_kp.size()) {
-        throw std::runtime_error(path + ": crawl.servo_kp needs 7 values (one per limb joint)");
-      }
-      std::copy(kp.begin(), kp.end(), c.servo_kp.begin());
-    }
+    ReadIfPresent(n, "sag_feedforward", &c.sag_feedforward);
+    gait::ReadServoGains(n, path, "crawl", &c.servo_kp);
     ReadIfPresent(n, "max_feedforward", &c.max_feedforward);
     ReadIfPresent(n, "max_translation", &c.max_translation);
     ReadIfPresent(n, "max_yaw", &c.max_yaw);
@@ -119,9 +78,7 @@ CrawlConfig CrawlConfig::FromYamlFile(const std::string& path) {
     ReadIfPresent(n, "fall_height", &c.fall_height);
     ReadIfPresent(n, "timeout_factor", &c.timeout_factor);
     ReadIfPresent(n, "timeout_margin", &c.timeout_margin);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("bad value in crawl controller config " + path + ": " + e.what());
-  }
+  });
   return c;
 }
 
@@ -156,6 +113,23 @@ bool CrawlController::CheckPose(const CrawlPose& p, const Pose& before, int inde
   return true;
 }
 
+bool CrawlController::CheckPoses(const std::vector<CrawlPose>& list, Pose before,
+                                 ControllerResult* failure) const {
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (!CheckPose(list[i], before, static_cast<int>(i), failure)) return false;
+    before = {Eigen::Vector3d(list[i].x, list[i].y, list[i].z), list[i].yaw};
+  }
+  return true;
+}
+
+CrawlController::Pose CrawlController::QueuePoses(const std::vector<CrawlPose>& list, Pose before) {
+  for (const CrawlPose& p : list) {
+    QueuePose(p, before);
+    before = {Eigen::Vector3d(p.x, p.y, p.z), p.yaw};
+  }
+  return before;
+}
+
 void CrawlController::QueuePose(const CrawlPose& p, const Pose& before) {
   const Eigen::Vector3d to(p.x, p.y, p.z);
   const double turn = WrapAngle(p.yaw - before.yaw);
@@ -170,19 +144,11 @@ void CrawlController::QueuePose(const CrawlPose& p, const Pose& before) {
 }
 
 ControllerResult CrawlController::Accept(const planner::Segment& segment, const RobotState& state) {
-  if (!segment.Holds<CrawlPose>()) {
-    return ControllerResult::Failed(reason::kInvalidSegment,
-                                    std::string("crawl controller takes crawl segments, got ") +
-                                        planner::ToString(segment.representation()));
-  }
-  if (!segment.executable) {
-    return ControllerResult::Failed(reason::kInvalidSegment, "crawl segment is not executable");
-  }
+  const ControllerResult refused =
+      gait::CheckSegment<CrawlPose>(segment, state, "crawl controller takes crawl segments, got ",
+                                    "crawl segment is not executable");
+  if (refused.status != ControllerStatus::kRunning) return refused;
   const auto& list = segment.As<CrawlPose>();
-  if (list.empty()) return ControllerResult::Failed(reason::kInvalidSegment, "empty segment");
-  if (!state.q.allFinite() || !state.torso_position.allFinite()) {
-    return ControllerResult::Failed(reason::kInvalidSegment, "robot state is not finite");
-  }
   Measure(state);
   const Eigen::Matrix3d r = state.torso_orientation.toRotationMatrix();
   if (std::acos(std::clamp(r(2, 2), -1.0, 1.0)) < 1.0) {
@@ -192,17 +158,11 @@ ControllerResult CrawlController::Accept(const planner::Segment& segment, const 
   Pose start{com_measured_, CrawlHeading(r)};
   Pose before = start;
   ControllerResult failure;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    if (!CheckPose(list[i], before, static_cast<int>(i), &failure)) return failure;
-    before = {Eigen::Vector3d(list[i].x, list[i].y, list[i].z), list[i].yaw};
-  }
+  if (!CheckPoses(list, before, &failure)) return failure;
   // Accepted: set up from the measured state; nothing has moved.
   cycles_.clear();
   before = start;
-  for (const CrawlPose& p : list) {
-    QueuePose(p, before);
-    before = {Eigen::Vector3d(p.x, p.y, p.z), p.yaw};
-  }
+  before = QueuePoses(list, before);
   last_ = before;
   has_waypoints_ = true;
   nominal_ = state.q;
@@ -210,7 +170,7 @@ ControllerResult CrawlController::Accept(const planner::Segment& segment, const 
   for (int i = 0; i < kNumLimbs; ++i) {
     offsets_[i] = heading_inv * (sole_measured_[i] - com_measured_);
     feet_[i] = sole_measured_[i];
-    foot_yaw_[i] = SoleHeading(kin_.SolePose(static_cast<Limb>(i)).linear());
+    foot_yaw_[i] = gait::HeadingOf(kin_.SolePose(static_cast<Limb>(i)).linear());
   }
   torso_offset_ = heading_inv * (state.torso_position - com_measured_);
   body_ = body_from_ = start;
@@ -219,7 +179,7 @@ ControllerResult CrawlController::Accept(const planner::Segment& segment, const 
   com_integral_.setZero();
   swing_ = -1;
   phase_ = Phase::kStart;  // the first tick begins the first creep cycle
-  clock_started_ = false;
+  clock_ = {};
   const double cycle = 4 * (config_.shift_time + config_.swing_time + config_.land_time);
   allowed_time_ = config_.timeout_factor *
                       (cycles_.size() * cycle + config_.body_time + config_.final_hold_time) +
@@ -237,16 +197,10 @@ ControllerResult CrawlController::Append(const planner::Segment& more) {
   const auto& list = more.As<CrawlPose>();
   Pose before = last_;
   ControllerResult failure;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    if (!CheckPose(list[i], before, static_cast<int>(i), &failure)) return failure;
-    before = {Eigen::Vector3d(list[i].x, list[i].y, list[i].z), list[i].yaw};
-  }
+  if (!CheckPoses(list, before, &failure)) return failure;
   const std::size_t old = cycles_.size();
   before = last_;
-  for (const CrawlPose& p : list) {
-    QueuePose(p, before);
-    before = {Eigen::Vector3d(p.x, p.y, p.z), p.yaw};
-  }
+  before = QueuePoses(list, before);
   last_ = before;
   const double cycle = 4 * (config_.shift_time + config_.swing_time + config_.land_time);
   allowed_time_ += config_.timeout_factor * (cycles_.size() - old) * cycle;
@@ -337,7 +291,7 @@ void CrawlController::AdvancePhases(double now) {
         // Re-anchor the landed sole where it really is on the floor (x, y, heading); its height
         // stays the floor's, so that landing transients do not accumulate into a body tilt.
         feet_[swing_].head<2>() = sole_measured_[swing_].head<2>();
-        foot_yaw_[swing_] = SoleHeading(kin_.SolePose(static_cast<Limb>(swing_)).linear());
+        foot_yaw_[swing_] = gait::HeadingOf(kin_.SolePose(static_cast<Limb>(swing_)).linear());
         swing_ = -1;
         if (++limb_step_ < kNumLimbs) {
           BeginShift(end);
@@ -370,7 +324,7 @@ void CrawlController::AdvancePhases(double now) {
 }
 
 void CrawlController::Measure(const RobotState& s) {
-  planner::ForwardKinematics(model_, s.torso_position, s.torso_orientation, s.q, &kin_);
+  gait::MeasureBody(model_, s, &kin_);
   com_measured_ = kin_.com;
   for (int i = 0; i < kNumLimbs; ++i) {
     sole_measured_[i] = kin_.SolePose(static_cast<Limb>(i)).translation();
@@ -389,19 +343,16 @@ JointVector CrawlController::ComputeCommand(const RobotState& s, double dt) {
   std::array<Eigen::Vector3d, kNumLimbs> feet = feet_;
   std::array<double, kNumLimbs> foot_yaw = foot_yaw_;
   if (phase_ == Phase::kSwing && swing_ >= 0) {
-    const double travel = Blend((u - 0.2) / 0.6);
-    const double up = u < 0.25 ? Blend(u / 0.25) : (u > 0.75 ? Blend((1.0 - u) / 0.25) : 1.0);
-    feet[swing_] = swing_from_ + travel * (swing_to_ - swing_from_);
-    feet[swing_].z() += config_.lift_height * up;
-    foot_yaw[swing_] = swing_yaw_from_ + travel * WrapAngle(swing_yaw_to_ - swing_yaw_from_);
+    const gait::SwingProfile swing = gait::SwingAt(u);
+    feet[swing_] = swing_from_ + swing.travel * (swing_to_ - swing_from_);
+    feet[swing_].z() += config_.lift_height * swing.lift;
+    foot_yaw[swing_] = swing_yaw_from_ + swing.travel * WrapAngle(swing_yaw_to_ - swing_yaw_from_);
   }
 
   // COM feedback (PI, x y z) on the commanded body position.
-  const Eigen::Vector3d error = com_desired_ - com_measured_;
-  const double limit = config_.max_com_correction;
-  com_integral_ = (com_integral_ + config_.com_ki * dt * error).cwiseMax(-limit).cwiseMin(limit);
-  const Eigen::Vector3d correction =
-      (config_.com_kp * error + com_integral_).cwiseMax(-limit).cwiseMin(limit);
+  const Eigen::Vector3d correction = gait::ClampedPi<Eigen::Vector3d>(
+      com_desired_ - com_measured_, Eigen::Vector3d::Zero(), config_.com_kp, config_.com_ki, dt,
+      config_.max_com_correction, &com_integral_);
 
   // Tilt feedback: counter-rotate the commanded body by the measured tilt.
   const Eigen::Matrix3d measured = s.torso_orientation.toRotationMatrix();
@@ -417,18 +368,12 @@ JointVector CrawlController::ComputeCommand(const RobotState& s, double dt) {
   JointVector command = nominal_;
   std::array<bool, kNumLimbs> support{};
   for (int i = 0; i < kNumLimbs; ++i) {
-    const Limb limb = static_cast<Limb>(i);
-    Eigen::Isometry3d sole = Eigen::Isometry3d::Identity();
-    sole.translation() = feet[i];
-    sole.linear() = Rz(foot_yaw[i]);
+    const Eigen::Isometry3d sole = gait::FlatPose(feet[i], foot_yaw[i]);
     Eigen::Isometry3d target = torso_inv * sole;
     // A swinging sole is oriented from the measured torso, so that it lands flat whatever the
     // body's tilt (a toe-down sole would touch with its hook first; only 7 mm of clearance).
     if (i == swing_) target.linear() = measured.transpose() * sole.linear();
-    const planner::IkResult ik = planner::SolveLimbPose(
-        model_, limb, target, planner::LimbSegment(nominal_, limb), IkSwivelOptions());
-    planner::LimbSegment(command, limb) = ik.q;
-    planner::LimbSegment(nominal_, limb) = ik.q;
+    gait::CommandLimbPose(model_, static_cast<Limb>(i), target, &nominal_, &command);
     support[i] = i != swing_;
   }
 
@@ -436,23 +381,11 @@ JointVector CrawlController::ComputeCommand(const RobotState& s, double dt) {
   if (config_.sag_feedforward) {
     const auto share = Shares(feet, support, com_desired_.head<2>());
     const double weight = model_.total_mass() * kGravity;
+    const gait::ServoSag servo{config_.servo_kp, config_.max_feedforward, 1.0};
     for (int i = 0; i < kNumLimbs; ++i) {
       if (!support[i] || share[i] <= 0.0) continue;
-      const Limb limb = static_cast<Limb>(i);
-      const Eigen::Vector3d force =
-          torso.linear().transpose() * Eigen::Vector3d(0.0, 0.0, share[i] * weight);
-      const planner::LimbJoints q = planner::LimbSegment(command, limb);
-      const Eigen::Vector3d p0 = planner::LimbFk(model_, limb, q).translation();
-      const int base = i * kJointsPerLimb;
-      for (int j = 0; j < kJointsPerLimb; ++j) {
-        constexpr double kEps = 1e-6;
-        planner::LimbJoints qe = q;
-        qe[j] += kEps;
-        const Eigen::Vector3d column =
-            (planner::LimbFk(model_, limb, qe).translation() - p0) / kEps;
-        command[base + j] += std::clamp(-column.dot(force) / config_.servo_kp[j],
-                                        -config_.max_feedforward, config_.max_feedforward);
-      }
+      gait::AddSagFeedforward(model_, static_cast<Limb>(i), torso.linear(), share[i] * weight,
+                              nullptr, servo, &command);
     }
   }
   return command;
@@ -463,14 +396,8 @@ ControllerResult CrawlController::Tick(RobotInterface& robot) {
   if (phase_ == Phase::kIdle) {
     return ControllerResult::Failed(reason::kInvalidSegment, "Tick before a segment was accepted");
   }
-  if (!clock_started_) {
-    clock_started_ = true;
-    segment_start_ = s.time;
-    last_time_ = s.time;
-    phase_start_ = s.time;
-  }
-  const double dt = s.time > last_time_ ? s.time - last_time_ : robot.ControlPeriod();
-  last_time_ = s.time;
+  if (clock_.Start(s.time)) phase_start_ = s.time;
+  const double dt = clock_.Dt(s.time, robot.ControlPeriod());
   Measure(s);
 
   const Eigen::Matrix3d r = s.torso_orientation.toRotationMatrix();
@@ -483,26 +410,21 @@ ControllerResult CrawlController::Tick(RobotInterface& robot) {
                                         std::to_string(s.torso_position.z() - lowest) +
                                         " m above the lowest sole");
   }
-  if (s.time - segment_start_ > allowed_time_) {
+  if (s.time - clock_.segment_start > allowed_time_) {
     return ControllerResult::Failed(reason::kTimeout,
                                     std::to_string(cycles_.size()) + " creep cycles left after " +
-                                        std::to_string(s.time - segment_start_) + " s");
+                                        std::to_string(s.time - clock_.segment_start) + " s");
   }
   AdvancePhases(s.time);
   robot.CommandJointPositions(ComputeCommand(s, dt));
 
   if (phase_ == Phase::kFinalHold || phase_ == Phase::kDone) {
-    const double held = s.time - phase_start_;
-    const double error = (com_measured_.head<2>() - last_.com.head<2>()).norm();
-    if (phase_ == Phase::kDone ||
-        (held >= config_.final_hold_time && error <= config_.goal_tolerance)) {
-      phase_ = Phase::kDone;
-      return ControllerResult::Succeeded();
-    }
-    if (held >= config_.final_hold_time + 3.0) {
-      return ControllerResult::Failed(
-          reason::kTrackingError, "COM settled " + std::to_string(error) + " m from the last pose");
-    }
+    const ControllerResult judged = gait::JudgeFinalHold(
+        phase_ == Phase::kDone, s.time - phase_start_,
+        (com_measured_.head<2>() - last_.com.head<2>()).norm(), config_.final_hold_time,
+        config_.goal_tolerance, "COM", "the last pose");
+    if (judged.status == ControllerStatus::kSucceeded) phase_ = Phase::kDone;
+    return judged;
   }
   return ControllerResult::Running();
 }

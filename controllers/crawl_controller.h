@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "controllers/quasi_static_gait.h"
 #include "controllers/segment_controller.h"
 #include "planner/kinematics/forward_kinematics.h"
 #include "planner/kinematics/robot_model.h"
@@ -97,7 +98,12 @@ class CrawlController : public SegmentController {
 
   bool CheckPose(const planner::CrawlPose& p, const Pose& before, int index,
                  ControllerResult* failure) const;
+  // Checks a list of poses from `before`.
+  bool CheckPoses(const std::vector<planner::CrawlPose>& list, Pose before,
+                  ControllerResult* failure) const;
   void QueuePose(const planner::CrawlPose& p, const Pose& before);
+  // Queues the creep cycles of a list of poses from `before`; returns the last pose.
+  Pose QueuePoses(const std::vector<planner::CrawlPose>& list, Pose before);
   void BeginCycle(double now);
   void BeginShift(double now);
   void AdvancePhases(double now);
@@ -115,8 +121,8 @@ class CrawlController : public SegmentController {
   bool has_waypoints_ = false;
 
   Phase phase_ = Phase::kIdle;
-  double phase_start_ = 0.0, segment_start_ = 0.0, last_time_ = 0.0, allowed_time_ = 0.0;
-  bool clock_started_ = false;
+  double phase_start_ = 0.0, allowed_time_ = 0.0;
+  gait::TickClock clock_;
 
   JointVector nominal_ = JointVector::Zero();       // head posture, IK seeds
   std::array<Eigen::Vector3d, kNumLimbs> offsets_;  // sole - COM in the body heading frame

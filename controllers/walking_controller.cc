@@ -1,84 +1,37 @@
 #include "controllers/walking_controller.h"
 
-#include <spdlog/spdlog.h>
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
-#include "planner/kinematics/inverse_kinematics.h"
+#include "controllers/quasi_static_gait.h"
 
 namespace hmp::controllers {
 namespace {
 
+using gait::Blend;
+using gait::HeadingOf;
+using gait::ReadIfPresent;
+using gait::Rot2;
+using gait::Where;
+using gait::WrapAngle;
 using planner::FootPose;
 using planner::FootstepWaypoint;
 
 constexpr int kHipRoll = 1, kHipPitch = 2, kAnklePitch = 4, kAnkleRoll = 5;
 constexpr std::array<Limb, 2> kLegs = {Limb::kLeftLeg, Limb::kRightLeg};
 constexpr double kLegMass = 21.0;  // kg, one limb (models/mhi_humanoid.xml)
-
-void ReadIfPresent(const YAML::Node& node, const char* key, double* value) {
-  if (node[key]) *value = node[key].as<double>();
-}
-
-double WrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
-
-// Minimum-jerk blend 0..1 over u in [0, 1]: zero velocity and acceleration at both ends.
-double Blend(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
-}
-
-double HeadingOf(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
-
-Eigen::Matrix2d Rot2(double yaw) {
-  Eigen::Matrix2d r;
-  r << std::cos(yaw), -std::sin(yaw), std::sin(yaw), std::cos(yaw);
-  return r;
-}
+constexpr double kGravity = 9.81;
+constexpr double kMaxHeightCorrection = 0.04;  // m, clamp of the torso height PI
 
 bool Finite(const FootPose& f) {
   return std::isfinite(f.x) && std::isfinite(f.y) && std::isfinite(f.z) && std::isfinite(f.yaw);
 }
 
-// Torso lean in its own heading frame: forward lean positive pitch, lean to the right (top
-// towards -y) positive roll (same convention as the stand controller).
-void TorsoLean(const Eigen::Quaterniond& q, double* pitch, double* roll) {
-  const Eigen::Matrix3d r = q.toRotationMatrix();
-  const double heading = HeadingOf(r);
-  const Eigen::Vector3d up = Eigen::AngleAxisd(-heading, Eigen::Vector3d::UnitZ()) * r.col(2);
-  *pitch = std::atan2(up.x(), up.z());
-  *roll = std::atan2(-up.y(), up.z());
-}
-
-std::string Where(int index) { return "waypoint " + std::to_string(index); }
-
-// The analytic IK with the swivel fixed at 0 (the limb plane closest to the unrotated limb's):
-// it reproduces the keyframes exactly, is continuous in the target, and costs ~2 us instead of
-// ~20 us for the nearest-to-seed search, which keeps the 500 Hz loop cheap.
-const planner::IkOptions& IkSwivelOptions() {
-  static const planner::IkOptions options = [] {
-    planner::IkOptions o;
-    o.swivel = 0.0;
-    return o;
-  }();
-  return options;
-}
-
 }  // namespace
 
 WalkingConfig WalkingConfig::FromYamlFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("cannot read walking controller config " + path + ": " + e.what());
-  }
-  const YAML::Node n = root["walking"] ? root["walking"] : root;
   WalkingConfig c;
-  try {
+  gait::ReadConfigFile(path, "walking", [&](const YAML::Node& n) {
     ReadIfPresent(n, "torso_height", &c.torso_height);
     ReadIfPresent(n, "lift_height", &c.lift_height);
     ReadIfPresent(n, "lower_time", &c.lower_time);
@@ -98,14 +51,8 @@ WalkingConfig WalkingConfig::FromYamlFile(const std::string& path) {
     ReadIfPresent(n, "hip_kp", &c.hip_kp);
     ReadIfPresent(n, "hip_kd", &c.hip_kd);
     ReadIfPresent(n, "max_tilt_correction", &c.max_tilt_correction);
-    if (n["sag_feedforward"]) c.sag_feedforward = n["sag_feedforward"].as<bool>();
-    if (n["servo_kp"]) {
-      const auto kp = n["servo_kp"].as<std::vector<double>>();
-      if (kp.size() != c.servo_kp.size()) {
-        throw std::runtime_error(path + ": walking.servo_kp needs 7 values (one per limb joint)");
-      }
-      std::copy(kp.begin(), kp.end(), c.servo_kp.begin());
-    }
+    ReadIfPresent(n, "sag_feedforward", &c.sag_feedforward);
+    gait::ReadServoGains(n, path, "walking", &c.servo_kp);
     ReadIfPresent(n, "max_feedforward", &c.max_feedforward);
     ReadIfPresent(n, "feedforward_scale", &c.feedforward_scale);
     ReadIfPresent(n, "joint_damping_time", &c.joint_damping_time);
@@ -123,9 +70,7 @@ WalkingConfig WalkingConfig::FromYamlFile(const std::string& path) {
     ReadIfPresent(n, "fall_height", &c.fall_height);
     ReadIfPresent(n, "timeout_factor", &c.timeout_factor);
     ReadIfPresent(n, "timeout_margin", &c.timeout_margin);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("bad value in walking controller config " + path + ": " + e.what());
-  }
+  });
   return c;
 }
 
@@ -191,22 +136,24 @@ bool WalkingController::CheckWaypoint(const FootstepWaypoint& w, const Foot& lef
   return true;
 }
 
+bool WalkingController::CheckWaypoints(const std::vector<FootstepWaypoint>& list, Foot* left,
+                                       Foot* right, ControllerResult* failure) const {
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (!CheckWaypoint(list[i], *left, *right, static_cast<int>(i), failure)) return false;
+    *left = {Eigen::Vector3d(list[i].left.x, list[i].left.y, list[i].left.z), list[i].left.yaw};
+    *right = {Eigen::Vector3d(list[i].right.x, list[i].right.y, list[i].right.z),
+              list[i].right.yaw};
+  }
+  return true;
+}
+
 ControllerResult WalkingController::Accept(const planner::Segment& segment,
                                            const RobotState& state) {
-  if (!segment.Holds<FootstepWaypoint>()) {
-    return ControllerResult::Failed(reason::kInvalidSegment,
-                                    std::string("walking controller takes biped segments, got ") +
-                                        planner::ToString(segment.representation()));
-  }
-  if (!segment.executable) {
-    return ControllerResult::Failed(reason::kInvalidSegment,
-                                    "biped segment is not executable (needs full-body motion)");
-  }
+  const ControllerResult refused = gait::CheckSegment<FootstepWaypoint>(
+      segment, state, "walking controller takes biped segments, got ",
+      "biped segment is not executable (needs full-body motion)");
+  if (refused.status != ControllerStatus::kRunning) return refused;
   const auto& list = segment.As<FootstepWaypoint>();
-  if (list.empty()) return ControllerResult::Failed(reason::kInvalidSegment, "empty segment");
-  if (!state.q.allFinite() || !state.torso_position.allFinite()) {
-    return ControllerResult::Failed(reason::kInvalidSegment, "robot state is not finite");
-  }
   Measure(state);
   std::array<Foot, 2> feet;
   for (int i = 0; i < 2; ++i) {
@@ -215,11 +162,7 @@ ControllerResult WalkingController::Accept(const planner::Segment& segment,
   }
   Foot left = feet[0], right = feet[1];
   ControllerResult failure;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    if (!CheckWaypoint(list[i], left, right, static_cast<int>(i), &failure)) return failure;
-    left = {Eigen::Vector3d(list[i].left.x, list[i].left.y, list[i].left.z), list[i].left.yaw};
-    right = {Eigen::Vector3d(list[i].right.x, list[i].right.y, list[i].right.z), list[i].right.yaw};
-  }
+  if (!CheckWaypoints(list, &left, &right, &failure)) return failure;
   // Accepted: nothing has moved yet; set up from the measured state.
   queue_.assign(list.begin(), list.end());
   last_ = list.back();
@@ -240,7 +183,7 @@ ControllerResult WalkingController::Accept(const planner::Segment& segment,
   height_from_ = state.torso_position.z() - ground;
   height_to_ = config_.torso_height;
   phase_ = Phase::kLower;
-  clock_started_ = false;
+  clock_ = {};
   allowed_time_ = config_.timeout_factor * PlannedTime() + config_.timeout_margin;
   return ControllerResult::Running();
 }
@@ -256,11 +199,7 @@ ControllerResult WalkingController::Append(const planner::Segment& more) {
   const auto& list = more.As<FootstepWaypoint>();
   Foot left = last_left_, right = last_right_;
   ControllerResult failure;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    if (!CheckWaypoint(list[i], left, right, static_cast<int>(i), &failure)) return failure;
-    left = {Eigen::Vector3d(list[i].left.x, list[i].left.y, list[i].left.z), list[i].left.yaw};
-    right = {Eigen::Vector3d(list[i].right.x, list[i].right.y, list[i].right.z), list[i].right.yaw};
-  }
+  if (!CheckWaypoints(list, &left, &right, &failure)) return failure;
   if (list.empty()) return ControllerResult::Running();
   queue_.insert(queue_.end(), list.begin(), list.end());
   last_ = list.back();
@@ -371,7 +310,7 @@ void WalkingController::AdvancePhases(double now) {
 }
 
 void WalkingController::Measure(const RobotState& s) {
-  planner::ForwardKinematics(model_, s.torso_position, s.torso_orientation, s.q, &kin_);
+  gait::MeasureBody(model_, s, &kin_);
   com_measured_ = kin_.com;
   sole_measured_[0] = kin_.SolePose(Limb::kLeftLeg);
   sole_measured_[1] = kin_.SolePose(Limb::kRightLeg);
@@ -397,12 +336,11 @@ JointVector WalkingController::ComputeCommand(const RobotState& s, double dt) {
   // Sole targets: stance feet hold; the swing foot lifts, travels, turns and lands flat.
   std::array<Foot, 2> feet = feet_;
   if (phase_ == Phase::kSwing && swing_ >= 0) {
-    const double travel = Blend((u - 0.2) / 0.6);
-    const double up = u < 0.25 ? Blend(u / 0.25) : (u > 0.75 ? Blend((1.0 - u) / 0.25) : 1.0);
+    const gait::SwingProfile swing = gait::SwingAt(u);
     Foot& f = feet[swing_];
-    f.p = swing_from_.p + travel * (swing_to_.p - swing_from_.p);
-    f.p.z() += config_.lift_height * up;
-    f.yaw = swing_from_.yaw + travel * WrapAngle(swing_to_.yaw - swing_from_.yaw);
+    f.p = swing_from_.p + swing.travel * (swing_to_.p - swing_from_.p);
+    f.p.z() += config_.lift_height * swing.lift;
+    f.yaw = swing_from_.yaw + swing.travel * WrapAngle(swing_to_.yaw - swing_from_.yaw);
   }
 
   // COM feedback: PI on the measured COM moves the commanded torso.
@@ -410,22 +348,18 @@ JointVector WalkingController::ComputeCommand(const RobotState& s, double dt) {
   const Eigen::Vector2d error = com_desired_ - com_measured_.head<2>();
   const Eigen::Vector2d velocity_error =
       (com_desired_ - com_before) / std::max(dt, 1e-4) - s.torso_linear_velocity.head<2>();
-  const double limit = config_.max_com_correction;
-  com_integral_ += config_.com_ki * dt * error;
-  com_integral_ = com_integral_.cwiseMax(-limit).cwiseMin(limit);
-  const Eigen::Vector2d correction =
-      (config_.com_kp * error + config_.com_kd * velocity_error + com_integral_)
-          .cwiseMax(-limit)
-          .cwiseMin(limit);
+  const Eigen::Vector2d correction = gait::ClampedPi<Eigen::Vector2d>(
+      error, config_.com_kd * velocity_error, config_.com_kp, config_.com_ki, dt,
+      config_.max_com_correction, &com_integral_);
   const Eigen::Vector2d torso_xy = com_desired_ - Rot2(yaw) * com_offset_ + correction;
   // Height: the same PI on the measured torso height above the stance soles, so that the
   // servo sag (and its feedforward's modelling error) does not move the swing foot's ground.
   double ground = 0.5 * (feet_[0].p.z() + feet_[1].p.z());
   if (swing_ >= 0) ground = feet_[1 - swing_].p.z();
   const double height_error = ground + height - s.torso_position.z();
-  height_integral_ = std::clamp(height_integral_ + config_.com_ki * dt * height_error, -0.04, 0.04);
   const double height_correction =
-      std::clamp(config_.com_kp * height_error + height_integral_, -0.04, 0.04);
+      gait::ClampedPi<double>(height_error, 0.0, config_.com_kp, config_.com_ki, dt,
+                              kMaxHeightCorrection, &height_integral_);
   Eigen::Isometry3d torso = Eigen::Isometry3d::Identity();
   torso.translation() << torso_xy.x(), torso_xy.y(), ground + height + height_correction;
   torso.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -433,19 +367,13 @@ JointVector WalkingController::ComputeCommand(const RobotState& s, double dt) {
   JointVector command = nominal_;
   const Eigen::Isometry3d torso_inv = torso.inverse();
   for (int i = 0; i < 2; ++i) {
-    Eigen::Isometry3d sole = Eigen::Isometry3d::Identity();
-    sole.translation() = feet[i].p;
-    sole.linear() = Eigen::AngleAxisd(feet[i].yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    const planner::LimbJoints seed = planner::LimbSegment(nominal_, kLegs[i]);
-    const planner::IkResult ik =
-        planner::SolveLimbPose(model_, kLegs[i], torso_inv * sole, seed, IkSwivelOptions());
-    planner::LimbSegment(command, kLegs[i]) = ik.q;
-    planner::LimbSegment(nominal_, kLegs[i]) = ik.q;  // next tick's seed: continuity of the swivel
+    gait::CommandLimbPose(model_, kLegs[i], torso_inv * gait::FlatPose(feet[i].p, feet[i].yaw),
+                          &nominal_, &command);
   }
 
   // Tilt feedback on the legs that carry weight (ankles) and at the hips.
   double pitch = 0.0, roll = 0.0;
-  TorsoLean(s.torso_orientation, &pitch, &roll);
+  gait::TorsoLean(s.torso_orientation, &pitch, &roll);
   const double c = config_.max_tilt_correction;
   auto clamp = [c](double v) { return std::clamp(v, -c, c); };
   const double pitch_rate = s.torso_angular_velocity.y(), roll_rate = s.torso_angular_velocity.x();
@@ -478,31 +406,17 @@ JointVector WalkingController::ComputeCommand(const RobotState& s, double dt) {
       share[1] = 1.0 - share[0];
     }
     // The swing leg hangs from its own hip: the stance sole carries the rest.
-    const double weight = (model_.total_mass() - (swing_ >= 0 ? kLegMass : 0.0)) * 9.81;
+    const double weight = (model_.total_mass() - (swing_ >= 0 ? kLegMass : 0.0)) * kGravity;
+    const gait::ServoSag servo{config_.servo_kp, config_.max_feedforward,
+                               config_.feedforward_scale};
     for (int i = 0; i < 2; ++i) {
       if (share[i] <= 0.0) continue;
-      const Eigen::Vector3d force =
-          torso.linear().transpose() * Eigen::Vector3d(0.0, 0.0, share[i] * weight);
-      const planner::LimbJoints q = planner::LimbSegment(command, kLegs[i]);
-      const Eigen::Isometry3d sole0 = planner::LimbFk(model_, kLegs[i], q);
       // Where the load acts: in single support the centre of pressure lies under the COM (that
       // is what loads the ankle), in double support take the sole centre.
-      Eigen::Vector3d point = Eigen::Vector3d::Zero();
-      if (swing_ >= 0) {
-        const Eigen::Vector3d cop_world(com_desired_.x(), com_desired_.y(), feet[i].p.z());
-        point = sole0.inverse() * (torso_inv * cop_world);
-      }
-      const Eigen::Vector3d p0 = sole0 * point;
-      const int base = LimbIndex(kLegs[i]) * kJointsPerLimb;
-      for (int j = 0; j < kJointsPerLimb; ++j) {
-        constexpr double kEps = 1e-6;
-        planner::LimbJoints qe = q;
-        qe[j] += kEps;
-        const Eigen::Vector3d column = (planner::LimbFk(model_, kLegs[i], qe) * point - p0) / kEps;
-        const double tau = -config_.feedforward_scale * column.dot(force);
-        command[base + j] += std::clamp(tau / config_.servo_kp[j], -config_.max_feedforward,
-                                        config_.max_feedforward);
-      }
+      const Eigen::Vector3d cop =
+          torso_inv * Eigen::Vector3d(com_desired_.x(), com_desired_.y(), feet[i].p.z());
+      gait::AddSagFeedforward(model_, kLegs[i], torso.linear(), share[i] * weight,
+                              swing_ >= 0 ? &cop : nullptr, servo, &command);
     }
   }
   // Extra joint damping through the position servos (tau = -kp * joint_damping_time * qd): the
@@ -520,14 +434,8 @@ ControllerResult WalkingController::Tick(RobotInterface& robot) {
   if (phase_ == Phase::kIdle) {
     return ControllerResult::Failed(reason::kInvalidSegment, "Tick before a segment was accepted");
   }
-  if (!clock_started_) {
-    clock_started_ = true;
-    segment_start_ = s.time;
-    last_time_ = s.time;
-    StartPhase(Phase::kLower, s.time);
-  }
-  const double dt = s.time > last_time_ ? s.time - last_time_ : robot.ControlPeriod();
-  last_time_ = s.time;
+  if (clock_.Start(s.time)) StartPhase(Phase::kLower, s.time);
+  const double dt = clock_.Dt(s.time, robot.ControlPeriod());
   Measure(s);
 
   const Eigen::Matrix3d r = s.torso_orientation.toRotationMatrix();
@@ -539,28 +447,22 @@ ControllerResult WalkingController::Tick(RobotInterface& robot) {
                                     "torso tilt " + std::to_string(tilt) + " rad, height " +
                                         std::to_string(s.torso_position.z() - lowest_sole) + " m");
   }
-  if (s.time - segment_start_ > allowed_time_) {
+  if (s.time - clock_.segment_start > allowed_time_) {
     return ControllerResult::Failed(reason::kTimeout,
                                     std::to_string(queue_.size()) + " waypoints left after " +
-                                        std::to_string(s.time - segment_start_) + " s");
+                                        std::to_string(s.time - clock_.segment_start) + " s");
   }
   AdvancePhases(s.time);
   const JointVector command = ComputeCommand(s, dt);
   robot.CommandJointPositions(command);
 
   if (phase_ == Phase::kFinalHold || phase_ == Phase::kDone) {
-    const double held = s.time - phase_start_;
-    const double error = (s.torso_position.head<2>() - GoalTorsoXY()).norm();
-    if (phase_ == Phase::kDone ||
-        (held >= config_.final_hold_time && error <= config_.goal_tolerance)) {
-      phase_ = Phase::kDone;
-      return ControllerResult::Succeeded();
-    }
-    if (held >= config_.final_hold_time + 3.0) {
-      return ControllerResult::Failed(
-          reason::kTrackingError,
-          "torso settled " + std::to_string(error) + " m from the last waypoint's mid-point");
-    }
+    const ControllerResult judged = gait::JudgeFinalHold(
+        phase_ == Phase::kDone, s.time - phase_start_,
+        (s.torso_position.head<2>() - GoalTorsoXY()).norm(), config_.final_hold_time,
+        config_.goal_tolerance, "torso", "the last waypoint's mid-point");
+    if (judged.status == ControllerStatus::kSucceeded) phase_ = Phase::kDone;
+    return judged;
   }
   return ControllerResult::Running();
 }

@@ -44,6 +44,7 @@
 #include <string>
 #include <vector>
 
+#include "controllers/quasi_static_gait.h"
 #include "controllers/segment_controller.h"
 #include "planner/kinematics/forward_kinematics.h"
 #include "planner/kinematics/robot_model.h"
@@ -130,6 +131,9 @@ class WalkingController : public SegmentController {
   // Checks one waypoint against the previous feet; fills the failure and returns false.
   bool CheckWaypoint(const planner::FootstepWaypoint& w, const Foot& left, const Foot& right,
                      int index, ControllerResult* failure) const;
+  // Checks a list of waypoints from the feet *left, *right, which end as the list leaves them.
+  bool CheckWaypoints(const std::vector<planner::FootstepWaypoint>& list, Foot* left, Foot* right,
+                      ControllerResult* failure) const;
   void StartPhase(Phase phase, double now);
   double PhaseDuration(Phase phase) const;
   void AdvancePhases(double now);
@@ -148,9 +152,7 @@ class WalkingController : public SegmentController {
 
   Phase phase_ = Phase::kIdle;
   double phase_start_ = 0.0;
-  double segment_start_ = 0.0;
-  bool clock_started_ = false;
-  double last_time_ = 0.0;
+  gait::TickClock clock_;
   double allowed_time_ = 0.0;
 
   JointVector nominal_ = JointVector::Zero();  // arms/head posture, leg IK seeds

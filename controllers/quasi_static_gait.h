@@ -1,0 +1,158 @@
+#pragma once
+// What the two quasi-static gaits (walking_controller, crawl_controller) share: the analytic
+// per-limb IK of a commanded torso and sole pose, the measured COM and soles (URDF FK of the
+// measured state), the clamped PI(D) balance correction, the servo-sag feedforward, the swing
+// profile of a sole, the segment checks of Accept and the YAML config reading. Each controller
+// keeps only its own gait logic (phases, targets, reachability).
+//
+// Frames: world z up; "torso frame" is the floating base as in planner/kinematics. Lengths in m,
+// angles in rad, forces in N, servo gains in N m/rad.
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <functional>
+#include <string>
+
+#include "controllers/segment_controller.h"
+#include "planner/kinematics/forward_kinematics.h"
+#include "planner/kinematics/robot_model.h"
+
+namespace hmp::controllers::gait {
+
+// ---- Angles and profiles ----
+
+// a wrapped to (-pi, pi].
+double WrapAngle(double a);
+
+// Minimum-jerk blend 0..1 over u (clamped to [0, 1]): zero velocity and acceleration at both ends.
+double Blend(double u);
+
+// Rotation about the world z axis by yaw.
+Eigen::Matrix3d Rz(double yaw);
+Eigen::Matrix2d Rot2(double yaw);
+
+// Heading of a frame's x axis projected on the floor (a flat sole's or an upright torso's).
+double HeadingOf(const Eigen::Matrix3d& r);
+
+// Torso lean in its own heading frame: forward lean positive pitch, lean to the right (top
+// towards -y) positive roll (the stand controller's convention).
+void TorsoLean(const Eigen::Quaterniond& q, double* pitch, double* roll);
+
+// A flat sole pose: position and heading.
+Eigen::Isometry3d FlatPose(const Eigen::Vector3d& p, double yaw);
+
+// Swing of a sole over the phase u in [0, 1]: the fraction of the horizontal travel (and turn)
+// done, and the fraction of the lift height (up in the first quarter, down in the last).
+struct SwingProfile {
+  double travel = 0.0;
+  double lift = 0.0;
+};
+SwingProfile SwingAt(double u);
+
+// ---- Measured state and limb commands ----
+
+// Runs the URDF FK of the measured torso pose and joints into `kin` (whole-body COM kin->com,
+// sole poses kin->SolePose).
+void MeasureBody(const planner::RobotModel& model, const RobotState& s,
+                 planner::KinematicsData* kin);
+
+// Leg joints for the sole pose `sole_in_torso` by the analytic IK with the swivel fixed at 0 (the
+// limb plane closest to the unrotated limb's): it reproduces the keyframes exactly, is continuous
+// in the target and costs ~2 us instead of ~20 us for the nearest-to-seed search. Writes the
+// limb's joints into `command` and into `seeds` (next tick's seed).
+void CommandLimbPose(const planner::RobotModel& model, Limb limb,
+                     const Eigen::Isometry3d& sole_in_torso, JointVector* seeds,
+                     JointVector* command);
+
+// Clamped PI correction with an extra (e.g. derivative) term: the integral accumulates
+// ki dt error and is clamped to +-limit, the result kp error + extra + integral is clamped to
+// +-limit. Works on doubles and fixed-size Eigen vectors.
+inline double ClampAbs(double v, double limit) { return std::clamp(v, -limit, limit); }
+template <typename V>
+V ClampAbs(const V& v, double limit) {
+  return v.cwiseMax(-limit).cwiseMin(limit);
+}
+template <typename V>
+V ClampedPi(const V& error, const V& extra, double kp, double ki, double dt, double limit,
+            V* integral) {
+  *integral = ClampAbs(V(*integral + ki * dt * error), limit);
+  return ClampAbs(V(kp * error + extra + *integral), limit);
+}
+
+// Position servos and how much of their static sag to feed forward.
+struct ServoSag {
+  std::array<double, kJointsPerLimb> kp{};  // N m/rad per limb joint
+  double max_feedforward = 0.25;            // rad, clamp per joint
+  double scale = 1.0;                       // fraction of the modelled sag fed forward
+};
+
+// Static servo-sag feedforward of one supporting limb: a position servo needs an offset tau/kp
+// to hold a load, tau = -J^T F, with F = `load` N straight up (world) acting at `load_point`
+// (torso frame; null: the sole frame's origin) through the limb's current command. Adds
+// clamp(scale * tau / kp, +-max_feedforward) to the limb's joints in `command`.
+void AddSagFeedforward(const planner::RobotModel& model, Limb limb,
+                       const Eigen::Matrix3d& torso_rotation, double load,
+                       const Eigen::Vector3d* load_point, const ServoSag& servo,
+                       JointVector* command);
+
+// ---- Clock ----
+
+// Segment clock: starts on the first tick, gives each tick's dt (the control period on a repeated
+// time stamp).
+struct TickClock {
+  bool started = false;
+  double segment_start = 0.0;
+  double last_time = 0.0;
+  // Returns true on the tick that started the clock.
+  bool Start(double now);
+  double Dt(double now, double control_period);
+};
+
+// ---- Accept/Append checks ----
+
+// "waypoint <index>", the prefix of waypoint-level failures.
+std::string Where(int index);
+
+// Refuses (kInvalidSegment) a segment that does not hold W (`wrong_kind` is followed by the
+// segment's representation), is not executable (`not_executable`), is empty, or a robot state
+// that is not finite. Returns Running when the segment can be checked further.
+template <typename W>
+ControllerResult CheckSegment(const planner::Segment& segment, const RobotState& state,
+                              const std::string& wrong_kind, const std::string& not_executable) {
+  if (!segment.Holds<W>()) {
+    return ControllerResult::Failed(reason::kInvalidSegment,
+                                    wrong_kind + planner::ToString(segment.representation()));
+  }
+  if (!segment.executable) return ControllerResult::Failed(reason::kInvalidSegment, not_executable);
+  if (segment.As<W>().empty()) {
+    return ControllerResult::Failed(reason::kInvalidSegment, "empty segment");
+  }
+  if (!state.q.allFinite() || !state.torso_position.allFinite()) {
+    return ControllerResult::Failed(reason::kInvalidSegment, "robot state is not finite");
+  }
+  return ControllerResult::Running();
+}
+
+// Judges the final hold: Succeeded once held >= hold_time with error <= tolerance (or `done`),
+// Failed(kTrackingError, "<what> settled <error> m from <where>") 3 s later, else Running.
+ControllerResult JudgeFinalHold(bool done, double held, double error, double hold_time,
+                                double tolerance, const std::string& what,
+                                const std::string& where);
+
+// ---- Config files ----
+
+// Loads `path` and calls read(node) on its `section` map (or the top level). Throws
+// std::runtime_error "cannot read <section> controller config <path>: ..." or "bad value in
+// <section> controller config <path>: ...".
+void ReadConfigFile(const std::string& path, const std::string& section,
+                    const std::function<void(const YAML::Node&)>& read);
+void ReadIfPresent(const YAML::Node& node, const char* key, double* value);
+void ReadIfPresent(const YAML::Node& node, const char* key, bool* value);
+// `servo_kp`: 7 values, one per limb joint; throws naming `path` and `section` otherwise.
+void ReadServoGains(const YAML::Node& node, const std::string& path, const std::string& section,
+                    std::array<double, kJointsPerLimb>* kp);
+
+}  // namespace hmp::controllers::gait
