@@ -240,6 +240,12 @@
     <position name="head_yaw" joint="head_yaw" class="mhi" kp="60" ctrlrange="-1.570796327 1.570796327" forcerange="-20 20"/>
     <position name="head_pitch" joint="head_pitch" class="mhi" kp="60" ctrlrange="-0.7853981634 0.7853981634" forcerange="-20 20"/>
   </actuator>
+  <equality>
+    <connect name="left_leg_hook_latch" body1="left_leg_ankle_yaw_link" anchor="0.18 0 -0.05" active="false"/>
+    <connect name="right_leg_hook_latch" body1="right_leg_ankle_yaw_link" anchor="0.18 0 -0.05" active="false"/>
+    <connect name="left_arm_hook_latch" body1="left_arm_wrist_yaw_link" anchor="0.18 0 -0.05" active="false"/>
+    <connect name="right_arm_hook_latch" body1="right_arm_wrist_yaw_link" anchor="0.18 0 -0.05" active="false"/>
+  </equality>
   <keyframe>
     <key name="stand" qpos="0 0 0.9310168623 1 0 0 0 0 0 -0.15 0.3 -0.15 0 0 0 0 -0.15 0.3 -0.15 0 0 0 0 0.05 0.15 0 0 0 0 0 0.05 0.15 0 0 0 0 0" ctrl="0 0 -0.15 0.3 -0.15 0 0 0 0 -0.15 0.3 -0.15 0 0 0 0 0.05 0.15 0 0 0 0 0 0.05 0.15 0 0 0 0 0"/>
     <key name="crawl" qpos="0 0 0.66 0.7071067812 0 0.7071067812 0 0 0 -2.330558259 1.519523865 -0.7597619325 0 0 0 0 -2.330558259 1.519523865 -0.7597619325 0 0 0 0 -2.330558259 1.519523865 -0.7597619325 0 0 0 0 -2.330558259 1.519523865 -0.7597619325 0 0 0 -0.6" ctrl="0 0 -2.330558259 1.519523865 -0.7597619325 0 0 0 0 -2.330558259 1.519523865 -0.7597619325 0 0 0 0 -2.330558259 1.519523865 -0.7597619325 0 0 0 0 -2.330558259 1.519523865 -0.7597619325 0 0 0 -0.6"/>

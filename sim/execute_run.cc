@@ -336,8 +336,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   // mj_loadXML keeps global parser state in MuJoCo 2.2: one load at a time across bench threads.
   static std::mutex load_mutex;
   std::unique_lock<std::mutex> load_lock(load_mutex);
-  Simulation sim(
-      LoadWorldWithLatches(options.world, (root / "models/mhi_hook_latches.xml").string()));
+  Simulation sim(LoadModel(options.world));  // the robot model carries the hook latches
   load_lock.unlock();
   planner::WorldModel world;
   try {

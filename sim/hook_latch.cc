@@ -1,14 +1,10 @@
 #include "sim/hook_latch.h"
 
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
-#include <regex>
-#include <sstream>
 
 namespace hmp::sim {
 
@@ -145,67 +141,6 @@ double HookLatch::CheckLoads() {
     }
   }
   return largest;
-}
-
-ModelPtr LoadWorldWithLatches(const std::string& world_path, const std::string& latch_file) {
-  namespace fs = std::filesystem;
-  std::ifstream in(world_path);
-  if (!in) throw InputError("cannot open world file " + world_path);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string xml = text.str();
-  if (xml.find("mhi_hook_latches.xml") != std::string::npos) return LoadModel(world_path);
-  if (!fs::exists(latch_file)) {
-    throw InputError("hook latch file " + latch_file + " not found (models/mhi_hook_latches.xml)");
-  }
-  // MuJoCo 2.2 resolves every include (even an absolute one) against the main file's folder:
-  // the copy lives in the temp dir, so its includes become paths relative to that dir.
-  const fs::path dir = fs::absolute(fs::path(world_path)).parent_path();
-  const fs::path tmp_dir = fs::temp_directory_path();
-  const fs::path tmp = tmp_dir / ("hmp_latched_" + std::to_string(::getpid()) + "_" +
-                                  std::to_string(reinterpret_cast<uintptr_t>(&xml)) + "_" +
-                                  fs::path(world_path).filename().string());
-  auto relative_to_tmp = [&](fs::path file) {
-    if (file.is_relative()) file = dir / file;
-    return fs::relative(fs::absolute(file).lexically_normal(), tmp_dir).string();
-  };
-  const std::regex include(R"(<include\s+file\s*=\s*"([^"]+)\")");
-  std::string out;
-  std::sregex_iterator it(xml.begin(), xml.end(), include), end;
-  size_t last = 0;
-  for (; it != end; ++it) {
-    const std::smatch& m = *it;
-    out += xml.substr(last, m.position(0) - last);
-    out += "<include file=\"" + relative_to_tmp(m[1].str()) + "\"";
-    last = m.position(0) + m.length(0);
-  }
-  out += xml.substr(last);
-  const size_t close = out.rfind("</mujoco>");
-  if (close == std::string::npos) throw InputError(world_path + ": no </mujoco> closing tag");
-  // The latch file's body goes in inline (MuJoCo 2.2 resolves a second-level relative include
-  // against a different folder than the first level's).
-  std::ifstream latch_in(latch_file);
-  std::stringstream latch_text;
-  latch_text << latch_in.rdbuf();
-  const std::string latch_xml = latch_text.str();
-  const size_t open_tag = latch_xml.find("<mujoco>");
-  const size_t close_tag = latch_xml.rfind("</mujoco>");
-  if (open_tag == std::string::npos || close_tag == std::string::npos) {
-    throw InputError(latch_file + ": expected <mujoco> ... </mujoco>");
-  }
-  out.insert(close, latch_xml.substr(open_tag + 8, close_tag - open_tag - 8));
-  {
-    std::ofstream f(tmp);
-    f << out;
-  }
-  try {
-    ModelPtr model = LoadModel(tmp.string());
-    fs::remove(tmp);
-    return model;
-  } catch (...) {
-    fs::remove(tmp);
-    throw;
-  }
 }
 
 }  // namespace hmp::sim

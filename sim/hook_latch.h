@@ -1,10 +1,11 @@
 #pragma once
 // The hook latch: emulation of the mechanical hook closing on a rung or handrail (DESIGN.md,
-// "Honest physics"). One `connect` equality per hook, `<limb>_hook_latch` in
-// models/mhi_hook_latches.xml, inactive at load. MuJoCo 2.2.2 keeps eq_active in mjModel, so the
-// latch toggles m->eq_active between steps; eq_data re-anchors it at latch time: body1 anchor = the
-// hook site in the limb's last link frame, body2 (world) anchor = the closest point on the bar's
-// axis (the rung seats in the hook's mouth; the site sits 7 mm clear of the hook's capsules).
+// "Honest physics"). One `connect` equality per hook, `<limb>_hook_latch`, declared inactive in
+// the robot model (models/mhi_humanoid.xml, so every world has them). MuJoCo 2.2.2 keeps
+// eq_active in mjModel, so the latch toggles m->eq_active between steps; eq_data re-anchors it at
+// latch time: body1 anchor = the hook site in the limb's last link frame, body2 (world) anchor =
+// where the hook site is at that moment (within 2 cm of the bar axis; anchoring on the axis
+// itself snapped the hook against the servos with a 2.8 kN spike).
 //
 // Latches only on request and only when the hook site is within `latch_radius` (2 cm) of a
 // rung or handrail axis; releases on request or when the constraint force (the equality's
@@ -80,10 +81,5 @@ class HookLatch {
 
 // The name of the latch equality of a limb: "<limb>_hook_latch".
 std::string HookLatchName(Limb limb);
-
-// Loads a world for execution. Worlds that include models/mhi_hook_latches.xml load as they are;
-// for any other world the include is added at load time (a copy of the world file with absolute
-// include paths, in the temp dir) so every world can latch. Throws InputError like LoadModel.
-ModelPtr LoadWorldWithLatches(const std::string& world_path, const std::string& latch_file);
 
 }  // namespace hmp::sim

@@ -36,3 +36,6 @@ endforeach()
 add_test(NAME cli_bad_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_bad_input PROPERTIES LABELS sim)
+add_test(NAME execute_cli_bad_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/execute_cli_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(execute_cli_bad_input PROPERTIES LABELS sim)

@@ -1,25 +1,13 @@
 #!/usr/bin/env bash
 # Bad input to the CLI: a message on stderr naming the problem, exit code 2, no crash.
 set -u
+HERE=$(cd "$(dirname "$0")" && pwd)
 HMP=$1
 SRC=$2
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
-failures=0
 
-expect_exit2() {  # description, expected stderr fragment, command...
-  local what=$1 fragment=$2
-  shift 2
-  "$@" >"$TMP/out" 2>"$TMP/err"
-  local rc=$?
-  if [[ $rc -ne 2 ]]; then
-    echo "FAIL: $what: exit $rc, expected 2"; cat "$TMP/err"; failures=$((failures + 1)); return
-  fi
-  if ! grep -qi -- "$fragment" "$TMP/err"; then
-    echo "FAIL: $what: stderr lacks '$fragment':"; cat "$TMP/err"; failures=$((failures + 1)); return
-  fi
-  echo "ok: $what"
-}
+source "$HERE/expect.sh"
 
 printf '<mujoco><worldbody><geom type="box" size="1 1"</worldbody></mujoco>' >"$TMP/malformed.xml"
 printf 'not: [valid' >"$TMP/bad.yaml"
@@ -38,5 +26,4 @@ expect_exit2 "render unknown camera" "no camera named" \
 expect_exit2 "unknown subcommand" "" "$HMP" frobnicate
 expect_exit2 "render without --out" "out" "$HMP" render "$SRC/worlds/flat.xml"
 
-echo "$((10 - failures)) passed, $failures failed"
-[[ $failures -eq 0 ]]
+finish

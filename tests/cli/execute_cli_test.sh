@@ -2,26 +2,14 @@
 # Bad input to `hmp execute` and `hmp bench-controllers`: a message on stderr naming the problem,
 # exit code 2, nothing simulated. Usage: execute_cli_test.sh HMP_BINARY SOURCE_DIR
 set -u
+HERE=$(cd "$(dirname "$0")" && pwd)
 HMP=$1
 SRC=$2
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
-failures=0
 cd "$SRC" || exit 2
 
-expect_exit2() {  # description, expected stderr fragment, command...
-  local what=$1 fragment=$2
-  shift 2
-  "$@" >"$TMP/out" 2>"$TMP/err"
-  local rc=$?
-  if [[ $rc -ne 2 ]]; then
-    echo "FAIL: $what: exit $rc, expected 2"; cat "$TMP/err"; failures=$((failures + 1)); return
-  fi
-  if ! grep -qi -- "$fragment" "$TMP/err"; then
-    echo "FAIL: $what: stderr lacks '$fragment':"; cat "$TMP/err"; failures=$((failures + 1)); return
-  fi
-  echo "ok: $what"
-}
+source "$HERE/expect.sh"
 
 FIX=tests/data/paths/stand_crawl_stand.json
 printf '{"format": "hmp.hybrid_path", "version": 1, "segments": [{"representation": "swim", "executable": true, "waypoints": [{}]}]}' >"$TMP/unknown.json"
@@ -29,7 +17,7 @@ printf '{"format": "hmp.hybrid_path", "version": 1, "segments": []}' >"$TMP/empt
 printf '{"format": "hmp.hybrid_path", "version": 1, "segments": [{"representation": "fullbody", "executable": false, "waypoints": [{"root": {"x": 0, "y": 0, "z": 0.93, "roll": 0, "pitch": 0, "yaw": 0}, "joints": [0,0,0,0,0,0,0, 0,0,0,0,0,0,0, 0,0,0,0,0,0,0, 0,0,0,0,0,0,0]}]}]}' >"$TMP/not_executable.json"
 printf 'joint_trajectory:\n  no_such_key: 1\n' >"$TMP/bad_key.yaml"
 
-expect_exit2 "execute missing world" "cannot open world" "$HMP" execute "$TMP/missing.xml" "$FIX"
+expect_exit2 "execute missing world" "not found" "$HMP" execute "$TMP/missing.xml" "$FIX"
 expect_exit2 "execute missing path" "cannot open" "$HMP" execute worlds/flat.xml "$TMP/missing.json"
 expect_exit2 "execute unknown waypoint type" "unknown representation" "$HMP" execute worlds/flat.xml "$TMP/unknown.json"
 expect_exit2 "execute empty path" "segments" "$HMP" execute worlds/flat.xml "$TMP/empty.json"
@@ -38,5 +26,4 @@ expect_exit2 "execute bad controller config" "no_such_key" "$HMP" execute worlds
 expect_exit2 "execute negative seed" "seed" "$HMP" execute worlds/flat.xml "$FIX" --seed -3
 expect_exit2 "bench missing fixtures" "does not exist" "$HMP" bench-controllers --fixtures-dir "$TMP/none"
 
-if [[ $failures -ne 0 ]]; then echo "$failures failure(s)"; exit 1; fi
-echo "all ok"
+finish

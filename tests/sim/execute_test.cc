@@ -131,8 +131,7 @@ std::string WriteRungWorld(double offset) {
 
 struct LatchRig {
   explicit LatchRig(double offset, HookLatchConfig config = {})
-      : sim(LoadWorldWithLatches(WriteRungWorld(offset),
-                                 test::SourcePath("models/mhi_hook_latches.xml"))) {
+      : sim(LoadModel(WriteRungWorld(offset))) {
     sim.ResetToKeyframe("stand");
     mj_forward(sim.model(), sim.data());
     const planner::WorldModel world = LoadWorldModel(sim.model());
@@ -207,9 +206,8 @@ TEST(HookLatchTest, OverloadReleases) {
   EXPECT_GT(e.force, config.rated_load);
 }
 
-TEST(HookLatchTest, WorldWithoutLatchFileGetsItAtLoad) {
-  Simulation sim(LoadWorldWithLatches(test::SourcePath("worlds/ladder.xml"),
-                                      test::SourcePath("models/mhi_hook_latches.xml")));
+TEST(HookLatchTest, EveryWorldHasTheFourLatchesInactiveAtLoad) {
+  Simulation sim(LoadModel(test::SourcePath("worlds/ladder.xml")));
   for (int l = 0; l < kNumLimbs; ++l) {
     const int eq =
         mj_name2id(sim.model(), mjOBJ_EQUALITY, HookLatchName(static_cast<Limb>(l)).c_str());

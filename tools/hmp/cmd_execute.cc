@@ -2,22 +2,21 @@
 
 #include <spdlog/spdlog.h>
 
-#include <fstream>
-#include <iostream>
+#include <cstdio>
 
 #include "sim/execute_run.h"
 #include "sim/mujoco_model.h"
+#include "tools/hmp/cli_common.h"
 #include "tools/hmp/commands.h"
 
 namespace hmp::cli {
 
 Command AddExecuteCommand(CLI::App& app) {
   struct Args {
-    std::string world, path, controller_config, video, metrics, camera = "tracking", keyframe;
+    std::string world, path, controller_config, metrics, keyframe;
     std::string source_dir = ".";
     std::int64_t seed = -1;
-    double fps = 30.0;
-    int width = 640, height = 480;
+    VideoArgs video;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -31,18 +30,7 @@ Command AddExecuteCommand(CLI::App& app) {
   cmd->add_option("--controller-config", a->controller_config,
                   "YAML with joint_trajectory:/ladder: sections (controllers/config/*.yaml)");
   cmd->add_option("--keyframe", a->keyframe, "start posture (default: the path's metadata)");
-  cmd->add_option("--video", a->video, "MP4 to record (H.264, yuv420p)");
-  cmd->add_option("--fps", a->fps, "video frames per simulated second")
-      ->capture_default_str()
-      ->check(CLI::Range(1.0, 240.0));
-  cmd->add_option("--width", a->width, "video width")
-      ->capture_default_str()
-      ->check(CLI::Range(16, 4096));
-  cmd->add_option("--height", a->height, "video height")
-      ->capture_default_str()
-      ->check(CLI::Range(16, 4096));
-  cmd->add_option("--camera", a->camera, "'tracking', 'free' or a world camera name")
-      ->capture_default_str();
+  AddVideoOptions(cmd, &a->video);
   cmd->add_option("--metrics", a->metrics, "write metrics JSON here (also printed)");
   cmd->add_option("--source-dir", a->source_dir, "project root (models/)")->capture_default_str();
   return [a]() {
@@ -53,26 +41,13 @@ Command AddExecuteCommand(CLI::App& app) {
     options.source_dir = a->source_dir;
     options.keyframe = a->keyframe;
     if (a->seed >= 0) options.seed = static_cast<std::uint64_t>(a->seed);
-    if (!a->video.empty()) {
-      sim::RecorderOptions rec;
-      rec.video_path = a->video;
-      rec.fps = a->fps;
-      rec.render.width = a->width;
-      rec.render.height = a->height;
-      rec.camera = sim::CameraSpec::Parse(a->camera);
-      options.recording = rec;
-    }
+    options.recording = RecorderFromArgs(a->video, a->world);
     const sim::ExecuteResult result = sim::RunExecute(options);
     nlohmann::json metrics = result.ToJson();
     metrics["world"] = a->world;
     metrics["path"] = a->path;
-    if (!a->video.empty()) metrics["video"] = a->video;
-    if (!a->metrics.empty()) {
-      std::ofstream out(a->metrics);
-      if (!out) throw sim::InputError("cannot write metrics file " + a->metrics);
-      out << metrics.dump(2) << "\n";
-    }
-    std::cout << metrics.dump(2) << "\n";
+    if (!a->video.video.empty()) metrics["video"] = a->video.video;
+    EmitMetrics(metrics, a->metrics);
     if (result.rejected) {
       std::fprintf(stderr, "hmp execute: error: path refused before anything moved: %s (%s)\n",
                    result.message.c_str(), result.reason.c_str());

@@ -7,7 +7,7 @@
 #include "sim/path_overlay.h"
 #include "sim/renderer.h"
 #include "sim/simulation.h"
-#include "tools/hmp/cli_checks.h"
+#include "tools/hmp/cli_common.h"
 #include "tools/hmp/commands.h"
 
 namespace hmp::cli {

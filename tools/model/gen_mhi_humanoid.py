@@ -291,6 +291,16 @@ def mjcf(links):
           f'ctrlrange="{js.lower_deg * math.pi / 180:.10g} {js.upper_deg * math.pi / 180:.10g}" '
           f'forcerange="{-js.effort:g} {js.effort:g}"/>')
     w('  </actuator>')
+    # The hook latch: one connect equality per hook, inactive at load. sim/hook_latch.cc switches
+    # one on (m->eq_active) only on the controller's request with the hook within 2 cm of a rung
+    # or handrail axis, re-anchoring eq_data there; it emulates the mechanical hook (DESIGN.md).
+    w('  <equality>')
+    for l in joint_order(links):
+        if l.jspec.suffix_index == 6 and "head" not in l.joint:
+            limb = l.joint.rsplit("_", 2)[0]
+            w(f'    <connect name="{limb}_hook_latch" body1="{l.name}" anchor="{fmt(HOOK_SITE)}"'
+              ' active="false"/>')
+    w('  </equality>')
     w('  <keyframe>')
     for name, (r, q) in (("stand", stand_pose()), ("crawl", crawl_pose())):
         vals = list(r) + [q[l.joint] for l in joint_order(links)]

@@ -1,0 +1,83 @@
+#pragma once
+// Options and output shared by CLI commands: video recording flags, the camera check, metrics.
+
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "sim/frame_recorder.h"
+#include "sim/mujoco_model.h"
+
+namespace hmp::cli {
+
+struct VideoArgs {
+  std::string video, camera = "track";
+  double fps = 30.0;
+  int width = 640, height = 480, crf = 23;
+};
+
+inline void AddVideoOptions(CLI::App* cmd, VideoArgs* v) {
+  cmd->add_option("--video", v->video, "MP4 to record (H.264, yuv420p)");
+  cmd->add_option("--fps", v->fps, "video frames per simulated second")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 240.0));
+  cmd->add_option("--width", v->width, "video width (even)")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 4096));
+  cmd->add_option("--height", v->height, "video height (even)")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 4096));
+  cmd->add_option("--crf", v->crf, "x264 quality, lower is better")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 51));
+  cmd->add_option("--camera", v->camera, "'track', 'track:BODY', 'free' or a world camera name")
+      ->capture_default_str();
+}
+
+// A fixed camera or a tracked body must exist before any simulation or rendering starts.
+inline void RequireCamera(const mjModel* m, const sim::CameraSpec& camera, const std::string& world) {
+  if (camera.mode == sim::CameraMode::kFixed &&
+      mj_name2id(m, mjOBJ_CAMERA, camera.target.c_str()) < 0) {
+    throw sim::InputError("world " + world + " has no camera named '" + camera.target +
+                          "' (use --camera track, track:BODY, free or a camera of the world)");
+  }
+  if (camera.mode == sim::CameraMode::kTracking &&
+      mj_name2id(m, mjOBJ_BODY, camera.target.c_str()) < 0) {
+    throw sim::InputError("world " + world + " has no body named '" + camera.target + "' to track");
+  }
+}
+
+// Recording options for `world`, or none when no --video was asked for. Checks the camera and
+// the frame size (H.264 yuv420p needs even sizes) up front: bad input fails before any work.
+inline std::optional<sim::RecorderOptions> RecorderFromArgs(const VideoArgs& v,
+                                                            const std::string& world) {
+  if (v.video.empty()) return std::nullopt;
+  if (v.width % 2 != 0 || v.height % 2 != 0) {
+    throw sim::InputError("video size must be even for H.264 yuv420p: --width " +
+                          std::to_string(v.width) + " --height " + std::to_string(v.height));
+  }
+  sim::RecorderOptions rec;
+  rec.video_path = v.video;
+  rec.fps = v.fps;
+  rec.crf = v.crf;
+  rec.render.width = v.width;
+  rec.render.height = v.height;
+  rec.camera = sim::CameraSpec::Parse(v.camera);
+  RequireCamera(sim::LoadModel(world).get(), rec.camera, world);
+  return rec;
+}
+
+// Writes metrics to `path` (if given) and stdout.
+inline void EmitMetrics(const nlohmann::json& metrics, const std::string& path) {
+  if (!path.empty()) {
+    std::ofstream out(path);
+    if (!out) throw sim::InputError("cannot write metrics file " + path);
+    out << metrics.dump(2) << "\n";
+  }
+  std::cout << metrics.dump(2) << "\n";
+}
+
+}  // namespace hmp::cli
