@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 #include "controllers/quasi_static_gait.h"
 
@@ -32,20 +31,28 @@ double CrawlHeading(const Eigen::Matrix3d& r) { return std::atan2(r(1, 2), r(0, 
 std::array<double, kNumLimbs> Shares(const std::array<Eigen::Vector3d, kNumLimbs>& feet,
                                      const std::array<bool, kNumLimbs>& support,
                                      const Eigen::Vector2d& com) {
-  std::vector<int> ids;
+  std::array<int, kNumLimbs> ids{};
+  int n = 0;
   for (int i = 0; i < kNumLimbs; ++i) {
-    if (support[i]) ids.push_back(i);
+    if (support[i]) ids[n++] = i;
   }
   std::array<double, kNumLimbs> share{};
-  const int n = static_cast<int>(ids.size());
-  Eigen::MatrixXd a(3, n);
+  // Fixed maximum sizes: no heap allocation in the 500 Hz loop.
+  Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kNumLimbs> a(3, n);
   for (int k = 0; k < n; ++k) a.col(k) << feet[ids[k]].x(), feet[ids[k]].y(), 1.0;
   const Eigen::Vector3d b(com.x(), com.y(), 1.0);
-  const Eigen::VectorXd w = a.transpose() * (a * a.transpose()).ldlt().solve(b);
+  const Eigen::Matrix3d normal = a * a.transpose();
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kNumLimbs, 1> w =
+      a.transpose() * normal.ldlt().solve(b);
   double sum = 0.0;
   for (int k = 0; k < n; ++k) sum += std::max(0.0, w[k]);
   for (int k = 0; k < n; ++k) share[ids[k]] = sum > 0 ? std::max(0.0, w[k]) / sum : 1.0 / n;
   return share;
+}
+
+// Tilt of a crawling torso from the crawl orientation of its own heading.
+Eigen::AngleAxisd BodyTilt(const Eigen::Matrix3d& r) {
+  return Eigen::AngleAxisd(r * CrawlOrientation(CrawlHeading(r)).transpose());
 }
 
 }  // namespace
@@ -331,7 +338,8 @@ void CrawlController::Measure(const RobotState& s) {
   }
 }
 
-JointVector CrawlController::ComputeCommand(const RobotState& s, double dt) {
+JointVector CrawlController::ComputeCommand(const RobotState& s, const Eigen::Matrix3d& measured,
+                                            const Eigen::AngleAxisd& tilt, double dt) {
   const double duration = std::max(1e-6, PhaseDuration(phase_));
   const double u = std::clamp((s.time - phase_start_) / duration, 0.0, 1.0);
   const double blend = Blend(u);
@@ -355,8 +363,6 @@ JointVector CrawlController::ComputeCommand(const RobotState& s, double dt) {
       config_.max_com_correction, &com_integral_);
 
   // Tilt feedback: counter-rotate the commanded body by the measured tilt.
-  const Eigen::Matrix3d measured = s.torso_orientation.toRotationMatrix();
-  const Eigen::AngleAxisd tilt(measured * CrawlOrientation(CrawlHeading(measured)).transpose());
   const double counter = std::clamp(config_.tilt_kp * tilt.angle(), -config_.max_tilt_correction,
                                     config_.max_tilt_correction);
   Eigen::Isometry3d torso = Eigen::Isometry3d::Identity();
@@ -401,7 +407,8 @@ ControllerResult CrawlController::Tick(RobotInterface& robot) {
   Measure(s);
 
   const Eigen::Matrix3d r = s.torso_orientation.toRotationMatrix();
-  const double tilt = Eigen::AngleAxisd(r * CrawlOrientation(CrawlHeading(r)).transpose()).angle();
+  const Eigen::AngleAxisd body_tilt = BodyTilt(r);
+  const double tilt = body_tilt.angle();
   double lowest = sole_measured_[0].z();
   for (const auto& p : sole_measured_) lowest = std::min(lowest, p.z());
   if (tilt > config_.fall_tilt || s.torso_position.z() - lowest < config_.fall_height) {
@@ -416,7 +423,7 @@ ControllerResult CrawlController::Tick(RobotInterface& robot) {
                                         std::to_string(s.time - clock_.segment_start) + " s");
   }
   AdvancePhases(s.time);
-  robot.CommandJointPositions(ComputeCommand(s, dt));
+  robot.CommandJointPositions(ComputeCommand(s, r, body_tilt, dt));
 
   if (phase_ == Phase::kFinalHold || phase_ == Phase::kDone) {
     const ControllerResult judged = gait::JudgeFinalHold(

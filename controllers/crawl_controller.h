@@ -110,7 +110,9 @@ class CrawlController : public SegmentController {
   double PhaseDuration(Phase phase) const;
   void Measure(const RobotState& s);
   Eigen::Vector3d SoleSpot(const Pose& pose, int limb) const;  // nominal sole for a body pose
-  JointVector ComputeCommand(const RobotState& s, double dt);
+  // `measured` is the torso orientation, `tilt` its rotation from the crawl orientation.
+  JointVector ComputeCommand(const RobotState& s, const Eigen::Matrix3d& measured,
+                             const Eigen::AngleAxisd& tilt, double dt);
 
   CrawlConfig config_;
   const planner::RobotModel& model_;

@@ -79,18 +79,17 @@ void AddSagFeedforward(const planner::RobotModel& model, Limb limb,
                        const Eigen::Vector3d* load_point, const ServoSag& servo,
                        JointVector* command) {
   const Eigen::Vector3d force = torso_rotation.transpose() * Eigen::Vector3d(0.0, 0.0, load);
-  const planner::LimbJoints q = planner::LimbSegment(*command, limb);
-  const Eigen::Isometry3d sole0 = planner::LimbFk(model, limb, q);
-  const Eigen::Vector3d point = load_point != nullptr
-                                    ? Eigen::Vector3d(sole0.inverse() * *load_point)
-                                    : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d p0 = sole0 * point;
+  // Joint frames once: the analytic Jacobian column of a revolute joint is axis x (p - origin),
+  // for a seventh of the cost of finite differences through LimbFk.
+  std::array<Eigen::Isometry3d, kJointsPerLimb> frames;
+  planner::LimbFrames(model, limb, planner::LimbSegment(*command, limb), &frames);
+  const planner::LimbChain& chain = model.limb(limb);
+  const Eigen::Vector3d p =
+      load_point != nullptr ? *load_point : Eigen::Vector3d(frames.back() * chain.sole_offset);
   const int base = LimbIndex(limb) * kJointsPerLimb;
   for (int j = 0; j < kJointsPerLimb; ++j) {
-    constexpr double kEps = 1e-6;
-    planner::LimbJoints qe = q;
-    qe[j] += kEps;
-    const Eigen::Vector3d column = (planner::LimbFk(model, limb, qe) * point - p0) / kEps;
+    const Eigen::Vector3d axis = frames[j].linear() * model.links()[chain.links[j]].axis;
+    const Eigen::Vector3d column = axis.cross(p - frames[j].translation());
     const double tau = -servo.scale * column.dot(force);
     (*command)[base + j] +=
         std::clamp(tau / servo.kp[j], -servo.max_feedforward, servo.max_feedforward);

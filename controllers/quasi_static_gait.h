@@ -91,7 +91,8 @@ struct ServoSag {
 
 // Static servo-sag feedforward of one supporting limb: a position servo needs an offset tau/kp
 // to hold a load, tau = -J^T F, with F = `load` N straight up (world) acting at `load_point`
-// (torso frame; null: the sole frame's origin) through the limb's current command. Adds
+// (torso frame, a point fixed to the sole; null: the sole frame's origin) and J the analytic
+// position Jacobian of that point at the limb's current command (one LimbFrames pass). Adds
 // clamp(scale * tau / kp, +-max_feedforward) to the limb's joints in `command`.
 void AddSagFeedforward(const planner::RobotModel& model, Limb limb,
                        const Eigen::Matrix3d& torso_rotation, double load,
