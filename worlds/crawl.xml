@@ -19,5 +19,6 @@
     <site name="goal_exit" class="world" pos="4.5 0 0"/>
     <camera name="overview" pos="-2 -4 3.5" xyaxes="0.690 -0.724 0 0.333 0.317 0.888"/>
     <camera name="side" pos="2.2 -4.5 0.8" xyaxes="1 0 0 0 0.067 0.998"/>
+    <camera name="passage" pos="4.6 0 0.85" xyaxes="0 1 0 -0.2 0 0.98"/>
   </worldbody>
 </mujoco>
