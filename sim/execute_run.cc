@@ -175,21 +175,6 @@ void ApplyModelPerturbation(mjModel* m, const Perturbation& p,
   }
 }
 
-void ApplyPosePerturbation(Simulation* sim, const Perturbation& p) {
-  mjData* d = sim->data();
-  const int adr = sim->robot().root_qpos_adr;
-  d->qpos[adr] += p.dx;
-  d->qpos[adr + 1] += p.dy;
-  Eigen::Quaterniond q(d->qpos[adr + 3], d->qpos[adr + 4], d->qpos[adr + 5], d->qpos[adr + 6]);
-  q = Eigen::AngleAxisd(p.dyaw, Eigen::Vector3d::UnitZ()) * q;
-  q.normalize();
-  d->qpos[adr + 3] = q.w();
-  d->qpos[adr + 4] = q.x();
-  d->qpos[adr + 5] = q.y();
-  d->qpos[adr + 6] = q.z();
-  mj_forward(sim->model(), d);
-}
-
 std::string StartKeyframe(const ExecuteOptions& o, const planner::HybridPath& path) {
   if (!o.keyframe.empty()) return o.keyframe;
   const auto& info = path.metadata.planner_info;
@@ -355,7 +340,8 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
     std::vector<double> gains;
     result.perturbation = DrawPerturbation(*options.seed, kNumActuatedJoints, &gains);
     ApplyModelPerturbation(sim.mutable_model(), result.perturbation, gains, sim.robot());
-    ApplyPosePerturbation(&sim, result.perturbation);
+    const Perturbation& p = result.perturbation;
+    sim.OffsetRootAtStart(p.dx, p.dy, p.dyaw);
   }
 
   std::vector<planner::Bar> bars = world.rungs;

@@ -39,6 +39,24 @@ void Simulation::ResetToKeyframe(const std::string& name) {
   mj_forward(model_.get(), data_.get());
 }
 
+void Simulation::OffsetRootAtStart(double dx, double dy, double dyaw) {
+  if (data_->time != 0.0) {
+    throw SimError("OffsetRootAtStart at t=" + std::to_string(data_->time) +
+                   " s: the start pose may only change before the first step");
+  }
+  double* q = data_->qpos + index_.root_qpos_adr;
+  q[0] += dx;
+  q[1] += dy;
+  Eigen::Quaterniond turned =
+      Eigen::AngleAxisd(dyaw, Eigen::Vector3d::UnitZ()) * Eigen::Quaterniond(q[3], q[4], q[5], q[6]);
+  turned.normalize();
+  q[3] = turned.w();
+  q[4] = turned.x();
+  q[5] = turned.y();
+  q[6] = turned.z();
+  mj_forward(model_.get(), data_.get());
+}
+
 StepReport Simulation::Step(int steps) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();

@@ -38,17 +38,10 @@ void PerturbInitialRoot(sim::Simulation* sim, unsigned seed) {
   if (seed == 0) return;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> shift(-0.015, 0.015), turn(-0.035, 0.035);
-  mjData* d = sim->data();
-  const int adr = sim->robot().root_qpos_adr;
-  d->qpos[adr + 0] += shift(rng);
-  d->qpos[adr + 1] += shift(rng);
-  Eigen::Quaterniond q(d->qpos[adr + 3], d->qpos[adr + 4], d->qpos[adr + 5], d->qpos[adr + 6]);
-  q = Eigen::AngleAxisd(turn(rng), Eigen::Vector3d::UnitZ()) * q;
-  d->qpos[adr + 3] = q.w();
-  d->qpos[adr + 4] = q.x();
-  d->qpos[adr + 5] = q.y();
-  d->qpos[adr + 6] = q.z();
-  mj_forward(sim->model(), d);
+  const double dx = shift(rng);
+  const double dy = shift(rng);
+  const double dyaw = turn(rng);
+  sim->OffsetRootAtStart(dx, dy, dyaw);
 }
 
 struct WalkRun {
