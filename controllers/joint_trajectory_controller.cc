@@ -8,16 +8,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "controllers/quasi_static_gait.h"
+
 namespace hmp::controllers {
 namespace {
 
 using planner::FullBodyWaypoint;
 
-// Minimum-jerk profile and its peak-velocity factor.
-double MinJerk(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
-}
+// Peak-velocity factor of the minimum-jerk profile gait::Blend.
 constexpr double kMinJerkPeak = 1.875;
 
 JointVector ToJointVector(const FullBodyWaypoint& w, const JointVector& head_from) {
@@ -228,7 +226,7 @@ JointVector JointTrajectoryController::ReferenceAt(double t) const {
   const auto it = std::upper_bound(knot_times_.begin(), knot_times_.end(), t);
   const size_t k = static_cast<size_t>(it - knot_times_.begin());  // knot_times_[k-1] <= t < [k]
   const double u = (t - knot_times_[k - 1]) / (knot_times_[k] - knot_times_[k - 1]);
-  const double s = MinJerk(u);
+  const double s = gait::Blend(u);
   return knots_[k - 1].q + s * (knots_[k].q - knots_[k - 1].q);
 }
 
@@ -238,7 +236,7 @@ Eigen::Vector3d JointTrajectoryController::RootPositionAt(double t) const {
   if (t >= knot_times_.back()) return knots_.back().root_position;
   const auto it = std::upper_bound(knot_times_.begin(), knot_times_.end(), t);
   const size_t k = static_cast<size_t>(it - knot_times_.begin());
-  const double s = MinJerk((t - knot_times_[k - 1]) / (knot_times_[k] - knot_times_[k - 1]));
+  const double s = gait::Blend((t - knot_times_[k - 1]) / (knot_times_[k] - knot_times_[k - 1]));
   return knots_[k - 1].root_position + s * (knots_[k].root_position - knots_[k - 1].root_position);
 }
 
@@ -248,11 +246,23 @@ Eigen::Quaterniond JointTrajectoryController::PlannedRootOrientation(double t) c
   if (t >= knot_times_.back()) return knots_.back().root_orientation;
   const auto it = std::upper_bound(knot_times_.begin(), knot_times_.end(), t);
   const size_t k = static_cast<size_t>(it - knot_times_.begin());
-  const double s = MinJerk((t - knot_times_[k - 1]) / (knot_times_[k] - knot_times_[k - 1]));
+  const double s = gait::Blend((t - knot_times_[k - 1]) / (knot_times_[k] - knot_times_[k - 1]));
   return knots_[k - 1].root_orientation.slerp(s, knots_[k].root_orientation);
 }
 
-JointVector JointTrajectoryController::BalanceCorrection(const RobotState& s, double t) const {
+JointTrajectoryController::PlannedBody JointTrajectoryController::PlanBody(
+    double t, const JointVector& q_ref) const {
+  PlannedBody p;
+  p.torso = planner::MakePose(RootPositionAt(t), PlannedRootOrientation(t));
+  planner::ForwardKinematics(*model_, p.torso, q_ref, fk_.get());
+  p.com = fk_->com;
+  p.sole = {fk_->SolePose(Limb::kLeftLeg).translation(),
+            fk_->SolePose(Limb::kRightLeg).translation()};
+  return p;
+}
+
+JointVector JointTrajectoryController::BalanceCorrection(const RobotState& s, double t,
+                                                         const PlannedBody* planned) const {
   JointVector c = JointVector::Zero();
   const bool arms_free = !s.contacts[LimbIndex(Limb::kLeftArm)].in_contact &&
                          !s.contacts[LimbIndex(Limb::kRightArm)].in_contact;
@@ -268,13 +278,9 @@ JointVector JointTrajectoryController::BalanceCorrection(const RobotState& s, do
   const double pitch = std::atan2(up.x(), up.z());
   const double roll = std::atan2(-up.y(), up.z());
   double pitch_total = pitch, roll_total = roll;
-  if (model_ != nullptr && config_.balance_com_gain != 0.0) {
-    planner::ForwardKinematics(*model_, planner::MakePose(RootPositionAt(t), plan), ReferenceAt(t),
-                               fk_.get());
-    const Eigen::Vector3d planned_com = fk_->com;
-    planner::ForwardKinematics(*model_, planner::MakePose(s.torso_position, s.torso_orientation),
-                               s.q, fk_.get());
-    const Eigen::Vector3d error = to_heading * (fk_->com - planned_com);
+  if (planned != nullptr && config_.balance_com_gain != 0.0) {
+    gait::MeasureBody(*model_, s, fk_.get());
+    const Eigen::Vector3d error = to_heading * (fk_->com - planned->com);
     double low_sole = std::numeric_limits<double>::infinity();
     for (Limb leg : {Limb::kLeftLeg, Limb::kRightLeg}) {
       low_sole = std::min(low_sole, fk_->SolePose(leg).translation().z());
@@ -284,43 +290,34 @@ JointVector JointTrajectoryController::BalanceCorrection(const RobotState& s, do
     roll_total += config_.balance_com_gain * -error.y() / height;
   }
   const Eigen::Vector3d rate = to_heading * (s.torso_orientation * s.torso_angular_velocity);
-  auto clamp = [&](double v) {
-    return std::clamp(v, -config_.max_balance_correction, config_.max_balance_correction);
-  };
+  const double limit = config_.max_balance_correction;
   constexpr int kHipRoll = 1, kHipPitch = 2, kAnklePitch = 4, kAnkleRoll = 5;
   for (Limb leg : {Limb::kLeftLeg, Limb::kRightLeg}) {
     if (!s.contacts[LimbIndex(leg)].in_contact) continue;
     const int base = LimbIndex(leg) * kJointsPerLimb;
-    c[base + kAnklePitch] =
-        clamp(config_.balance_ankle_kp * pitch_total + config_.balance_ankle_kd * rate.y());
-    c[base + kAnkleRoll] =
-        clamp(config_.balance_ankle_kp * roll_total + config_.balance_ankle_kd * rate.x());
-    c[base + kHipPitch] = clamp(config_.balance_hip_kp * pitch + config_.balance_hip_kd * rate.y());
-    c[base + kHipRoll] = clamp(config_.balance_hip_kp * roll + config_.balance_hip_kd * rate.x());
+    c[base + kAnklePitch] = gait::ClampAbs(
+        config_.balance_ankle_kp * pitch_total + config_.balance_ankle_kd * rate.y(), limit);
+    c[base + kAnkleRoll] = gait::ClampAbs(
+        config_.balance_ankle_kp * roll_total + config_.balance_ankle_kd * rate.x(), limit);
+    c[base + kHipPitch] =
+        gait::ClampAbs(config_.balance_hip_kp * pitch + config_.balance_hip_kd * rate.y(), limit);
+    c[base + kHipRoll] =
+        gait::ClampAbs(config_.balance_hip_kp * roll + config_.balance_hip_kd * rate.x(), limit);
   }
   return c;
 }
 
-JointVector JointTrajectoryController::SagFeedforward(const RobotState& s, double t,
+JointVector JointTrajectoryController::SagFeedforward(const RobotState& s,
+                                                      const PlannedBody* planned,
                                                       const JointVector& q_ref) const {
-  JointVector c = JointVector::Zero();
-  if (model_ == nullptr || !config_.sag_feedforward) return c;
-  if (s.contacts[LimbIndex(Limb::kLeftArm)].in_contact ||
-      s.contacts[LimbIndex(Limb::kRightArm)].in_contact) {
-    return c;
-  }
+  if (planned == nullptr) return JointVector::Zero();
   constexpr std::array<Limb, 2> kLegs = {Limb::kLeftLeg, Limb::kRightLeg};
-  const bool down[2] = {s.contacts[0].in_contact, s.contacts[1].in_contact};
-  if (!down[0] && !down[1]) return c;
-  // The planned pose: soles and COM.
-  const Eigen::Isometry3d torso = planner::MakePose(RootPositionAt(t), PlannedRootOrientation(t));
-  planner::ForwardKinematics(*model_, torso, q_ref, fk_.get());
-  const Eigen::Vector3d com = fk_->com;
-  const Eigen::Vector3d sole[2] = {fk_->SolePose(kLegs[0]).translation(),
-                                   fk_->SolePose(kLegs[1]).translation()};
+  const bool down[2] = {s.contacts[LimbIndex(kLegs[0])].in_contact,
+                        s.contacts[LimbIndex(kLegs[1])].in_contact};
+  const Eigen::Vector3d& com = planned->com;
   std::array<double, 2> share = {down[0] ? 1.0 : 0.0, down[1] ? 1.0 : 0.0};
   if (down[0] && down[1]) {
-    const Eigen::Vector2d a = sole[1].head<2>(), b = sole[0].head<2>();
+    const Eigen::Vector2d a = planned->sole[1].head<2>(), b = planned->sole[0].head<2>();
     const double len2 = std::max(1e-6, (b - a).squaredNorm());
     share[0] = std::clamp((com.head<2>() - a).dot(b - a) / len2, 0.0, 1.0);
     share[1] = 1.0 - share[0];
@@ -328,30 +325,20 @@ JointVector JointTrajectoryController::SagFeedforward(const RobotState& s, doubl
   const bool single = down[0] != down[1];
   constexpr double kLegMass = 21.0;  // kg, one limb (models/README.md)
   const double weight = (model_->total_mass() - (single ? kLegMass : 0.0)) * 9.81;
-  const Eigen::Isometry3d torso_inv = torso.inverse();
+  gait::ServoSag servo;
+  servo.kp = config_.servo_kp;
+  servo.max_feedforward = config_.max_feedforward;
+  // The Jacobians are taken at the reference joints: feed forward into a copy of them.
+  JointVector with_sag = q_ref;
   for (int i = 0; i < 2; ++i) {
     if (share[i] <= 0.0) continue;
-    const Eigen::Vector3d force =
-        torso.linear().transpose() * Eigen::Vector3d(0.0, 0.0, share[i] * weight);
-    const planner::LimbJoints q = planner::LimbSegment(q_ref, kLegs[i]);
-    const Eigen::Isometry3d sole0 = planner::LimbFk(*model_, kLegs[i], q);
     // Single support: the centre of pressure lies under the COM; double: the sole centre.
-    Eigen::Vector3d point = Eigen::Vector3d::Zero();
-    if (single)
-      point = sole0.inverse() * (torso_inv * Eigen::Vector3d(com.x(), com.y(), sole[i].z()));
-    const Eigen::Vector3d p0 = sole0 * point;
-    const int base = LimbIndex(kLegs[i]) * kJointsPerLimb;
-    for (int j = 0; j < kJointsPerLimb; ++j) {
-      constexpr double kEps = 1e-6;
-      planner::LimbJoints qe = q;
-      qe[j] += kEps;
-      const Eigen::Vector3d column = (planner::LimbFk(*model_, kLegs[i], qe) * point - p0) / kEps;
-      const double tau = -column.dot(force);
-      c[base + j] =
-          std::clamp(tau / config_.servo_kp[j], -config_.max_feedforward, config_.max_feedforward);
-    }
+    const Eigen::Vector3d point =
+        planned->torso.inverse() * Eigen::Vector3d(com.x(), com.y(), planned->sole[i].z());
+    gait::AddSagFeedforward(*model_, kLegs[i], planned->torso.linear(), share[i] * weight,
+                            single ? &point : nullptr, servo, &with_sag);
   }
-  return c;
+  return with_sag - q_ref;
 }
 
 ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
@@ -367,13 +354,23 @@ ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
   const JointVector q_ref = ReferenceAt(t);
   const JointVector error = q_ref - s.q;
   const double dt = robot.ControlPeriod();
-  correction_ += config_.integral_gain * dt * error;
-  correction_ = correction_.cwiseMax(-config_.max_correction).cwiseMin(config_.max_correction);
-  const JointVector proportional = (config_.error_gain * error)
-                                       .cwiseMax(-config_.max_correction)
-                                       .cwiseMin(config_.max_correction);
-  robot.CommandJointPositions(q_ref + correction_ + proportional + BalanceCorrection(s, t) +
-                              SagFeedforward(s, t, q_ref));
+  correction_ = gait::ClampAbs(JointVector(correction_ + config_.integral_gain * dt * error),
+                               config_.max_correction);
+  const JointVector proportional =
+      gait::ClampAbs(JointVector(config_.error_gain * error), config_.max_correction);
+  // One FK of the planned body per tick, shared by the COM feedback and the sag feedforward.
+  const bool arms_free = !s.contacts[LimbIndex(Limb::kLeftArm)].in_contact &&
+                         !s.contacts[LimbIndex(Limb::kRightArm)].in_contact;
+  const bool legs_down = s.contacts[LimbIndex(Limb::kLeftLeg)].in_contact ||
+                         s.contacts[LimbIndex(Limb::kRightLeg)].in_contact;
+  const bool com_feedback = config_.balance_com_gain != 0.0;
+  const bool sag = config_.sag_feedforward && legs_down;
+  std::optional<PlannedBody> planned;
+  if (model_ != nullptr && arms_free && (com_feedback || sag)) planned = PlanBody(t, q_ref);
+  const PlannedBody* body = planned ? &*planned : nullptr;
+  const JointVector sag_ff = SagFeedforward(s, sag ? body : nullptr, q_ref);
+  robot.CommandJointPositions(q_ref + correction_ + proportional + BalanceCorrection(s, t, body) +
+                              sag_ff);
 
   // The root is checked against the interpolated waypoint roots, never commanded.
   last_root_error_ = (s.torso_position - RootPositionAt(t)).norm();

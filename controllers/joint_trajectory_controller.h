@@ -117,8 +117,19 @@ class JointTrajectoryController : public SegmentController {
                                  const planner::FullBodyWaypoint* previous) const;
   double DurationFor(const JointVector& from, const JointVector& to,
                      const std::optional<double>& given) const;
-  JointVector BalanceCorrection(const RobotState& s, double t) const;
-  JointVector SagFeedforward(const RobotState& s, double t, const JointVector& q_ref) const;
+  // The planned body at one tick (torso pose, COM, sole positions; world frame): one full-body FK
+  // shared by the balance correction and the sag feedforward.
+  struct PlannedBody {
+    Eigen::Isometry3d torso;
+    Eigen::Vector3d com;
+    std::array<Eigen::Vector3d, 2> sole;  // left, right leg
+  };
+  PlannedBody PlanBody(double t, const JointVector& q_ref) const;
+  // `planned` is null when the COM feedback is off (no model, zero gain) or the arms support.
+  JointVector BalanceCorrection(const RobotState& s, double t, const PlannedBody* planned) const;
+  // `planned` is null when no feedforward is due (off, no model, arms or no leg supporting).
+  JointVector SagFeedforward(const RobotState& s, const PlannedBody* planned,
+                             const JointVector& q_ref) const;
   void AddWaypoints(const std::vector<planner::FullBodyWaypoint>& waypoints);
   Eigen::Vector3d RootPositionAt(double t) const;
 

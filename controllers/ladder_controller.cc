@@ -7,15 +7,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "controllers/quasi_static_gait.h"
+
 namespace hmp::controllers {
 namespace {
 
 using planner::LadderGrasp;
-
-double Smooth(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
-}
 
 // Horizontal direction the hooks face (towards the ladder): the mean of the target frames' x axes.
 Eigen::Vector3d Forward(const LadderGrasp& g) {
@@ -29,15 +26,7 @@ Eigen::Vector3d Forward(const LadderGrasp& g) {
 }  // namespace
 
 LadderConfig LadderConfig::FromYamlFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("cannot read ladder controller config " + path + ": " + e.what());
-  }
   LadderConfig c;
-  if (!root["ladder"]) return c;  // a file for other controllers only
-  const YAML::Node node = root["ladder"];
   const std::vector<std::pair<const char*, double*>> fields = {
       {"release_time", &c.release_time},
       {"lift_time", &c.lift_time},
@@ -56,15 +45,17 @@ LadderConfig LadderConfig::FromYamlFile(const std::string& path) {
       {"max_correction", &c.max_correction},
       {"hook_gain", &c.hook_gain},
       {"max_hook_correction", &c.max_hook_correction}};
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    auto it =
-        std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return key == f.first; });
-    if (it == fields.end()) {
-      throw std::runtime_error(path + ": ladder." + key + " is not a ladder controller setting");
+  // A file without a ladder section is for other controllers only: the defaults stay.
+  gait::ReadConfigSection(path, "ladder", [&](const YAML::Node& node) {
+    for (const auto& kv : node) {
+      const std::string key = kv.first.as<std::string>();
+      if (std::none_of(fields.begin(), fields.end(),
+                       [&](const auto& f) { return key == f.first; })) {
+        throw std::runtime_error(path + ": ladder." + key + " is not a ladder controller setting");
+      }
     }
-    *it->second = kv.second.as<double>();
-  }
+    for (const auto& [key, value] : fields) gait::ReadIfPresent(node, key, value);
+  });
   return c;
 }
 
@@ -160,9 +151,7 @@ ControllerResult LadderController::Accept(const planner::Segment& segment,
   if (valid.status == ControllerStatus::kFailed) return valid;
   grasps_ = segment.As<LadderGrasp>();
   // Where the hooks are now, from the measured state.
-  planner::JointVector q = state.q;
-  planner::ForwardKinematics(
-      model_, planner::MakePose(state.torso_position, state.torso_orientation), q, &fk_);
+  gait::MeasureBody(model_, state, &fk_);
   for (int l = 0; l < kNumLimbs; ++l) {
     const Eigen::Isometry3d& hook = fk_.HookPose(static_cast<Limb>(l));
     current_.targets[l].position = hook.translation();
@@ -212,7 +201,7 @@ Eigen::Vector3d LadderController::HookTargetNow(double now) const {
   const Eigen::Vector3d up = config_.clearance * Eigen::Vector3d::UnitZ();
   const double t = now - phase_start_;
   auto along = [](const std::vector<Eigen::Vector3d>& points, double u) {
-    u = Smooth(u) * (points.size() - 1);
+    u = gait::Blend(u) * (points.size() - 1);
     const size_t i = std::min(points.size() - 2, static_cast<size_t>(u));
     return points[i] + (u - i) * (points[i + 1] - points[i]);
   };
@@ -256,9 +245,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
           const int l = LimbIndex(limb);
           move_from_ = current_.targets[l].position;
           // A hook already on its target (e.g. seated by the mount) only needs to latch.
-          planner::JointVector qm = s.q;
-          planner::ForwardKinematics(
-              model_, planner::MakePose(s.torso_position, s.torso_orientation), qm, &fk_);
+          gait::MeasureBody(model_, s, &fk_);
           const Eigen::Vector3d target = grasps_[moves_.front().waypoint].targets[l].position;
           if ((fk_.HookPose(limb).translation() - target).norm() <= config_.reach_tolerance &&
               !s.latched[l]) {
@@ -306,9 +293,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
       if (done) {
         // The limb holds where it latched (its measured hook pose), not at the nominal target:
         // pulling a latched hook elsewhere only loads the latch.
-        planner::JointVector qm = s.q;
-        planner::ForwardKinematics(model_, planner::MakePose(s.torso_position, s.torso_orientation),
-                                   qm, &fk_);
+        gait::MeasureBody(model_, s, &fk_);
         const Eigen::Isometry3d hook = fk_.HookPose(mv.limb);
         current_.targets[l].position = hook.translation();
         current_.targets[l].orientation = Eigen::Quaterniond(hook.linear());
@@ -344,9 +329,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
   // its target by integrating the error into the IK target (a free limb: no closed chain).
   if (!moves_.empty() && (phase_ == Phase::kSettle || phase_ == Phase::kLatch)) {
     const Move& mv = moves_.front();
-    planner::JointVector qm = s.q;
-    planner::ForwardKinematics(model_, planner::MakePose(s.torso_position, s.torso_orientation), qm,
-                               &fk_);
+    gait::MeasureBody(model_, s, &fk_);
     const Eigen::Vector3d error = grasps_[mv.waypoint].targets[LimbIndex(mv.limb)].position -
                                   fk_.HookPose(mv.limb).translation();
     hook_correction_ += config_.hook_gain * robot.ControlPeriod() * error;
@@ -358,7 +341,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
   // Desired torso pose.
   Eigen::Isometry3d torso = torso_to_;
   if (phase_ == Phase::kTorso) {
-    const double u = Smooth((now - phase_start_) / config_.torso_time);
+    const double u = gait::Blend((now - phase_start_) / config_.torso_time);
     torso.translation() =
         torso_from_.translation() + u * (torso_to_.translation() - torso_from_.translation());
     torso.linear() = Eigen::Quaterniond(torso_from_.linear())
@@ -379,8 +362,8 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
       // The hook turns to its new orientation while it moves (lift to seat), never in a jump.
       double u = 0.0;
       const double tp = now - phase_start_;
-      if (phase_ == Phase::kLift) u = 0.2 * Smooth(tp / config_.lift_time);
-      if (phase_ == Phase::kMove) u = 0.2 + 0.8 * Smooth(tp / config_.move_time);
+      if (phase_ == Phase::kLift) u = 0.2 * gait::Blend(tp / config_.lift_time);
+      if (phase_ == Phase::kMove) u = 0.2 + 0.8 * gait::Blend(tp / config_.move_time);
       if (phase_ == Phase::kSeat || phase_ == Phase::kSettle || phase_ == Phase::kLatch) u = 1.0;
       target.linear() = current_.targets[l]
                             .orientation.normalized()
@@ -403,13 +386,13 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
   }
   q_cmd_ = q;
   const double dt = robot.ControlPeriod();
-  correction_ += config_.integral_gain * dt * (q_cmd_ - s.q);
-  correction_ = correction_.cwiseMax(-config_.max_correction).cwiseMin(config_.max_correction);
+  correction_ =
+      gait::ClampAbs(JointVector(correction_ + config_.integral_gain * dt * (q_cmd_ - s.q)),
+                     config_.max_correction);
   robot.CommandJointPositions(q_cmd_ + correction_);
 
   if (phase_ == Phase::kDone) {
-    planner::JointVector qm = s.q;
-    planner::ForwardKinematics(model_, measured, qm, &fk_);
+    gait::MeasureBody(model_, s, &fk_);
     const LadderGrasp& last = grasps_.back();
     double worst = 0.0;
     for (int l = 0; l < kNumLimbs; ++l) {

@@ -123,8 +123,10 @@ ControllerResult JudgeFinalHold(bool done, double held, double error, double hol
   return ControllerResult::Running();
 }
 
-void ReadConfigFile(const std::string& path, const std::string& section,
-                    const std::function<void(const YAML::Node&)>& read) {
+namespace {
+
+void ReadConfig(const std::string& path, const std::string& section, bool section_only,
+                const std::function<void(const YAML::Node&)>& read) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -132,6 +134,7 @@ void ReadConfigFile(const std::string& path, const std::string& section,
     throw std::runtime_error("cannot read " + section + " controller config " + path + ": " +
                              e.what());
   }
+  if (section_only && !root[section]) return;
   const YAML::Node n = root[section] ? root[section] : root;
   try {
     read(n);
@@ -139,6 +142,18 @@ void ReadConfigFile(const std::string& path, const std::string& section,
     throw std::runtime_error("bad value in " + section + " controller config " + path + ": " +
                              e.what());
   }
+}
+
+}  // namespace
+
+void ReadConfigFile(const std::string& path, const std::string& section,
+                    const std::function<void(const YAML::Node&)>& read) {
+  ReadConfig(path, section, /*section_only=*/false, read);
+}
+
+void ReadConfigSection(const std::string& path, const std::string& section,
+                       const std::function<void(const YAML::Node&)>& read) {
+  ReadConfig(path, section, /*section_only=*/true, read);
 }
 
 void ReadIfPresent(const YAML::Node& node, const char* key, double* value) {

@@ -150,6 +150,10 @@ ControllerResult JudgeFinalHold(bool done, double held, double error, double hol
 // <section> controller config <path>: ...".
 void ReadConfigFile(const std::string& path, const std::string& section,
                     const std::function<void(const YAML::Node&)>& read);
+// As ReadConfigFile, but a file without a `section` map is for other controllers only: read is
+// not called and the config keeps its defaults.
+void ReadConfigSection(const std::string& path, const std::string& section,
+                       const std::function<void(const YAML::Node&)>& read);
 void ReadIfPresent(const YAML::Node& node, const char* key, double* value);
 void ReadIfPresent(const YAML::Node& node, const char* key, bool* value);
 // `servo_kp`: 7 values, one per limb joint; throws naming `path` and `section` otherwise.
