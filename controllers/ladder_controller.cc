@@ -1,5 +1,6 @@
 #include "controllers/ladder_controller.h"
 
+#include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -44,7 +45,12 @@ LadderConfig LadderConfig::FromYamlFile(const std::string& path) {
       {"integral_gain", &c.integral_gain},
       {"max_correction", &c.max_correction},
       {"hook_gain", &c.hook_gain},
-      {"max_hook_correction", &c.max_hook_correction}};
+      {"max_hook_correction", &c.max_hook_correction},
+      {"torso_gain", &c.torso_gain},
+      {"torso_integral_gain", &c.torso_integral_gain},
+      {"torso_damping", &c.torso_damping},
+      {"max_torso_correction", &c.max_torso_correction},
+      {"latch_retries", &c.latch_retries}};
   // A file without a ladder section is for other controllers only: the defaults stay.
   gait::ReadConfigSection(path, "ladder", [&](const YAML::Node& node) {
     for (const auto& kv : node) {
@@ -139,7 +145,11 @@ void LadderController::PlanMoves(int waypoint) {
          : std::vector<Limb>{Limb::kLeftLeg, Limb::kRightLeg, Limb::kLeftArm, Limb::kRightArm};
   for (Limb limb : order) {
     const int l = LimbIndex(limb);
-    const bool moves = (g.targets[l].position - current_.targets[l].position).norm() > 0.01;
+    // A limb moves when its planned target changes and it is not already there: a hook latched
+    // a centimetre off its nominal target stays (re-hooking it would only risk the hold).
+    const bool moves =
+        (g.targets[l].position - planned_.targets[l].position).norm() > 0.01 &&
+        (g.targets[l].position - current_.targets[l].position).norm() > config_.reach_tolerance;
     const bool hook_change = g.hooked[l] != current_.hooked[l];
     if (moves || hook_change) moves_.push_back({waypoint, limb});
   }
@@ -158,6 +168,10 @@ ControllerResult LadderController::Accept(const planner::Segment& segment,
     current_.targets[l].orientation = Eigen::Quaterniond(hook.linear());
     current_.hooked[l] = state.latched[l];
   }
+  planned_ = current_;
+  torso_integral_.setZero();
+  seat_offset_.setZero();
+  retries_ = 0;
   q_cmd_ = state.q;
   correction_.setZero();
   waypoint_ = 0;
@@ -196,7 +210,7 @@ Eigen::Vector3d LadderController::HookTargetNow(double now) const {
   // and behind its tip), back clear of the ladder, along to behind-above the target, forward over
   // it, down onto it. Lift covers the first two legs, move the middle one, seat the last two.
   const Move& mv = moves_.front();
-  const Eigen::Vector3d target = grasps_[mv.waypoint].targets[LimbIndex(mv.limb)].position;
+  const Eigen::Vector3d target = MoveTarget();
   const Eigen::Vector3d back = -Forward(grasps_[mv.waypoint]) * config_.standoff;
   const Eigen::Vector3d up = config_.clearance * Eigen::Vector3d::UnitZ();
   const double t = now - phase_start_;
@@ -217,6 +231,77 @@ Eigen::Vector3d LadderController::HookTargetNow(double now) const {
     default:
       return target;
   }
+}
+
+void LadderController::LogTick(const RobotState& s, const Eigen::Isometry3d& torso) const {
+  gait::MeasureBody(model_, s, &fk_);
+  std::ostringstream m;
+  m.precision(3);
+  m << std::fixed << "ladder t=" << s.time << " waypoint " << waypoint_ << " phase "
+    << static_cast<int>(phase_) << " limb "
+    << (moves_.empty() ? -1 : LimbIndex(moves_.front().limb)) << " torso "
+    << s.torso_position.transpose() << " commanded " << torso.translation().transpose() << " hooks";
+  for (int l = 0; l < kNumLimbs; ++l) {
+    m << " " << (s.latched[l] ? "L" : "-") << "("
+      << fk_.HookPose(static_cast<Limb>(l)).translation().transpose() << ")";
+  }
+  spdlog::debug("{}", m.str());
+}
+
+Eigen::Vector3d LadderController::MoveTarget() const {
+  const Move& mv = moves_.front();
+  return grasps_[mv.waypoint].targets[LimbIndex(mv.limb)].position + seat_offset_;
+}
+
+bool LadderController::RetrySeat(const RobotState& s, double now) {
+  if (retries_ >= static_cast<int>(config_.latch_retries)) return false;
+  ++retries_;
+  const Move& mv = moves_.front();
+  gait::MeasureBody(model_, s, &fk_);
+  const Eigen::Vector3d hook = fk_.HookPose(mv.limb).translation();
+  const Eigen::Vector3d target = grasps_[mv.waypoint].targets[LimbIndex(mv.limb)].position;
+  Eigen::Vector3d miss = target - hook;
+  // A hook above its bar is sitting on it (its tip on the bar's top): the height error is the
+  // bar's, not the servos'; only the horizontal miss is corrected.
+  if (miss.z() < -0.01) miss.z() = 0.0;
+  seat_offset_ += miss;
+  if (seat_offset_.norm() > config_.max_hook_correction) {
+    seat_offset_ *= config_.max_hook_correction / seat_offset_.norm();
+  }
+  hook_correction_.setZero();
+  move_from_ = hook;
+  StartPhase(Phase::kLift, now);
+  return true;
+}
+
+Eigen::Isometry3d LadderController::TorsoCommand(const Eigen::Isometry3d& desired,
+                                                 const RobotState& s, double dt) {
+  int holding = 0;
+  for (int l = 0; l < kNumLimbs; ++l) holding += s.latched[l] ? 1 : 0;
+  if (holding < 2) return desired;
+  const Eigen::Isometry3d measured = planner::MakePose(s.torso_position, s.torso_orientation);
+  Eigen::Matrix<double, 6, 1> error;
+  error.head<3>() = desired.translation() - measured.translation();
+  const Eigen::AngleAxisd turn(desired.linear() * measured.linear().transpose());
+  error.tail<3>() = turn.angle() * turn.axis();
+  torso_integral_ = gait::ClampAbs(
+      Eigen::Matrix<double, 6, 1>(torso_integral_ + config_.torso_integral_gain * dt * error),
+      config_.max_torso_correction);
+  Eigen::Matrix<double, 6, 1> velocity;
+  velocity.head<3>() = s.torso_linear_velocity;
+  velocity.tail<3>() = measured.linear() * s.torso_angular_velocity;
+  const Eigen::Matrix<double, 6, 1> offset =
+      gait::ClampAbs(Eigen::Matrix<double, 6, 1>(config_.torso_gain * error + torso_integral_ -
+                                                 config_.torso_damping * velocity),
+                     2.0 * config_.max_torso_correction);
+  Eigen::Isometry3d command = desired;
+  command.translation() += offset.head<3>();
+  const double angle = offset.tail<3>().norm();
+  if (angle > 1e-9) {
+    command.linear() =
+        Eigen::AngleAxisd(angle, offset.tail<3>() / angle).toRotationMatrix() * desired.linear();
+  }
+  return command;
 }
 
 ControllerResult LadderController::Tick(RobotInterface& robot) {
@@ -282,6 +367,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
       if (grasps_[mv.waypoint].hooked[l]) {
         const LatchResult r = robot.RequestLatch(mv.limb);
         done = r != LatchResult::kTooFar;
+        if (!done && t > config_.latch_timeout && RetrySeat(s, now)) break;
         if (!done && t > config_.latch_timeout) {
           std::ostringstream m;
           m << "waypoints[" << mv.waypoint << "]: " << kLimbNames[l]
@@ -298,6 +384,10 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
         current_.targets[l].position = hook.translation();
         current_.targets[l].orientation = Eigen::Quaterniond(hook.linear());
         current_.hooked[l] = grasps_[mv.waypoint].hooked[l];
+        planned_.targets[l] = grasps_[mv.waypoint].targets[l];
+        planned_.hooked[l] = grasps_[mv.waypoint].hooked[l];
+        seat_offset_.setZero();
+        retries_ = 0;
         moves_.erase(moves_.begin());
         if (moves_.empty()) {
           ++waypoint_;
@@ -349,6 +439,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
                          .toRotationMatrix();
   }
   const Eigen::Isometry3d measured = planner::MakePose(s.torso_position, s.torso_orientation);
+  torso = TorsoCommand(torso, s, robot.ControlPeriod());
 
   JointVector q = q_cmd_;
   for (int l = 0; l < kNumLimbs; ++l) {
@@ -390,6 +481,9 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
       gait::ClampAbs(JointVector(correction_ + config_.integral_gain * dt * (q_cmd_ - s.q)),
                      config_.max_correction);
   robot.CommandJointPositions(q_cmd_ + correction_);
+  if (spdlog::should_log(spdlog::level::debug) && std::fmod(now, 0.25) < robot.ControlPeriod()) {
+    LogTick(s, torso);
+  }
 
   if (phase_ == Phase::kDone) {
     gait::MeasureBody(model_, s, &fk_);

@@ -58,6 +58,21 @@ struct LadderConfig {
   // Off by default: measured on 6 seeds, 3/6 climbs completed without it, 2/6 with 3/s.
   double hook_gain = 0.0;
   double max_hook_correction = 0.06;
+  // Torso feedback through the holding limbs (once two hooks hold): the torso pose they are
+  // commanded to is the desired one plus `torso_gain` times the measured pose error plus its
+  // integral (`torso_integral_gain`, clamped to `max_torso_correction` m / rad) minus
+  // `torso_damping` times the measured torso velocity. One correction of the one torso pose, so
+  // the closed chains of the latched limbs agree and do not wind up against each other (as joint
+  // integrators do); it stiffens the torso against the servos' sag and sway when a limb lets go.
+  // Measured on 20 seeds: 20/20 climbs with 1, 1/s, 0.2 s; without, the torso swung 20 cm
+  // sideways when a hand let go and hooks overloaded.
+  double torso_gain = 1.0;           // m/m and rad/rad
+  double torso_integral_gain = 1.0;  // 1/s
+  double torso_damping = 0.2;        // s
+  double max_torso_correction = 0.1;
+  // A hook that does not latch after seating is lifted out, moved by its measured error and
+  // seated again, up to this many times, before the segment fails with latch_failed.
+  double latch_retries = 2;
 
   // Reads the `ladder:` section of a YAML file (or its top level); missing keys keep defaults.
   static LadderConfig FromYamlFile(const std::string& path);
@@ -93,6 +108,13 @@ class LadderController : public SegmentController {
   Eigen::Isometry3d TorsoTarget(const planner::LadderGrasp& grasp,
                                 const Eigen::Isometry3d& now) const;
   Eigen::Vector3d HookTargetNow(double now) const;
+  Eigen::Vector3d MoveTarget() const;
+  // The torso pose the holding limbs are commanded to: `desired` plus the torso feedback.
+  Eigen::Isometry3d TorsoCommand(const Eigen::Isometry3d& desired, const RobotState& s, double dt);
+  // A hook that failed to latch: re-seat it (true) or give up (false).
+  bool RetrySeat(const RobotState& s, double now);
+  // Debug log line (phase, torso, hooks), for --log-level debug.
+  void LogTick(const RobotState& s, const Eigen::Isometry3d& torso) const;
   ControllerResult CheckGrasp(const planner::LadderGrasp& g, const std::string& where) const;
 
   LadderConfig config_;
@@ -104,6 +126,7 @@ class LadderController : public SegmentController {
   int waypoint_ = 0;              // the grasp being executed
   std::vector<Move> moves_;       // pending limb moves of this grasp
   planner::LadderGrasp current_;  // targets held now (updated as limbs arrive)
+  planner::LadderGrasp planned_;  // nominal targets of the grasp reached last (decides moves)
   Phase phase_ = Phase::kTorso;
   double phase_start_ = 0.0;
   bool started_ = false;
@@ -113,6 +136,9 @@ class LadderController : public SegmentController {
   JointVector q_cmd_ = JointVector::Zero();
   JointVector correction_ = JointVector::Zero();
   Eigen::Vector3d hook_correction_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d seat_offset_ = Eigen::Vector3d::Zero();  // retry: measured miss, added
+  int retries_ = 0;
+  Eigen::Matrix<double, 6, 1> torso_integral_ = Eigen::Matrix<double, 6, 1>::Zero();
   std::string last_error_;
 };
 

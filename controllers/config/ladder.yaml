@@ -17,3 +17,8 @@ ladder:
   max_correction: 0.15
   hook_gain: 0.0         # 1/s, moving hook error into its target while seating; off (3/6 vs 2/6 climbs)
   max_hook_correction: 0.06  # m
+  torso_gain: 1.0            # torso pose error into the holding limbs' torso command
+  torso_integral_gain: 1.0   # 1/s
+  torso_damping: 0.2         # s, torso velocity out of it
+  max_torso_correction: 0.1  # m / rad, on the integral
+  latch_retries: 2           # re-seats of a hook that did not latch
