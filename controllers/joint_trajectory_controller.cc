@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "controllers/quasi_static_gait.h"
+#include "planner/kinematics/inverse_kinematics.h"
 
 namespace hmp::controllers {
 namespace {
@@ -58,6 +59,8 @@ JointTrajectoryConfig JointTrajectoryConfig::FromYamlFile(const std::string& pat
       {"max_balance_correction", &c.max_balance_correction},
       {"balance_com_gain", &c.balance_com_gain},
       {"max_feedforward", &c.max_feedforward},
+      {"max_swing_correction", &c.max_swing_correction},
+      {"swing_release_time", &c.swing_release_time},
       {"joint_tolerance", &c.joint_tolerance},
       {"root_position_tolerance", &c.root_position_tolerance},
       {"root_orientation_tolerance", &c.root_orientation_tolerance},
@@ -69,8 +72,8 @@ JointTrajectoryConfig JointTrajectoryConfig::FromYamlFile(const std::string& pat
   if (!node.IsMap()) return c;
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
-    if (key == "sag_feedforward") {
-      c.sag_feedforward = kv.second.as<bool>();
+    if (key == "sag_feedforward" || key == "swing_placement") {
+      (key == "sag_feedforward" ? c.sag_feedforward : c.swing_placement) = kv.second.as<bool>();
       continue;
     }
     auto it =
@@ -207,6 +210,7 @@ ControllerResult JointTrajectoryController::Accept(const planner::Segment& segme
   AddWaypoints(list);
   started_ = false;
   correction_.setZero();
+  swing_correction_.setZero();
   return ControllerResult::Running();
 }
 
@@ -256,9 +260,37 @@ JointTrajectoryController::PlannedBody JointTrajectoryController::PlanBody(
   p.torso = planner::MakePose(RootPositionAt(t), PlannedRootOrientation(t));
   planner::ForwardKinematics(*model_, p.torso, q_ref, fk_.get());
   p.com = fk_->com;
-  p.sole = {fk_->SolePose(Limb::kLeftLeg).translation(),
-            fk_->SolePose(Limb::kRightLeg).translation()};
+  p.sole_pose = {fk_->SolePose(Limb::kLeftLeg), fk_->SolePose(Limb::kRightLeg)};
+  p.sole = {p.sole_pose[0].translation(), p.sole_pose[1].translation()};
   return p;
+}
+
+JointVector JointTrajectoryController::SwingPlacement(const RobotState& s,
+                                                      const PlannedBody* planned,
+                                                      const JointVector& q_ref, double dt) {
+  constexpr std::array<Limb, 2> kLegs = {Limb::kLeftLeg, Limb::kRightLeg};
+  const bool down[2] = {s.contacts[LimbIndex(kLegs[0])].in_contact,
+                        s.contacts[LimbIndex(kLegs[1])].in_contact};
+  if (planned != nullptr && down[0] != down[1]) {
+    const int swing = down[0] ? 1 : 0;
+    const Limb leg = kLegs[swing];
+    const Eigen::Isometry3d measured_torso =
+        planner::MakePose(s.torso_position, s.torso_orientation);
+    const planner::IkResult ik =
+        planner::SolveLimbPose(*model_, leg, measured_torso.inverse() * planned->sole_pose[swing],
+                               planner::LimbSegment(q_ref, leg));
+    swing_correction_.setZero();
+    if (ik.ok()) {
+      planner::LimbSegment(swing_correction_, leg) =
+          gait::ClampAbs(planner::LimbJoints(ik.q - planner::LimbSegment(q_ref, leg)),
+                         config_.max_swing_correction);
+    }
+    return swing_correction_;
+  }
+  // Both down (or none): fade the last correction out.
+  const double keep = std::max(0.0, 1.0 - dt / std::max(dt, config_.swing_release_time));
+  swing_correction_ *= keep;
+  return swing_correction_;
 }
 
 JointVector JointTrajectoryController::BalanceCorrection(const RobotState& s, double t,
@@ -365,12 +397,16 @@ ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
                          s.contacts[LimbIndex(Limb::kRightLeg)].in_contact;
   const bool com_feedback = config_.balance_com_gain != 0.0;
   const bool sag = config_.sag_feedforward && legs_down;
+  const bool swing = config_.swing_placement && legs_down;
   std::optional<PlannedBody> planned;
-  if (model_ != nullptr && arms_free && (com_feedback || sag)) planned = PlanBody(t, q_ref);
+  if (model_ != nullptr && arms_free && (com_feedback || sag || swing)) {
+    planned = PlanBody(t, q_ref);
+  }
   const PlannedBody* body = planned ? &*planned : nullptr;
   const JointVector sag_ff = SagFeedforward(s, sag ? body : nullptr, q_ref);
+  const JointVector swing_fix = SwingPlacement(s, swing ? body : nullptr, q_ref, dt);
   robot.CommandJointPositions(q_ref + correction_ + proportional + BalanceCorrection(s, t, body) +
-                              sag_ff);
+                              sag_ff + swing_fix);
 
   // The root is checked against the interpolated waypoint roots, never commanded.
   last_root_error_ = (s.torso_position - RootPositionAt(t)).norm();

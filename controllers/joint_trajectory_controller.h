@@ -36,7 +36,10 @@ struct JointTrajectoryConfig {
   // gravity sag) and integral. The integral is off by default: on a standing robot it winds up
   // against the slow whole-body rocking mode about the toes and destabilises it (measured: the
   // stand -> crawl transition falls with 2/s, tracks with 0).
-  double error_gain = 0.5;       // rad of correction per rad of tracking error
+  // 2.0 (servos three times stiffer against slow errors): stair stepping needs it, the front
+  // knee lifting the body onto the next tread sags 0.2 rad at 0.5 (stairs_up: 20/20 seeds at
+  // 2.0, 1/6 at 1.0-1.5, 0/4 at 0.5); stand <-> crawl tracks with either.
+  double error_gain = 2.0;       // rad of correction per rad of tracking error
   double integral_gain = 0.0;    // 1/s: correction rate per rad of tracking error
   double max_correction = 0.15;  // rad, clamp on each joint's correction
   // Balance feedback while only the legs support the robot (as the stand controller does): the
@@ -61,6 +64,16 @@ struct JointTrajectoryConfig {
   bool sag_feedforward = true;
   std::array<double, 7> servo_kp = {2000, 2500, 2500, 2500, 1500, 1500, 600};  // N m/rad (MJCF)
   double max_feedforward = 0.25;                                               // rad per joint
+  // Swing-sole placement in the world (needs the robot model): while one leg supports and the
+  // other is in the air, the swing leg's joints are re-solved (limb IK) so that its sole reaches
+  // the planned sole pose in the world from the *measured* torso pose, instead of the planned
+  // torso-relative pose. Without it a torso lagging the plan by 2-3 cm (hip sag under a leaning
+  // body) sets the foot down that far short, which on 30 cm stair treads leaves the heel over the
+  // edge. After touch-down the correction fades out over `swing_release_time` so that the closed
+  // chain of both legs is not jolted.
+  bool swing_placement = true;
+  double max_swing_correction = 0.3;         // rad per joint
+  double swing_release_time = 0.5;           // s
   double joint_tolerance = 0.05;             // rad, final joints (max over limb joints)
   double root_position_tolerance = 0.10;     // m, final torso position vs last root
   double root_orientation_tolerance = 0.20;  // rad, final torso orientation vs last root
@@ -122,7 +135,8 @@ class JointTrajectoryController : public SegmentController {
   struct PlannedBody {
     Eigen::Isometry3d torso;
     Eigen::Vector3d com;
-    std::array<Eigen::Vector3d, 2> sole;  // left, right leg
+    std::array<Eigen::Vector3d, 2> sole;         // left, right leg
+    std::array<Eigen::Isometry3d, 2> sole_pose;  // the same, with orientation
   };
   PlannedBody PlanBody(double t, const JointVector& q_ref) const;
   // `planned` is null when the COM feedback is off (no model, zero gain) or the arms support.
@@ -130,6 +144,10 @@ class JointTrajectoryController : public SegmentController {
   // `planned` is null when no feedforward is due (off, no model, arms or no leg supporting).
   JointVector SagFeedforward(const RobotState& s, const PlannedBody* planned,
                              const JointVector& q_ref) const;
+  // The swing leg's joint correction (zero unless exactly one leg is down); fades the last one
+  // out after touch-down.
+  JointVector SwingPlacement(const RobotState& s, const PlannedBody* planned,
+                             const JointVector& q_ref, double dt);
   void AddWaypoints(const std::vector<planner::FullBodyWaypoint>& waypoints);
   Eigen::Vector3d RootPositionAt(double t) const;
 
@@ -142,6 +160,7 @@ class JointTrajectoryController : public SegmentController {
   double start_time_ = 0.0;
   bool started_ = false;
   JointVector correction_ = JointVector::Zero();
+  JointVector swing_correction_ = JointVector::Zero();
   double last_joint_error_ = 0.0;
   double last_root_error_ = 0.0;
 };

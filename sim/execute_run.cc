@@ -475,14 +475,15 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
           sim.time(), sim.TorsoPosition().x(), sim.TorsoPosition().y(), sim.TorsoPosition().z(),
           planned.x(), planned.y(), planned.z(), d->subtree_com[3 * rb], d->subtree_com[3 * rb + 1],
           joint_trajectory->last_joint_error());
-      const int ls = sim.robot().sole_site[0];
+      const int ls = sim.robot().sole_site[0], rs = sim.robot().sole_site[1];
       const auto& st = robot.State();
       const controllers::JointVector ref = joint_trajectory->ReferenceAt(ts);
       spdlog::debug(
-          "   sole ({:.3f} {:.3f} {:.3f}) leg err hp {:.3f} kn {:.3f} ap {:.3f} arm sp {:.3f} "
-          "contacts {} {} {} {}",
+          "   soles ({:.3f} {:.3f} {:.3f}) ({:.3f} {:.3f} {:.3f}) left leg err hp {:.3f} kn {:.3f} "
+          "ap {:.3f} contacts {} {} {} {}",
           d->site_xpos[3 * ls], d->site_xpos[3 * ls + 1], d->site_xpos[3 * ls + 2],
-          ref[2] - st.q[2], ref[3] - st.q[3], ref[4] - st.q[4], ref[16] - st.q[16],
+          d->site_xpos[3 * rs], d->site_xpos[3 * rs + 1], d->site_xpos[3 * rs + 2],
+          ref[2] - st.q[2], ref[3] - st.q[3], ref[4] - st.q[4],
           st.contacts[0].in_contact, st.contacts[1].in_contact, st.contacts[2].in_contact,
           st.contacts[3].in_contact);
     }

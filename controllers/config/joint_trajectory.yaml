@@ -4,7 +4,7 @@
 joint_trajectory:
   velocity_fraction: 0.5       # of each joint's URDF velocity limit, at the min-jerk peak
   min_duration: 0.4            # s per waypoint when the path gives none
-  error_gain: 0.5              # proportional correction of the measured tracking error
+  error_gain: 2.0              # proportional correction of the measured tracking error (stairs need 2)
   integral_gain: 0.0           # 1/s; off: winds up against the rocking mode of a standing robot
   max_correction: 0.15         # rad
   balance_ankle_kp: 0.8        # legs-only support: ankle correction per rad of torso tilt error
@@ -13,6 +13,9 @@ joint_trajectory:
   balance_hip_kd: 0.04
   max_balance_correction: 0.2  # rad
   balance_com_gain: 1.0        # COM error (URDF FK, measured vs planned) as an equivalent lean
+  swing_placement: true        # swing sole to its planned world pose from the measured torso
+  max_swing_correction: 0.3    # rad per joint
+  swing_release_time: 0.5      # s, fade-out after touch-down
   joint_tolerance: 0.05        # rad, final joints
   root_position_tolerance: 0.10     # m, final torso vs the last root
   root_orientation_tolerance: 0.20  # rad

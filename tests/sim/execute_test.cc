@@ -45,9 +45,10 @@ TEST(ExecuteTest, StandCrawlStandSucceedsOnThreeSeeds) {
   ExpectSucceedsOnSeeds("stand_crawl_stand");
 }
 
-// Ladder and stairs do not execute reliably yet (see the controller report in the README); their
-// tests stay here, disabled, so the gap is visible and the check is ready.
-TEST(ExecuteTest, DISABLED_StairsUpSucceedsOnThreeSeeds) { ExpectSucceedsOnSeeds("stairs_up"); }
+TEST(ExecuteTest, StairsUpSucceedsOnThreeSeeds) { ExpectSucceedsOnSeeds("stairs_up"); }
+
+// The ladder does not execute reliably yet (see the controller report in the README); its test
+// stays here, disabled, so the gap is visible and the check is ready.
 TEST(ExecuteTest, DISABLED_LadderClimbSucceedsOnThreeSeeds) {
   ExpectSucceedsOnSeeds("ladder_climb");
 }
