@@ -13,11 +13,15 @@
 #include <random>
 #include <string>
 
+#include "planner/kinematics/forward_kinematics.h"
 #include "planner/kinematics/robot_model.h"
 #include "planner/path/path_json.h"
+#include "planner/reps/biped_representation.h"
+#include "planner/reps/terrain.h"
 #include "sim/fall_detector.h"
 #include "sim/sim_robot_interface.h"
 #include "sim/simulation.h"
+#include "sim/world_loader.h"
 #include "tests/support/test_paths.h"
 
 namespace hmp {
@@ -65,14 +69,12 @@ WalkingConfig Config() {
   return WalkingConfig::FromYamlFile(test::SourcePath("controllers/config/walking.yaml"));
 }
 
-WalkRun RunWalk(const std::string& fixture, unsigned seed, double max_sim_time) {
+WalkRun RunWalk(const planner::HybridPath& path, unsigned seed, double max_sim_time) {
   sim::Simulation sim = sim::Simulation::FromFile(test::SourcePath("worlds/flat.xml"));
   sim.ResetToKeyframe("stand");
   const sim::FallCriteria criteria = sim::FallCriteriaForKeyframe(sim);
   PerturbInitialRoot(&sim, seed);
   sim::SimRobotInterface robot(&sim, kControlPeriod);
-  const planner::HybridPath path =
-      planner::LoadPathFile(test::SourcePath("tests/data/paths/" + fixture));
   WalkingController controller(Config(), Model());
   WalkRun run;
   robot.Refresh();
@@ -106,6 +108,11 @@ WalkRun RunWalk(const std::string& fixture, unsigned seed, double max_sim_time) 
   return run;
 }
 
+WalkRun RunWalk(const std::string& fixture, unsigned seed, double max_sim_time) {
+  return RunWalk(planner::LoadPathFile(test::SourcePath("tests/data/paths/" + fixture)), seed,
+                 max_sim_time);
+}
+
 void ExpectSuccess(const WalkRun& run) {
   EXPECT_EQ(run.result.status, ControllerStatus::kSucceeded)
       << run.result.reason << ": " << run.result.message << " (t=" << run.sim_time << ")";
@@ -132,6 +139,47 @@ TEST_P(WalkFixtureTest, WalkTurn90TurnsAndSteps) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, WalkFixtureTest, ::testing::Values(0u, 1u, 2u));
+
+// Every step the planner's bipedal representation can produce on even ground: its 15 primitives
+// (13 forward from 2 to 24 cm, 2 turning) applied in turn, alternating feet, from the stand
+// keyframe's soles on flat.xml's world model, as the planner would chain them.
+TEST(WalkPrimitivesTest, ExecutesEveryBipedPrimitive) {
+  sim::Simulation sim = sim::Simulation::FromFile(test::SourcePath("worlds/flat.xml"));
+  const planner::WorldModel world = sim::LoadWorldModel(sim.model());
+  const planner::Terrain terrain(world);
+  planner::BipedRepresentation biped(terrain, planner::RobotGeometry{}, planner::CostModel{});
+  planner::KinematicsData fk(Model());
+  const planner::Keyframe key = planner::StandKeyframe();
+  planner::ForwardKinematics(Model(), key.root, key.q, &fk);
+  auto sole = [&](Limb leg) {
+    const Eigen::Isometry3d& p = fk.SolePose(leg);
+    return planner::FootPose{p.translation().x(), p.translation().y(), p.translation().z(),
+                             std::atan2(p.linear()(1, 0), p.linear()(0, 0))};
+  };
+  auto state =
+      biped.MakeState(sole(Limb::kLeftLeg), sole(Limb::kRightLeg), planner::Foot::kLeft, true);
+  ASSERT_TRUE(state);
+  std::vector<FootstepWaypoint> steps;
+  int moving = planner::kLeft;
+  for (const planner::BipedPrimitive& primitive : planner::BipedRepresentation::Primitives()) {
+    planner::ActionKind kind;
+    double cost;
+    state = biped.Apply(*state, moving, primitive, &kind, &cost);
+    ASSERT_TRUE(state) << "primitive " << primitive.forward << " m, " << primitive.yaw << " rad";
+    ASSERT_TRUE(planner::IsExecutable(kind));
+    FootstepWaypoint w;
+    w.left = biped.Pose(*state, planner::kLeft);
+    w.right = biped.Pose(*state, planner::kRight);
+    w.pivot = state->pivot == planner::kLeft ? planner::Foot::kLeft : planner::Foot::kRight;
+    steps.push_back(w);
+    moving = 1 - moving;
+  }
+  planner::HybridPath path;
+  path.AppendWaypoints(steps, true);
+  const WalkRun run = RunWalk(path, 1u, 120.0);
+  ExpectSuccess(run);
+  EXPECT_GT(run.goal.x(), 0.5);  // the primitives really carried the robot forward
+}
 
 // ---- Refusals: before anything moves ------------------------------------------------------
 
