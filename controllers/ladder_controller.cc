@@ -36,6 +36,8 @@ LadderConfig LadderConfig::FromYamlFile(const std::string& path) {
       {"settle_time", &c.settle_time},
       {"latch_timeout", &c.latch_timeout},
       {"torso_time", &c.torso_time},
+      {"torso_speed", &c.torso_speed},
+      {"arm_shift", &c.arm_shift},
       {"clearance", &c.clearance},
       {"standoff", &c.standoff},
       {"torso_back", &c.torso_back},
@@ -66,6 +68,16 @@ LadderConfig LadderConfig::FromYamlFile(const std::string& path) {
 }
 
 Eigen::Isometry3d LadderController::TorsoPoseFor(const LadderGrasp& grasp) const {
+  if (grasp.torso) {
+    const planner::RootPose& r = *grasp.torso;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(r.x, r.y, r.z);
+    pose.linear() = (Eigen::AngleAxisd(r.yaw, Eigen::Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(r.pitch, Eigen::Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(r.roll, Eigen::Vector3d::UnitX()))
+                        .toRotationMatrix();
+    return pose;
+  }
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& t : grasp.targets) mean += t.position / kNumLimbs;
   const Eigen::Vector3d forward = Forward(grasp);
@@ -153,6 +165,7 @@ void LadderController::PlanMoves(int waypoint) {
     const bool hook_change = g.hooked[l] != current_.hooked[l];
     if (moves || hook_change) moves_.push_back({waypoint, limb});
   }
+  if (moves_.empty() && g.torso) moves_.push_back({waypoint, Limb::kLeftArm, true});
 }
 
 ControllerResult LadderController::Accept(const planner::Segment& segment,
@@ -211,19 +224,57 @@ Eigen::Vector3d LadderController::HookTargetNow(double now) const {
   // it, down onto it. Lift covers the first two legs, move the middle one, seat the last two.
   const Move& mv = moves_.front();
   const Eigen::Vector3d target = MoveTarget();
-  const Eigen::Vector3d back = -Forward(grasps_[mv.waypoint]) * config_.standoff;
-  const Eigen::Vector3d up = config_.clearance * Eigen::Vector3d::UnitZ();
+  // Away from a bar: against the way the hook on it faces (a rail along x is hooked sideways).
+  auto away = [&](const Eigen::Quaterniond& hook) -> Eigen::Vector3d {
+    Eigen::Vector3d facing = hook * Eigen::Vector3d::UnitX();
+    facing.z() = 0.0;
+    if (facing.norm() < 1e-6) facing = Forward(grasps_[mv.waypoint]);
+    return -facing.normalized() * config_.standoff;
+  };
+  const int l = LimbIndex(mv.limb);
+  const Eigen::Vector3d back_from = away(planned_.targets[l].orientation);
+  const Eigen::Vector3d back = away(grasps_[mv.waypoint].targets[l].orientation);
+  // Clear of a bar: towards the hook's top bar. That is up for rungs and rails; for an upright
+  // bar (a stile, hooked with the hook turned on its side) it is sideways, off the bar.
+  auto clear = [&](const Eigen::Quaterniond& hook) -> Eigen::Vector3d {
+    const Eigen::Vector3d bar_side = hook * Eigen::Vector3d::UnitZ();
+    if (std::abs(bar_side.z()) >= 0.5) return config_.clearance * Eigen::Vector3d::UnitZ();
+    return config_.clearance * Eigen::Vector3d(bar_side.x(), bar_side.y(), 0.0).normalized();
+  };
+  const Eigen::Vector3d up_from = clear(planned_.targets[l].orientation);
+  const Eigen::Vector3d up = clear(grasps_[mv.waypoint].targets[l].orientation);
   const double t = now - phase_start_;
   auto along = [](const std::vector<Eigen::Vector3d>& points, double u) {
     u = gait::Blend(u) * (points.size() - 1);
     const size_t i = std::min(points.size() - 2, static_cast<size_t>(u));
     return points[i] + (u - i) * (points[i + 1] - points[i]);
   };
+  // The same at constant speed along the polyline (its legs may be of any length, or none).
+  auto along_length = [](const std::vector<Eigen::Vector3d>& points, double u) {
+    double total = 0.0;
+    for (size_t i = 0; i + 1 < points.size(); ++i) total += (points[i + 1] - points[i]).norm();
+    double s = gait::Blend(u) * total;
+    for (size_t i = 0; i + 1 < points.size(); ++i) {
+      const double leg = (points[i + 1] - points[i]).norm();
+      if (s <= leg && leg > 1e-9)
+        return Eigen::Vector3d(points[i] + s / leg * (points[i + 1] - points[i]));
+      s -= leg;
+    }
+    return points.back();
+  };
   switch (phase_) {
     case Phase::kLift:
-      return along({move_from_, move_from_ + up, move_from_ + up + back}, t / config_.lift_time);
-    case Phase::kMove:
-      return along({move_from_ + up + back, target + up + back}, t / config_.move_time);
+      return along({move_from_, move_from_ + up_from, move_from_ + up_from + back_from},
+                   t / config_.lift_time);
+    case Phase::kMove: {
+      // Up first, across at the higher of the two heights, then down: a foot stepping over the
+      // top rung onto the platform rises behind the ladder before it goes forward over the rung.
+      const Eigen::Vector3d a = move_from_ + up_from + back_from, b = target + up + back;
+      const double top = std::max(a.z(), b.z());
+      return along_length(
+          {a, Eigen::Vector3d(a.x(), a.y(), top), Eigen::Vector3d(b.x(), b.y(), top), b},
+          t / config_.move_time);
+    }
     case Phase::kSeat:
       return along({target + up + back, target + up, target}, t / config_.seat_time);
     case Phase::kRelease:
@@ -240,12 +291,56 @@ void LadderController::LogTick(const RobotState& s, const Eigen::Isometry3d& tor
   m << std::fixed << "ladder t=" << s.time << " waypoint " << waypoint_ << " phase "
     << static_cast<int>(phase_) << " limb "
     << (moves_.empty() ? -1 : LimbIndex(moves_.front().limb)) << " torso "
-    << s.torso_position.transpose() << " commanded " << torso.translation().transpose() << " hooks";
+    << s.torso_position.transpose() << " commanded " << torso.translation().transpose() << " ik "
+    << ik_status_[0] << ik_status_[1] << ik_status_[2] << ik_status_[3] << " rpy "
+    << Eigen::Matrix3d(s.torso_orientation).eulerAngles(2, 1, 0).reverse().transpose() << " hooks";
   for (int l = 0; l < kNumLimbs; ++l) {
     m << " " << (s.latched[l] ? "L" : "-") << "("
       << fk_.HookPose(static_cast<Limb>(l)).translation().transpose() << ")";
   }
   spdlog::debug("{}", m.str());
+}
+
+bool LadderController::TorsoHeld(const RobotState& s) const {
+  int holding = 0;
+  for (int l = 0; l < kNumLimbs; ++l) holding += s.latched[l] ? 1 : 0;
+  return holding >= 2;
+}
+
+int LadderController::MovingLimb() const {
+  if (moves_.empty() || moves_.front().torso_only) return -1;
+  if (phase_ == Phase::kTorso || phase_ == Phase::kDone) return -1;
+  return LimbIndex(moves_.front().limb);
+}
+
+Eigen::Isometry3d LadderController::TorsoGoal(const Eigen::Isometry3d& now) const {
+  const int w = moves_.empty() ? static_cast<int>(grasps_.size()) - 1 : moves_.front().waypoint;
+  Eigen::Isometry3d goal = TorsoTarget(grasps_[w], now);
+  if (moves_.empty() || moves_.front().torso_only || grasps_[w].torso) return goal;
+  const Limb limb = moves_.front().limb;
+  if (limb != Limb::kLeftArm && limb != Limb::kRightArm) return goal;
+  int holding = 0;
+  for (int l = 0; l < kNumLimbs; ++l) holding += current_.hooked[l] ? 1 : 0;
+  if (holding < 2) return goal;
+  const Eigen::Vector3d left = Eigen::Vector3d::UnitZ().cross(Forward(grasps_[w]));
+  goal.translation() += (limb == Limb::kLeftArm ? -1.0 : 1.0) * config_.arm_shift * left;
+  return goal;
+}
+
+void LadderController::StartTorsoMove(const RobotState& s, double now) {
+  torso_from_ = planner::MakePose(s.torso_position, s.torso_orientation);
+  torso_to_ = TorsoGoal(torso_from_);
+  const double distance = (torso_to_.translation() - torso_from_.translation()).norm();
+  torso_duration_ = std::max(config_.torso_time, distance / config_.torso_speed);
+  StartPhase(Phase::kTorso, now);
+}
+
+void LadderController::FinishMove() {
+  moves_.erase(moves_.begin());
+  if (moves_.empty()) {
+    ++waypoint_;
+    PlanMoves(waypoint_);
+  }
 }
 
 Eigen::Vector3d LadderController::MoveTarget() const {
@@ -284,9 +379,19 @@ Eigen::Isometry3d LadderController::TorsoCommand(const Eigen::Isometry3d& desire
   error.head<3>() = desired.translation() - measured.translation();
   const Eigen::AngleAxisd turn(desired.linear() * measured.linear().transpose());
   error.tail<3>() = turn.angle() * turn.axis();
-  torso_integral_ = gait::ClampAbs(
-      Eigen::Matrix<double, 6, 1>(torso_integral_ + config_.torso_integral_gain * dt * error),
-      config_.max_torso_correction);
+  // Anti-windup: no integration while a holding limb could not reach the last command (its IK
+  // out of reach or at joint limits): pushing the command further only loads the latches.
+  bool reached = true;
+  for (int l = 0; l < kNumLimbs; ++l) {
+    if (l != MovingLimb() && ik_status_[l] != static_cast<int>(planner::IkStatus::kSuccess)) {
+      reached = false;
+    }
+  }
+  if (reached) {
+    torso_integral_ = gait::ClampAbs(
+        Eigen::Matrix<double, 6, 1>(torso_integral_ + config_.torso_integral_gain * dt * error),
+        config_.max_torso_correction);
+  }
   Eigen::Matrix<double, 6, 1> velocity;
   velocity.head<3>() = s.torso_linear_velocity;
   velocity.tail<3>() = measured.linear() * s.torso_angular_velocity;
@@ -309,11 +414,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
   const double now = s.time;
   if (!started_) {
     started_ = true;
-    torso_from_ = planner::MakePose(s.torso_position, s.torso_orientation);
-    LadderGrasp next = current_;
-    if (!moves_.empty()) next = grasps_[moves_.front().waypoint];
-    torso_to_ = TorsoTarget(next, torso_from_);
-    StartPhase(Phase::kTorso, now);
+    StartTorsoMove(s, now);
   }
 
   // Phase transitions.
@@ -322,9 +423,12 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
     case Phase::kTorso: {
       // No torso move to make (fewer than two hooks hold it): go on at once.
       const bool still = (torso_to_.translation() - torso_from_.translation()).norm() < 1e-9;
-      if (t >= config_.torso_time || still) {
+      if (t >= torso_duration_ || still) {
         if (moves_.empty()) {
           StartPhase(Phase::kDone, now);
+        } else if (moves_.front().torso_only) {
+          FinishMove();
+          StartTorsoMove(s, now);
         } else {
           const Limb limb = moves_.front().limb;
           const int l = LimbIndex(limb);
@@ -388,15 +492,8 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
         planned_.hooked[l] = grasps_[mv.waypoint].hooked[l];
         seat_offset_.setZero();
         retries_ = 0;
-        moves_.erase(moves_.begin());
-        if (moves_.empty()) {
-          ++waypoint_;
-          PlanMoves(waypoint_);
-        }
-        torso_from_ = planner::MakePose(s.torso_position, s.torso_orientation);
-        torso_to_ =
-            TorsoTarget(moves_.empty() ? current_ : grasps_[moves_.front().waypoint], torso_from_);
-        StartPhase(Phase::kTorso, now);
+        FinishMove();
+        StartTorsoMove(s, now);
       }
       break;
     }
@@ -406,9 +503,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
 
   // A hook that was holding and is not latched any more (overload): the climb has failed.
   for (int l = 0; l < kNumLimbs; ++l) {
-    const bool moving =
-        !moves_.empty() && LimbIndex(moves_.front().limb) == l && phase_ != Phase::kTorso;
-    if (current_.hooked[l] && !moving && !s.latched[l]) {
+    if (current_.hooked[l] && MovingLimb() != l && !s.latched[l]) {
       return ControllerResult::Failed(reason::kLatchFailed,
                                       std::string(kLimbNames[l]) + " hook let go (overload)");
     }
@@ -417,7 +512,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
   // Task-space feedback on the moving hook while it settles and latches: the servos sag under
   // the limb's weight, so the hook's measured position (FK of the measured state) is driven onto
   // its target by integrating the error into the IK target (a free limb: no closed chain).
-  if (!moves_.empty() && (phase_ == Phase::kSettle || phase_ == Phase::kLatch)) {
+  if (MovingLimb() >= 0 && (phase_ == Phase::kSettle || phase_ == Phase::kLatch)) {
     const Move& mv = moves_.front();
     gait::MeasureBody(model_, s, &fk_);
     const Eigen::Vector3d error = grasps_[mv.waypoint].targets[LimbIndex(mv.limb)].position -
@@ -431,7 +526,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
   // Desired torso pose.
   Eigen::Isometry3d torso = torso_to_;
   if (phase_ == Phase::kTorso) {
-    const double u = gait::Blend((now - phase_start_) / config_.torso_time);
+    const double u = gait::Blend((now - phase_start_) / torso_duration_);
     torso.translation() =
         torso_from_.translation() + u * (torso_to_.translation() - torso_from_.translation());
     torso.linear() = Eigen::Quaterniond(torso_from_.linear())
@@ -444,8 +539,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
   JointVector q = q_cmd_;
   for (int l = 0; l < kNumLimbs; ++l) {
     const Limb limb = static_cast<Limb>(l);
-    const bool moving = !moves_.empty() && LimbIndex(moves_.front().limb) == l &&
-                        phase_ != Phase::kTorso && phase_ != Phase::kDone;
+    const bool moving = MovingLimb() == l;
     Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
     if (moving) {
       const auto& g = grasps_[moves_.front().waypoint].targets[l];
@@ -464,11 +558,15 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
       target.translation() = current_.targets[l].position;
       target.linear() = current_.targets[l].orientation.normalized().toRotationMatrix();
     }
-    // The moving limb reaches from where the torso is; the holding ones move the torso.
-    const Eigen::Isometry3d base = moving ? measured : torso;
+    // The moving limb reaches from where the torso is; the holding ones move the torso. Standing
+    // (fewer than two hooks hold the torso) it reaches from the torso pose measured when the move
+    // began: reaching from the swaying torso of a free-standing body pushed it over backwards
+    // (a hook pressed on its rung, the body leant back, the arm reached further, ...).
+    const Eigen::Isometry3d base = moving && TorsoHeld(s) ? measured : torso;
     const planner::LimbJoints seed = planner::LimbSegment(q_cmd_, limb);
     const planner::IkResult ik = planner::SolveLimbPose(model_, limb, base.inverse() * target, seed,
                                                         {}, planner::EndFrame::kHook);
+    ik_status_[l] = static_cast<int>(ik.status);
     if (ik.status == planner::IkStatus::kSuccess || ik.status == planner::IkStatus::kJointLimits) {
       planner::LimbSegment(q, limb) = ik.q;
     } else {

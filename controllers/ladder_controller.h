@@ -36,13 +36,17 @@
 namespace hmp::controllers {
 
 struct LadderConfig {
-  double release_time = 0.3;      // s after a release before the limb moves
-  double lift_time = 0.8;         // s
-  double move_time = 1.5;         // s
-  double seat_time = 0.8;         // s
-  double settle_time = 0.5;       // s after seating before latching
-  double latch_timeout = 1.5;     // s of latch retries
-  double torso_time = 1.5;        // s for a torso shift between limb moves
+  double release_time = 0.3;   // s after a release before the limb moves
+  double lift_time = 0.8;      // s
+  double move_time = 1.5;      // s
+  double seat_time = 0.8;      // s
+  double settle_time = 0.5;    // s after seating before latching
+  double latch_timeout = 1.5;  // s of latch retries
+  double torso_time = 1.5;     // s for a torso shift between limb moves (at least)
+  double torso_speed = 0.15;   // m/s, longer torso shifts (stepping off) take longer
+  // m, torso shift sideways towards the other arm before an arm lets go: the body then hangs
+  // under the arm that holds instead of swinging over to it when the other one releases.
+  double arm_shift = 0.0;
   double clearance = 0.06;        // m, hook above the bar while moving
   double standoff = 0.08;         // m, hook away from the ladder while moving
   double torso_back = 0.6;        // m, torso frame behind the mean hook target (knees clear)
@@ -102,7 +106,17 @@ class LadderController : public SegmentController {
   struct Move {
     int waypoint = 0;
     Limb limb = Limb::kLeftArm;
+    bool torso_only = false;  // a grasp that only moves the torso (its own `torso`)
   };
+  // The limb moving now, -1 while none is (torso moves, done).
+  int MovingLimb() const;
+  // Two or more hooks latched: the ladder holds the torso.
+  bool TorsoHeld(const RobotState& s) const;
+  // The torso pose to reach before the next limb move (or to hold when all are done).
+  Eigen::Isometry3d TorsoGoal(const Eigen::Isometry3d& now) const;
+  void StartTorsoMove(const RobotState& s, double now);
+  // The front move is done: the next one, or the next grasp's.
+  void FinishMove();
   void PlanMoves(int waypoint);
   void StartPhase(Phase phase, double now);
   Eigen::Isometry3d TorsoTarget(const planner::LadderGrasp& grasp,
@@ -133,6 +147,8 @@ class LadderController : public SegmentController {
   Eigen::Vector3d move_from_ = Eigen::Vector3d::Zero();  // hook position when the move began
   Eigen::Isometry3d torso_from_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d torso_to_ = Eigen::Isometry3d::Identity();
+  double torso_duration_ = 0.0;
+  std::array<int, kNumLimbs> ik_status_{};  // last IK status per limb (debug log)
   JointVector q_cmd_ = JointVector::Zero();
   JointVector correction_ = JointVector::Zero();
   Eigen::Vector3d hook_correction_ = Eigen::Vector3d::Zero();

@@ -59,6 +59,17 @@ void ForEachNumber(const LadderGrasp& waypoint, const NumberVisitor& visit) {
     visit(name + ".orientation.y", target.orientation.y());
     visit(name + ".orientation.z", target.orientation.z());
   }
+  if (waypoint.torso) {
+    const RootPose& t = *waypoint.torso;
+    for (const auto& [key, value] : {std::pair<const char*, double>{"x", t.x},
+                                     {"y", t.y},
+                                     {"z", t.z},
+                                     {"roll", t.roll},
+                                     {"pitch", t.pitch},
+                                     {"yaw", t.yaw}}) {
+      visit(std::string("torso.") + key, value);
+    }
+  }
 }
 
 void ForEachNumber(const FullBodyWaypoint& waypoint, const NumberVisitor& visit) {
@@ -167,7 +178,12 @@ bool operator==(const EndEffectorTarget& a, const EndEffectorTarget& b) {
   return a.position == b.position && Equal(a.orientation, b.orientation);
 }
 bool operator==(const LadderGrasp& a, const LadderGrasp& b) {
-  return a.targets == b.targets && a.hooked == b.hooked;
+  const bool same_torso =
+      a.torso.has_value() == b.torso.has_value() &&
+      (!a.torso || (a.torso->x == b.torso->x && a.torso->y == b.torso->y &&
+                    a.torso->z == b.torso->z && a.torso->roll == b.torso->roll &&
+                    a.torso->pitch == b.torso->pitch && a.torso->yaw == b.torso->yaw));
+  return a.targets == b.targets && a.hooked == b.hooked && same_torso;
 }
 bool operator==(const RootPose& a, const RootPose& b) {
   return a.x == b.x && a.y == b.y && a.z == b.z && a.roll == b.roll && a.pitch == b.pitch &&

@@ -66,17 +66,6 @@ struct EndEffectorTarget {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
 };
 
-// Ladder state: one target per limb plus which hooks hold (are latched on a rung or rail) once the
-// waypoint is reached. Both arrays are indexed by LimbIndex(): left_leg, right_leg, left_arm,
-// right_arm (planner/path/robot_layout.h).
-struct LadderGrasp {
-  std::array<EndEffectorTarget, kNumLimbs> targets;
-  std::array<bool, kNumLimbs> hooked = {false, false, false, false};
-
-  const EndEffectorTarget& target(Limb limb) const { return targets[LimbIndex(limb)]; }
-  bool is_hooked(Limb limb) const { return hooked[LimbIndex(limb)]; }
-};
-
 // Pose of the root body (torso, free joint "root") in the world. Orientation as roll, pitch, yaw
 // with R = Rz(yaw) * Ry(pitch) * Rx(roll) (intrinsic z-y'-x'').
 struct RootPose {
@@ -86,6 +75,20 @@ struct RootPose {
   double roll = 0.0;
   double pitch = 0.0;
   double yaw = 0.0;
+};
+
+// Ladder state: one target per limb plus which hooks hold (are latched on a rung or rail) once the
+// waypoint is reached. Both arrays are indexed by LimbIndex(): left_leg, right_leg, left_arm,
+// right_arm (planner/path/robot_layout.h).
+struct LadderGrasp {
+  std::array<EndEffectorTarget, kNumLimbs> targets;
+  std::array<bool, kNumLimbs> hooked = {false, false, false, false};
+  // Optional: the torso pose to keep while the grasp is executed (e.g. over the feet when the
+  // robot steps off the ladder); absent, the ladder controller derives it from the targets.
+  std::optional<RootPose> torso;
+
+  const EndEffectorTarget& target(Limb limb) const { return targets[LimbIndex(limb)]; }
+  bool is_hooked(Limb limb) const { return hooked[LimbIndex(limb)]; }
 };
 
 // Full-body state: the paper's 34 planned dimensions. joints[i] is the angle of LimbJointName(i)

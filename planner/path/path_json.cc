@@ -58,6 +58,11 @@ Json WaypointToJson(const LadderGrasp& grasp) {
           {"z", target.orientation.z()}}},
         {"hooked", grasp.hooked[limb]}};
   }
+  if (grasp.torso) {
+    const RootPose& t = *grasp.torso;
+    out["torso"] = {{"x", t.x},       {"y", t.y},         {"z", t.z},
+                    {"roll", t.roll}, {"pitch", t.pitch}, {"yaw", t.yaw}};
+  }
   return out;
 }
 
@@ -297,7 +302,21 @@ class Reader {
   }
 
   void Read(const json& value, const std::string& where, LadderGrasp* grasp) const {
-    ExpectObject(value, where, {kLimbNames[0], kLimbNames[1], kLimbNames[2], kLimbNames[3]});
+    ExpectObject(value, where,
+                 {kLimbNames[0], kLimbNames[1], kLimbNames[2], kLimbNames[3], "torso"});
+    if (value.contains("torso")) {
+      const json& torso = Require(value, where, "torso", json::value_t::object);
+      const std::string at_torso = Child(where, "torso");
+      ExpectObject(torso, at_torso, {"x", "y", "z", "roll", "pitch", "yaw"});
+      RootPose t;
+      t.x = Number(torso, at_torso, "x");
+      t.y = Number(torso, at_torso, "y");
+      t.z = Number(torso, at_torso, "z");
+      t.roll = Number(torso, at_torso, "roll");
+      t.pitch = Number(torso, at_torso, "pitch");
+      t.yaw = Number(torso, at_torso, "yaw");
+      grasp->torso = t;
+    }
     for (int limb = 0; limb < kNumLimbs; ++limb) {
       const json& target = Require(value, where, kLimbNames[limb], json::value_t::object);
       const std::string here = Child(where, kLimbNames[limb]);
