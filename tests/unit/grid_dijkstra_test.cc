@@ -25,8 +25,9 @@ TEST(GridDijkstra, FlatFloorGivesOctileDistances) {
   const int goal = grid.NodeAt({0.025, 0.025, 0.0});
   ASSERT_GE(goal, 0);
   GridDistances d(grid, {goal}, Length());
-  for (const Eigen::Vector3d p : {Eigen::Vector3d(1.975, 0.975, 0), Eigen::Vector3d(1.025, 0.525, 0),
-                                  Eigen::Vector3d(0.025, 0.975, 0)}) {
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(1.975, 0.975, 0), Eigen::Vector3d(1.025, 0.525, 0),
+        Eigen::Vector3d(0.025, 0.975, 0)}) {
     const int n = grid.NodeAt(p, false);
     ASSERT_GE(n, 0);
     const Eigen::Vector3d q = grid.NodePosition(n) - grid.NodePosition(goal);
