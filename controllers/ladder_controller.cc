@@ -38,6 +38,8 @@ LadderConfig LadderConfig::FromYamlFile(const std::string& path) {
       {"torso_time", &c.torso_time},
       {"torso_speed", &c.torso_speed},
       {"arm_shift", &c.arm_shift},
+      {"handover_time", &c.handover_time},
+      {"across_rise", &c.across_rise},
       {"clearance", &c.clearance},
       {"standoff", &c.standoff},
       {"torso_back", &c.torso_back},
@@ -182,6 +184,7 @@ ControllerResult LadderController::Accept(const planner::Segment& segment,
     current_.hooked[l] = state.latched[l];
   }
   planned_ = current_;
+  handover_limb_ = -1;
   torso_integral_.setZero();
   seat_offset_.setZero();
   retries_ = 0;
@@ -270,7 +273,10 @@ Eigen::Vector3d LadderController::HookTargetNow(double now) const {
       // Up first, across at the higher of the two heights, then down: a foot stepping over the
       // top rung onto the platform rises behind the ladder before it goes forward over the rung.
       const Eigen::Vector3d a = move_from_ + up_from + back_from, b = target + up + back;
-      const double top = std::max(a.z(), b.z());
+      // A move across (from the stiles to the rails, a foot onto the platform) passes over bar
+      // ends and the top rung: `across_rise` above the higher end.
+      const bool across = (a - b).head<2>().norm() > 0.3;
+      const double top = std::max(a.z(), b.z()) + (across ? config_.across_rise : 0.0);
       return along_length(
           {a, Eigen::Vector3d(a.x(), a.y(), top), Eigen::Vector3d(b.x(), b.y(), top), b},
           t / config_.move_time);
@@ -488,6 +494,8 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
         current_.targets[l].position = hook.translation();
         current_.targets[l].orientation = Eigen::Quaterniond(hook.linear());
         current_.hooked[l] = grasps_[mv.waypoint].hooked[l];
+        handover_limb_ = l;
+        handover_start_ = now;
         planned_.targets[l] = grasps_[mv.waypoint].targets[l];
         planned_.hooked[l] = grasps_[mv.waypoint].hooked[l];
         seat_offset_.setZero();
@@ -562,7 +570,16 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
     // (fewer than two hooks hold the torso) it reaches from the torso pose measured when the move
     // began: reaching from the swaying torso of a free-standing body pushed it over backwards
     // (a hook pressed on its rung, the body leant back, the arm reached further, ...).
-    const Eigen::Isometry3d base = moving && TorsoHeld(s) ? measured : torso;
+    Eigen::Isometry3d base = moving && TorsoHeld(s) ? measured : torso;
+    const double handover = (now - handover_start_) / std::max(1e-6, config_.handover_time);
+    if (!moving && l == handover_limb_ && handover < 1.0 && TorsoHeld(s)) {
+      const double u = gait::Blend(handover);
+      base.translation() =
+          measured.translation() + u * (torso.translation() - measured.translation());
+      base.linear() = Eigen::Quaterniond(measured.linear())
+                          .slerp(u, Eigen::Quaterniond(torso.linear()))
+                          .toRotationMatrix();
+    }
     const planner::LimbJoints seed = planner::LimbSegment(q_cmd_, limb);
     const planner::IkResult ik = planner::SolveLimbPose(model_, limb, base.inverse() * target, seed,
                                                         {}, planner::EndFrame::kHook);

@@ -4,22 +4,32 @@
 // Between consecutive grasps the limbs whose targets change move one at a time, arms before legs
 // going up, legs before arms going down (the limbs that stay keep three points of contact):
 //   release  the limb's hook (if latched) and wait `release_time`;
-//   lift     the hook goes `clearance` up out of the bar (the bar sits under the hook's top and
-//            behind its tip), then `standoff` back, clear of the ladder;
-//   move     along to behind-above the target;
-//   seat     forward over the target, then straight down onto it;
-//   latch    request the latch; retried until `latch_timeout`, then fails `latch_failed`.
-// A hook already within `reach_tolerance` of its target (seated by the mount) only latches.
-// A latched limb then holds where it latched (its measured hook pose).
-// Between limb moves the torso is driven to the pose that keeps every limb in reach: the mean of
+//   lift     the hook goes `clearance` out of the bar towards its top bar (up for rungs and rails,
+//            sideways for an upright stile hooked on its side), then `standoff` back against the
+//            way it faces, clear of the bar;
+//   move     up first, across (`across_rise` higher on long moves: a foot over the top rung onto
+//            the platform), down to before-above the target;
+//   seat     forward over the target, then onto it;
+//   latch    request the latch; a hook that does not latch within `latch_timeout` is lifted out
+//            and seated again, moved by its measured miss, up to `latch_retries` times, then the
+//            segment fails `latch_failed`. Targets with hooked = false (a foot set flat on the
+//            platform) need no latch.
+// A hook already within `reach_tolerance` of its target only latches. A latched limb then holds
+// where it latched (its measured hook pose).
+// Before each limb move the torso is driven (at `torso_speed`, at least `torso_time`) to the
+// grasp's `torso` if it states one, else to the pose that keeps every limb in reach: the mean of
 // the four hook targets plus `torso_back` (away from the ladder) and `torso_up`, upright, facing
-// the ladder; it stays where it is until two hooks hold it. The torso is not actuated: its pose
-// comes from the limbs, so each tick every limb's joints are the analytic IK (planner/kinematics)
-// of its hook target relative to the desired torso pose; the latched limbs, fixed at their bars,
-// carry the torso there. Feedback: the moving limb reaches from the measured torso pose (from
-// where the torso really is), optionally (`hook_gain`) its measured hook position error is
-// integrated into its target while it settles and latches; a hook that was holding and is no
-// longer latched (overload) fails the segment with latch_failed.
+// the ladder; it stays where it is until two hooks hold it. A grasp that changes only the torso
+// is a torso move. The torso is not actuated: its pose comes from the limbs, so each tick every
+// limb's joints are the analytic IK (planner/kinematics) of its hook target relative to a torso
+// pose; the holding limbs carry the torso there. Feedback: the holding limbs are commanded to the
+// desired torso plus a PI correction of the measured torso pose error minus damping (one
+// correction for all closed chains); the moving limb reaches from the measured torso while the
+// ladder holds the torso (from the torso pose at the move's start while the robot stands), and
+// hands over to the commanded torso over `handover_time` once it arrives; optionally
+// (`hook_gain`) its measured hook position error is integrated into its target while it settles
+// and latches; a hook that was holding and is no longer latched (overload) fails the segment with
+// latch_failed.
 //
 // Success: every target of the last grasp reached (hook site within `reach_tolerance`, by FK of
 // the measured state) and latched where `hooked` says so.
@@ -45,8 +55,16 @@ struct LadderConfig {
   double torso_time = 1.5;     // s for a torso shift between limb moves (at least)
   double torso_speed = 0.15;   // m/s, longer torso shifts (stepping off) take longer
   // m, torso shift sideways towards the other arm before an arm lets go: the body then hangs
-  // under the arm that holds instead of swinging over to it when the other one releases.
+  // under the arm that holds instead of swinging over to it when the other one releases. Off:
+  // measured no better with 0.05-0.15 m.
   double arm_shift = 0.0;
+  // s: a limb that has just arrived (latched) goes over from reaching from the measured torso to
+  // holding the commanded one over this time. At once, its joints jumped by the torso feedback's
+  // offset (up to 25 cm with the body hanging off one hand), and a latch overloaded.
+  double handover_time = 0.5;
+  // m, a hook moving more than 0.3 m sideways (stile to rail, foot onto the platform) goes this
+  // much higher than its ends on the way: over bar ends and the top rung.
+  double across_rise = 0.06;
   double clearance = 0.06;        // m, hook above the bar while moving
   double standoff = 0.08;         // m, hook away from the ladder while moving
   double torso_back = 0.6;        // m, torso frame behind the mean hook target (knees clear)
@@ -148,6 +166,8 @@ class LadderController : public SegmentController {
   Eigen::Isometry3d torso_from_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d torso_to_ = Eigen::Isometry3d::Identity();
   double torso_duration_ = 0.0;
+  int handover_limb_ = -1;  // the limb that arrived last, handing over (see handover_time)
+  double handover_start_ = 0.0;
   std::array<int, kNumLimbs> ik_status_{};  // last IK status per limb (debug log)
   JointVector q_cmd_ = JointVector::Zero();
   JointVector correction_ = JointVector::Zero();

@@ -7,6 +7,10 @@ ladder:
   settle_time: 0.5
   latch_timeout: 1.5
   torso_time: 1.5
+  torso_speed: 0.15      # m/s, longer torso shifts take longer than torso_time
+  arm_shift: 0.0         # m, torso sideways before an arm lets go; off (measured no better)
+  handover_time: 0.5     # s, an arrived limb goes over from the measured to the commanded torso
+  across_rise: 0.06      # m, long sideways hook moves go this much higher (over bar ends)
   clearance: 0.06        # hook above the bar while it moves
   standoff: 0.08         # hook away from the ladder while it moves
   torso_back: 0.6        # torso frame behind the mean hook target (knees clear of the rungs)
