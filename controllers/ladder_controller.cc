@@ -235,7 +235,10 @@ Eigen::Vector3d LadderController::HookTargetNow(double now) const {
     return -facing.normalized() * config_.standoff;
   };
   const int l = LimbIndex(mv.limb);
-  const Eigen::Vector3d back_from = away(planned_.targets[l].orientation);
+  // A re-seat lifts the hook off the bar it was meant for, in that hook's frame.
+  const Eigen::Quaterniond& from_hook =
+      retries_ > 0 ? grasps_[mv.waypoint].targets[l].orientation : planned_.targets[l].orientation;
+  const Eigen::Vector3d back_from = away(from_hook);
   const Eigen::Vector3d back = away(grasps_[mv.waypoint].targets[l].orientation);
   // Clear of a bar: towards the hook's top bar. That is up for rungs and rails; for an upright
   // bar (a stile, hooked with the hook turned on its side) it is sideways, off the bar.
@@ -244,7 +247,7 @@ Eigen::Vector3d LadderController::HookTargetNow(double now) const {
     if (std::abs(bar_side.z()) >= 0.5) return config_.clearance * Eigen::Vector3d::UnitZ();
     return config_.clearance * Eigen::Vector3d(bar_side.x(), bar_side.y(), 0.0).normalized();
   };
-  const Eigen::Vector3d up_from = clear(planned_.targets[l].orientation);
+  const Eigen::Vector3d up_from = clear(from_hook);
   const Eigen::Vector3d up = clear(grasps_[mv.waypoint].targets[l].orientation);
   const double t = now - phase_start_;
   auto along = [](const std::vector<Eigen::Vector3d>& points, double u) {
@@ -275,7 +278,7 @@ Eigen::Vector3d LadderController::HookTargetNow(double now) const {
       const Eigen::Vector3d a = move_from_ + up_from + back_from, b = target + up + back;
       // A move across (from the stiles to the rails, a foot onto the platform) passes over bar
       // ends and the top rung: `across_rise` above the higher end.
-      const bool across = (a - b).head<2>().norm() > 0.3;
+      const bool across = (a - b).head<2>().norm() > 0.2 && std::abs(b.z() - a.z()) < 0.2;
       const double top = std::max(a.z(), b.z()) + (across ? config_.across_rise : 0.0);
       return along_length(
           {a, Eigen::Vector3d(a.x(), a.y(), top), Eigen::Vector3d(b.x(), b.y(), top), b},

@@ -62,8 +62,9 @@ struct LadderConfig {
   // holding the commanded one over this time. At once, its joints jumped by the torso feedback's
   // offset (up to 25 cm with the body hanging off one hand), and a latch overloaded.
   double handover_time = 0.5;
-  // m, a hook moving more than 0.3 m sideways (stile to rail, foot onto the platform) goes this
-  // much higher than its ends on the way: over bar ends and the top rung.
+  // m, a hook moving mainly sideways (more than 0.2 m, less than 0.2 m up or down: stile to
+  // rail, foot onto the platform) goes this much higher than its ends on the way: over bar ends
+  // and the top rung.
   double across_rise = 0.06;
   double clearance = 0.06;        // m, hook above the bar while moving
   double standoff = 0.08;         // m, hook away from the ladder while moving
