@@ -29,13 +29,18 @@ double AngleBetween(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return a.angularDistance(b);
 }
 
-}  // namespace
-
-Eigen::Quaterniond RootOrientation(const planner::RootPose& root) {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(root.yaw, Eigen::Vector3d::UnitZ()) *
-                            Eigen::AngleAxisd(root.pitch, Eigen::Vector3d::UnitY()) *
-                            Eigen::AngleAxisd(root.roll, Eigen::Vector3d::UnitX()));
+// Which legs touch the world (left, right), and whether the arms are free of it: the support
+// the balance feedback, sag feedforward and swing placement act on.
+std::array<bool, 2> LegsDown(const RobotState& s) {
+  return {s.contacts[LimbIndex(Limb::kLeftLeg)].in_contact,
+          s.contacts[LimbIndex(Limb::kRightLeg)].in_contact};
 }
+bool ArmsFree(const RobotState& s) {
+  return !s.contacts[LimbIndex(Limb::kLeftArm)].in_contact &&
+         !s.contacts[LimbIndex(Limb::kRightArm)].in_contact;
+}
+
+}  // namespace
 
 JointTrajectoryConfig JointTrajectoryConfig::FromYamlFile(const std::string& path) {
   YAML::Node root;
@@ -182,8 +187,8 @@ void JointTrajectoryController::AddWaypoints(const std::vector<FullBodyWaypoint>
   for (const FullBodyWaypoint& w : waypoints) {
     Knot k;
     k.q = ToJointVector(w, knots_.back().q);
-    k.root_position = Eigen::Vector3d(w.root.x, w.root.y, w.root.z);
-    k.root_orientation = RootOrientation(w.root);
+    k.root_position = w.root.Position();
+    k.root_orientation = w.root.Orientation();
     const double duration = DurationFor(knots_.back().q, k.q, w.duration);
     knot_times_.push_back(knot_times_.back() + duration);
     knots_.push_back(k);
@@ -269,8 +274,7 @@ JointVector JointTrajectoryController::SwingPlacement(const RobotState& s,
                                                       const PlannedBody* planned,
                                                       const JointVector& q_ref, double dt) {
   constexpr std::array<Limb, 2> kLegs = {Limb::kLeftLeg, Limb::kRightLeg};
-  const bool down[2] = {s.contacts[LimbIndex(kLegs[0])].in_contact,
-                        s.contacts[LimbIndex(kLegs[1])].in_contact};
+  const std::array<bool, 2> down = LegsDown(s);
   if (planned != nullptr && down[0] != down[1]) {
     const int swing = down[0] ? 1 : 0;
     const Limb leg = kLegs[swing];
@@ -296,9 +300,7 @@ JointVector JointTrajectoryController::SwingPlacement(const RobotState& s,
 JointVector JointTrajectoryController::BalanceCorrection(const RobotState& s, double t,
                                                          const PlannedBody* planned) const {
   JointVector c = JointVector::Zero();
-  const bool arms_free = !s.contacts[LimbIndex(Limb::kLeftArm)].in_contact &&
-                         !s.contacts[LimbIndex(Limb::kRightArm)].in_contact;
-  if (!arms_free) return c;
+  if (!ArmsFree(s)) return c;
   const Eigen::Quaterniond plan = PlannedRootOrientation(t);
   const Eigen::Vector3d forward = plan * Eigen::Vector3d::UnitX();
   const double heading = std::atan2(forward.y(), forward.x());
@@ -344,8 +346,7 @@ JointVector JointTrajectoryController::SagFeedforward(const RobotState& s,
                                                       const JointVector& q_ref) const {
   if (planned == nullptr) return JointVector::Zero();
   constexpr std::array<Limb, 2> kLegs = {Limb::kLeftLeg, Limb::kRightLeg};
-  const bool down[2] = {s.contacts[LimbIndex(kLegs[0])].in_contact,
-                        s.contacts[LimbIndex(kLegs[1])].in_contact};
+  const std::array<bool, 2> down = LegsDown(s);
   const Eigen::Vector3d& com = planned->com;
   std::array<double, 2> share = {down[0] ? 1.0 : 0.0, down[1] ? 1.0 : 0.0};
   if (down[0] && down[1]) {
@@ -391,10 +392,9 @@ ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
   const JointVector proportional =
       gait::ClampAbs(JointVector(config_.error_gain * error), config_.max_correction);
   // One FK of the planned body per tick, shared by the COM feedback and the sag feedforward.
-  const bool arms_free = !s.contacts[LimbIndex(Limb::kLeftArm)].in_contact &&
-                         !s.contacts[LimbIndex(Limb::kRightArm)].in_contact;
-  const bool legs_down = s.contacts[LimbIndex(Limb::kLeftLeg)].in_contact ||
-                         s.contacts[LimbIndex(Limb::kRightLeg)].in_contact;
+  const bool arms_free = ArmsFree(s);
+  const std::array<bool, 2> down = LegsDown(s);
+  const bool legs_down = down[0] || down[1];
   const bool com_feedback = config_.balance_com_gain != 0.0;
   const bool sag = config_.sag_feedforward && legs_down;
   const bool swing = config_.swing_placement && legs_down;

@@ -165,7 +165,4 @@ class JointTrajectoryController : public SegmentController {
   double last_root_error_ = 0.0;
 };
 
-// R = Rz(yaw) Ry(pitch) Rx(roll), as planner::RootPose defines it.
-Eigen::Quaterniond RootOrientation(const planner::RootPose& root);
-
 }  // namespace hmp::controllers

@@ -85,14 +85,7 @@ LadderConfig LadderConfig::FromYamlFile(const std::string& path) {
 
 Eigen::Isometry3d LadderController::TorsoPoseFor(const LadderGrasp& grasp) const {
   if (grasp.torso) {
-    const planner::RootPose& r = *grasp.torso;
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.translation() = Eigen::Vector3d(r.x, r.y, r.z);
-    pose.linear() = (Eigen::AngleAxisd(r.yaw, Eigen::Vector3d::UnitZ()) *
-                     Eigen::AngleAxisd(r.pitch, Eigen::Vector3d::UnitY()) *
-                     Eigen::AngleAxisd(r.roll, Eigen::Vector3d::UnitX()))
-                        .toRotationMatrix();
-    return pose;
+    return planner::MakePose(grasp.torso->Position(), grasp.torso->Orientation());
   }
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& t : grasp.targets) mean += t.position / kNumLimbs;
@@ -394,9 +387,7 @@ bool LadderController::RetrySeat(const RobotState& s, double now) {
 
 Eigen::Isometry3d LadderController::TorsoCommand(const Eigen::Isometry3d& desired,
                                                  const RobotState& s, double dt) {
-  int holding = 0;
-  for (int l = 0; l < kNumLimbs; ++l) holding += s.latched[l] ? 1 : 0;
-  if (holding < 2) return desired;
+  if (!TorsoHeld(s)) return desired;
   const Eigen::Isometry3d measured = planner::MakePose(s.torso_position, s.torso_orientation);
   Eigen::Matrix<double, 6, 1> error;
   error.head<3>() = desired.translation() - measured.translation();

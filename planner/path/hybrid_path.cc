@@ -35,6 +35,15 @@ void VisitFoot(const std::string& prefix, const FootPose& foot, const NumberVisi
   visit(prefix + ".yaw", foot.yaw);
 }
 
+void VisitRoot(const std::string& prefix, const RootPose& root, const NumberVisitor& visit) {
+  visit(prefix + ".x", root.x);
+  visit(prefix + ".y", root.y);
+  visit(prefix + ".z", root.z);
+  visit(prefix + ".roll", root.roll);
+  visit(prefix + ".pitch", root.pitch);
+  visit(prefix + ".yaw", root.yaw);
+}
+
 void ForEachNumber(const FootstepWaypoint& waypoint, const NumberVisitor& visit) {
   VisitFoot("left", waypoint.left, visit);
   VisitFoot("right", waypoint.right, visit);
@@ -59,26 +68,11 @@ void ForEachNumber(const LadderGrasp& waypoint, const NumberVisitor& visit) {
     visit(name + ".orientation.y", target.orientation.y());
     visit(name + ".orientation.z", target.orientation.z());
   }
-  if (waypoint.torso) {
-    const RootPose& t = *waypoint.torso;
-    for (const auto& [key, value] : {std::pair<const char*, double>{"x", t.x},
-                                     {"y", t.y},
-                                     {"z", t.z},
-                                     {"roll", t.roll},
-                                     {"pitch", t.pitch},
-                                     {"yaw", t.yaw}}) {
-      visit(std::string("torso.") + key, value);
-    }
-  }
+  if (waypoint.torso) VisitRoot("torso", *waypoint.torso, visit);
 }
 
 void ForEachNumber(const FullBodyWaypoint& waypoint, const NumberVisitor& visit) {
-  visit("root.x", waypoint.root.x);
-  visit("root.y", waypoint.root.y);
-  visit("root.z", waypoint.root.z);
-  visit("root.roll", waypoint.root.roll);
-  visit("root.pitch", waypoint.root.pitch);
-  visit("root.yaw", waypoint.root.yaw);
+  VisitRoot("root", waypoint.root, visit);
   for (int i = 0; i < kNumLimbJoints; ++i) {
     visit("joints[" + std::to_string(i) + "]", waypoint.joints[i]);
   }
@@ -178,12 +172,7 @@ bool operator==(const EndEffectorTarget& a, const EndEffectorTarget& b) {
   return a.position == b.position && Equal(a.orientation, b.orientation);
 }
 bool operator==(const LadderGrasp& a, const LadderGrasp& b) {
-  const bool same_torso =
-      a.torso.has_value() == b.torso.has_value() &&
-      (!a.torso || (a.torso->x == b.torso->x && a.torso->y == b.torso->y &&
-                    a.torso->z == b.torso->z && a.torso->roll == b.torso->roll &&
-                    a.torso->pitch == b.torso->pitch && a.torso->yaw == b.torso->yaw));
-  return a.targets == b.targets && a.hooked == b.hooked && same_torso;
+  return a.targets == b.targets && a.hooked == b.hooked && a.torso == b.torso;
 }
 bool operator==(const RootPose& a, const RootPose& b) {
   return a.x == b.x && a.y == b.y && a.z == b.z && a.roll == b.roll && a.pitch == b.pitch &&

@@ -75,6 +75,14 @@ struct RootPose {
   double roll = 0.0;
   double pitch = 0.0;
   double yaw = 0.0;
+
+  Eigen::Vector3d Position() const { return {x, y, z}; }
+  // R = Rz(yaw) Ry(pitch) Rx(roll).
+  Eigen::Quaterniond Orientation() const {
+    return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                              Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                              Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
+  }
 };
 
 // Ladder state: one target per limb plus which hooks hold (are latched on a rung or rail) once the

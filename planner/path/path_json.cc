@@ -39,6 +39,12 @@ Json WaypointToJson(const FootstepWaypoint& waypoint) {
 }
 
 template <typename Json>
+Json RootToJson(const RootPose& root) {
+  return {{"x", root.x},       {"y", root.y},         {"z", root.z},
+          {"roll", root.roll}, {"pitch", root.pitch}, {"yaw", root.yaw}};
+}
+
+template <typename Json>
 Json WaypointToJson(const CrawlPose& pose) {
   return {{"x", pose.x}, {"y", pose.y}, {"z", pose.z}, {"yaw", pose.yaw}};
 }
@@ -58,25 +64,13 @@ Json WaypointToJson(const LadderGrasp& grasp) {
           {"z", target.orientation.z()}}},
         {"hooked", grasp.hooked[limb]}};
   }
-  if (grasp.torso) {
-    const RootPose& t = *grasp.torso;
-    out["torso"] = {{"x", t.x},       {"y", t.y},         {"z", t.z},
-                    {"roll", t.roll}, {"pitch", t.pitch}, {"yaw", t.yaw}};
-  }
+  if (grasp.torso) out["torso"] = RootToJson<Json>(*grasp.torso);
   return out;
 }
 
 template <typename Json>
 Json WaypointToJson(const FullBodyWaypoint& waypoint) {
-  const RootPose& root = waypoint.root;
-  Json out = {{"root",
-               {{"x", root.x},
-                {"y", root.y},
-                {"z", root.z},
-                {"roll", root.roll},
-                {"pitch", root.pitch},
-                {"yaw", root.yaw}}},
-              {"joints", waypoint.joints}};
+  Json out = {{"root", RootToJson<Json>(waypoint.root)}, {"joints", waypoint.joints}};
   if (waypoint.duration) out["duration"] = *waypoint.duration;
   return out;
 }
@@ -301,22 +295,25 @@ class Reader {
     pose->yaw = Number(value, where, "yaw");
   }
 
+  // A torso pose {x, y, z, roll, pitch, yaw}: the object `key` of `value`.
+  RootPose ReadRoot(const json& value, const std::string& where, const char* key) const {
+    const json& object = Require(value, where, key, json::value_t::object);
+    const std::string at = Child(where, key);
+    ExpectObject(object, at, {"x", "y", "z", "roll", "pitch", "yaw"});
+    RootPose root;
+    root.x = Number(object, at, "x");
+    root.y = Number(object, at, "y");
+    root.z = Number(object, at, "z");
+    root.roll = Number(object, at, "roll");
+    root.pitch = Number(object, at, "pitch");
+    root.yaw = Number(object, at, "yaw");
+    return root;
+  }
+
   void Read(const json& value, const std::string& where, LadderGrasp* grasp) const {
     ExpectObject(value, where,
                  {kLimbNames[0], kLimbNames[1], kLimbNames[2], kLimbNames[3], "torso"});
-    if (value.contains("torso")) {
-      const json& torso = Require(value, where, "torso", json::value_t::object);
-      const std::string at_torso = Child(where, "torso");
-      ExpectObject(torso, at_torso, {"x", "y", "z", "roll", "pitch", "yaw"});
-      RootPose t;
-      t.x = Number(torso, at_torso, "x");
-      t.y = Number(torso, at_torso, "y");
-      t.z = Number(torso, at_torso, "z");
-      t.roll = Number(torso, at_torso, "roll");
-      t.pitch = Number(torso, at_torso, "pitch");
-      t.yaw = Number(torso, at_torso, "yaw");
-      grasp->torso = t;
-    }
+    if (value.contains("torso")) grasp->torso = ReadRoot(value, where, "torso");
     for (int limb = 0; limb < kNumLimbs; ++limb) {
       const json& target = Require(value, where, kLimbNames[limb], json::value_t::object);
       const std::string here = Child(where, kLimbNames[limb]);
@@ -343,15 +340,7 @@ class Reader {
 
   void Read(const json& value, const std::string& where, FullBodyWaypoint* waypoint) const {
     ExpectObject(value, where, {"root", "joints", "duration"});
-    const json& root = Require(value, where, "root", json::value_t::object);
-    const std::string at_root = Child(where, "root");
-    ExpectObject(root, at_root, {"x", "y", "z", "roll", "pitch", "yaw"});
-    waypoint->root.x = Number(root, at_root, "x");
-    waypoint->root.y = Number(root, at_root, "y");
-    waypoint->root.z = Number(root, at_root, "z");
-    waypoint->root.roll = Number(root, at_root, "roll");
-    waypoint->root.pitch = Number(root, at_root, "pitch");
-    waypoint->root.yaw = Number(root, at_root, "yaw");
+    waypoint->root = ReadRoot(value, where, "root");
 
     const json& joints = Require(value, where, "joints", json::value_t::array);
     const std::string at_joints = Child(where, "joints");

@@ -56,7 +56,9 @@ TEST(LadderClimbTest, GraspTorsoRoundTripsThroughJson) {
   ASSERT_EQ(again.size(), grasps.size());
   for (size_t i = 0; i < grasps.size(); ++i) {
     EXPECT_EQ(again[i].torso.has_value(), grasps[i].torso.has_value()) << i;
-    if (grasps[i].torso) EXPECT_DOUBLE_EQ(again[i].torso->z, grasps[i].torso->z) << i;
+    if (grasps[i].torso) {
+      EXPECT_DOUBLE_EQ(again[i].torso->z, grasps[i].torso->z) << i;
+    }
   }
   EXPECT_FALSE(grasps.front().torso.has_value()) << "the climb keeps the controller's rule";
 }
