@@ -245,7 +245,14 @@ Eigen::Vector3d LadderController::HookTargetNow(double now) const {
   // A re-seat lifts the hook off the bar it was meant for, in that hook's frame.
   const Eigen::Quaterniond& from_hook =
       retries_ > 0 ? grasps_[mv.waypoint].targets[l].orientation : planned_.targets[l].orientation;
-  const Eigen::Vector3d back_from = away(from_hook);
+  // A foot stepping on past its rung onto a support (a flat target ahead) only lifts off the
+  // rung: backing away from it first folded the leg beyond its ankle's range, and the knee swung
+  // out against the stile.
+  const Eigen::Vector3d back_off = away(from_hook);
+  const double ahead = -back_off.normalized().dot(target - move_from_);  // along its facing
+  const bool onward =
+      retries_ == 0 && !grasps_[mv.waypoint].hooked[l] && ahead > config_.standoff;
+  const Eigen::Vector3d back_from = onward ? Eigen::Vector3d::Zero() : back_off;
   const Eigen::Vector3d back = away(grasps_[mv.waypoint].targets[l].orientation);
   // Clear of a bar: towards the hook's top bar. That is up for rungs and rails; for an upright
   // bar (a stile, hooked with the hook turned on its side) it is sideways, off the bar.
@@ -287,9 +294,15 @@ Eigen::Vector3d LadderController::HookTargetNow(double now) const {
       // ends and the top rung: `across_rise` above the higher end.
       const bool across = (a - b).head<2>().norm() > 0.2 && std::abs(b.z() - a.z()) < 0.2;
       const double top = std::max(a.z(), b.z()) + (across ? config_.across_rise : 0.0);
-      return along_length(
-          {a, Eigen::Vector3d(a.x(), a.y(), top), Eigen::Vector3d(b.x(), b.y(), top), b},
-          t / config_.move_time);
+      const Eigen::Vector3d a_top(a.x(), a.y(), top), b_top(b.x(), b.y(), top);
+      if (!across) return along_length({a, a_top, b_top, b}, t / config_.move_time);
+      // Across: sideways (along the rungs) to the target's offset first, then forward: a hand
+      // from a stile to the grab bar, or a foot from the top rung to the platform, crosses the
+      // ladder's plane inside the stiles.
+      const Eigen::Vector3d forward = Forward(grasps_[mv.waypoint]);
+      Eigen::Vector3d lateral = b_top - a_top;
+      lateral -= forward * forward.dot(lateral);
+      return along_length({a, a_top, a_top + lateral, b_top, b}, t / config_.move_time);
     }
     case Phase::kSeat:
       return along({target + up + back, target + up, target}, t / config_.seat_time);
@@ -604,9 +617,21 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
                           .slerp(u, Eigen::Quaterniond(torso.linear()))
                           .toRotationMatrix();
     }
+    // Legs keep the knee ahead (swivel 0) where that is in reach: seeded from the last command
+    // only, the knee's swivel drifted outwards over the climb (to 0.3 m out at the top rung,
+    // against the stile as the torso went over it).
     const planner::LimbJoints seed = planner::LimbSegment(q_cmd_, limb);
-    const planner::IkResult ik = planner::SolveLimbPose(model_, limb, base.inverse() * target, seed,
-                                                        {}, planner::EndFrame::kHook);
+    planner::IkResult ik;
+    if (limb == Limb::kLeftLeg || limb == Limb::kRightLeg) {
+      planner::IkOptions knee_ahead;
+      knee_ahead.swivel = 0.0;
+      ik = planner::SolveLimbPose(model_, limb, base.inverse() * target, seed, knee_ahead,
+                                  planner::EndFrame::kHook);
+    }
+    if (!ik.ok()) {
+      ik = planner::SolveLimbPose(model_, limb, base.inverse() * target, seed, {},
+                                  planner::EndFrame::kHook);
+    }
     ik_status_[l] = static_cast<int>(ik.status);
     if (ik.status == planner::IkStatus::kSuccess || ik.status == planner::IkStatus::kJointLimits) {
       planner::LimbSegment(q, limb) = ik.q;

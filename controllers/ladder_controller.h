@@ -6,9 +6,12 @@
 //   release  the limb's hook (if latched) and wait `release_time`;
 //   lift     the hook goes `clearance` out of the bar towards its top bar (up for rungs and rails,
 //            sideways for an upright stile hooked on its side), then `standoff` back against the
-//            way it faces, clear of the bar;
+//            way it faces, clear of the bar (not a foot stepping on past its rung onto a support:
+//            it only lifts);
 //   move     up first, across (`across_rise` higher on long moves: a foot over the top rung onto
-//            the platform), down to before-above the target;
+//            the platform, a hand from a stile to the grab bar; these go sideways along the rungs
+//            first, then forward, crossing the ladder's plane inside the stiles), down to
+//            before-above the target;
 //   seat     forward over the target, then onto it;
 //   latch    request the latch; a hook that does not latch within `latch_timeout` is lifted out
 //            and seated again, moved by its measured miss, up to `latch_retries` times, then the
@@ -22,7 +25,8 @@
 // the ladder; it stays where it is until two hooks hold it. A grasp that changes only the torso
 // is a torso move. The torso is not actuated: its pose comes from the limbs, so each tick every
 // limb's joints are the analytic IK (planner/kinematics) of its hook target relative to a torso
-// pose; the holding limbs carry the torso there. Feedback: the holding limbs are commanded to the
+// pose, legs with the knee ahead (swivel 0) where that is within the joint limits, otherwise
+// (and arms) the swivel nearest the last command; the holding limbs carry the torso there. Feedback: the holding limbs are commanded to the
 // desired torso plus a PI correction of the measured torso pose error minus damping (one
 // correction for all closed chains); the moving limb reaches from the measured torso while the
 // ladder holds the torso (from the torso pose at the move's start while the robot stands), and

@@ -26,6 +26,7 @@ FallCriteria FallCriteriaForKeyframe(const Simulation& sim);
 struct FallReport {
   bool fallen = false;
   std::string reason;  // "torso_low", "torso_tilt", "body_contact:<body>"
+  std::string detail;  // for a message: where the contact was
 };
 
 FallReport CheckFall(const Simulation& sim, const FallCriteria& criteria);

@@ -124,6 +124,7 @@ std::vector<RobotContact> Simulation::RobotContacts() const {
     Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> frame(c.frame);
     Eigen::Vector3d f = frame.transpose() * Eigen::Vector3d(local[0], local[1], local[2]);
     rc.force_world = robot1 ? Eigen::Vector3d(-f) : f;
+    rc.position = Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]);
     contacts.push_back(rc);
   }
   return contacts;

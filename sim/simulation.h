@@ -31,6 +31,7 @@ struct RobotContact {
   int robot_body = -1;
   int effector_limb = -1;                               // -1 if not a sole/hook link
   Eigen::Vector3d force_world = Eigen::Vector3d::Zero();  // N, acting on the robot
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();     // m, world
 };
 
 class Simulation {

@@ -117,7 +117,7 @@ struct WorldModel {
   std::vector<Surface> supports;      // floor and platforms (class support)
   std::vector<Surface> stair_treads;  // class stair, ordered by top_z ascending (then by name)
   std::vector<Bar> rungs;             // class rung, in model order
-  std::vector<Bar> handrails;         // class handrail (rails, stiles, grab rails)
+  std::vector<Bar> handrails;         // class handrail (rails, stiles, grab bars)
   std::vector<CrawlZone> crawl_zones;
   std::vector<Obstacle> obstacles;
   std::map<std::string, Eigen::Vector3d> goals;  // site name (e.g. "goal_top") -> position

@@ -47,11 +47,9 @@ TEST(ExecuteTest, StandCrawlStandSucceedsOnThreeSeeds) {
 
 TEST(ExecuteTest, StairsUpSucceedsOnThreeSeeds) { ExpectSucceedsOnSeeds("stairs_up"); }
 
-// The ladder does not execute reliably yet (see the controller report in the README); its test
-// stays here, disabled, so the gap is visible and the check is ready.
-TEST(ExecuteTest, DISABLED_LadderClimbSucceedsOnThreeSeeds) {
-  ExpectSucceedsOnSeeds("ladder_climb");
-}
+// Floor -> mount -> climb -> over the top rung onto the platform, standing there holding the
+// grab bar.
+TEST(ExecuteTest, LadderClimbSucceedsOnThreeSeeds) { ExpectSucceedsOnSeeds("ladder_climb"); }
 
 // A refused path: rejected, nothing simulated.
 void ExpectRejected(const planner::HybridPath& path, const std::string& needle) {
