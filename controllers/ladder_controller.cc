@@ -16,19 +16,6 @@ namespace {
 
 using planner::LadderGrasp;
 
-// A holding hook that stays on its bar but is turned to a new orientation by a grasp that states
-// its torso: it turns in place (about its latch point, which the connect latch leaves free) while
-// the torso moves. The rotation from the planned to the new orientation, or none.
-std::optional<Eigen::Quaterniond> Twist(const LadderGrasp& g, const LadderGrasp& planned,
-                                        const LadderGrasp& current, int l) {
-  if (!g.torso || !g.hooked[l] || !current.hooked[l]) return std::nullopt;
-  if ((g.targets[l].position - planned.targets[l].position).norm() > 0.01) return std::nullopt;
-  const Eigen::Quaterniond to = g.targets[l].orientation.normalized();
-  const Eigen::Quaterniond from = planned.targets[l].orientation.normalized();
-  if (to.angularDistance(from) < 0.05) return std::nullopt;
-  return to * from.inverse();
-}
-
 // Horizontal direction the hooks face (towards the ladder): the mean of the target frames' x axes.
 Eigen::Vector3d Forward(const LadderGrasp& g) {
   Eigen::Vector3d f = Eigen::Vector3d::Zero();
@@ -451,15 +438,6 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
       // No torso move to make (fewer than two hooks hold it): go on at once.
       const bool still = (torso_to_.translation() - torso_from_.translation()).norm() < 1e-9;
       if (t >= torso_duration_ || still) {
-        if (!moves_.empty()) {
-          const LadderGrasp& g = grasps_[moves_.front().waypoint];
-          for (int l = 0; l < kNumLimbs; ++l) {
-            if (const auto twist = Twist(g, planned_, current_, l)) {
-              current_.targets[l].orientation = *twist * current_.targets[l].orientation;
-              planned_.targets[l].orientation = g.targets[l].orientation;
-            }
-          }
-        }
         if (moves_.empty()) {
           StartPhase(Phase::kDone, now);
         } else if (moves_.front().torso_only) {
@@ -594,14 +572,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
                             .toRotationMatrix();
     } else {
       target.translation() = current_.targets[l].position;
-      Eigen::Quaterniond o = current_.targets[l].orientation.normalized();
-      if (phase_ == Phase::kTorso && !moves_.empty()) {
-        if (const auto twist = Twist(grasps_[moves_.front().waypoint], planned_, current_, l)) {
-          const double u = gait::Blend((now - phase_start_) / torso_duration_);
-          o = Eigen::Quaterniond::Identity().slerp(u, *twist) * o;
-        }
-      }
-      target.linear() = o.toRotationMatrix();
+      target.linear() = current_.targets[l].orientation.normalized().toRotationMatrix();
     }
     // The moving limb reaches from where the torso is; the holding ones move the torso. Standing
     // (fewer than two hooks hold the torso) it reaches from the torso pose measured when the move
