@@ -26,11 +26,12 @@
 // is a torso move. The torso is not actuated: its pose comes from the limbs, so each tick every
 // limb's joints are the analytic IK (planner/kinematics) of its hook target relative to a torso
 // pose, legs with the knee ahead (swivel 0) where that is within the joint limits, otherwise
-// (and arms) the swivel nearest the last command; the holding limbs carry the torso there. Feedback: the holding limbs are commanded to the
-// desired torso plus a PI correction of the measured torso pose error minus damping (one
-// correction for all closed chains); the moving limb reaches from the measured torso while the
-// ladder holds the torso (from the torso pose at the move's start while the robot stands), and
-// hands over to the commanded torso over `handover_time` once it arrives; optionally
+// (and arms) the swivel nearest the last command; the holding limbs carry the torso there.
+// Feedback: the holding limbs are commanded to the desired torso plus a PI correction of the
+// measured torso pose error minus damping (one correction for all closed chains); the moving
+// limb reaches from the measured torso while the ladder holds the torso (from the torso pose at
+// the move's start while the robot stands), and hands over to the commanded torso over
+// `handover_time` once it arrives; optionally
 // (`hook_gain`) its measured hook position error is integrated into its target while it settles
 // and latches; a hook that was holding and is no longer latched (overload) fails the segment with
 // latch_failed.

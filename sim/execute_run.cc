@@ -7,7 +7,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -90,18 +89,7 @@ FallReport CheckModeFall(const Simulation& sim, Representation mode,
   }
   for (const RobotContact& c : sim.RobotContacts()) {
     if (c.effector_limb >= 0) continue;
-    const char* name = mj_id2name(sim.model(), mjOBJ_BODY, c.robot_body);
-    const char* what =
-        c.world_geom >= 0 ? mj_id2name(sim.model(), mjOBJ_GEOM, c.world_geom) : nullptr;
-    report.fallen = true;
-    // The world geom too: which rung, stile or edge the body ran into.
-    report.reason = std::string("body_contact:") + (name ? name : "?") + "/" + (what ? what : "?");
-    char where[120];
-    const double* body = sim.data()->xpos + 3 * c.robot_body;
-    std::snprintf(where, sizeof(where), " at (%.3f %.3f %.3f), body frame at (%.3f %.3f %.3f)",
-                  c.position.x(), c.position.y(), c.position.z(), body[0], body[1], body[2]);
-    report.detail = where;
-    return report;
+    return BodyContactFall(sim, c);
   }
   return report;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace hmp::sim {
@@ -29,19 +30,33 @@ FallReport CheckFall(const Simulation& sim, const FallCriteria& criteria) {
   double lowest_sole = std::numeric_limits<double>::infinity();
   for (int l = 0; l < kNumLimbs; ++l) lowest_sole = std::min(lowest_sole, d->site_xpos[3 * index.sole_site[l] + 2]);
   if (sim.TorsoPosition().z() - lowest_sole < criteria.min_torso_clearance) {
-    return {true, "torso_low"};
+    return {true, "torso_low", ""};
   }
   if (TiltFromReference(sim.TorsoOrientation(), criteria.reference) > criteria.max_tilt) {
-    return {true, "torso_tilt"};
+    return {true, "torso_tilt", ""};
   }
   if (criteria.only_effectors_touch) {
     for (const RobotContact& c : sim.RobotContacts()) {
-      if (c.effector_limb < 0) {
-        return {true, std::string("body_contact:") + mj_id2name(sim.model(), mjOBJ_BODY, c.robot_body)};
-      }
+      if (c.effector_limb < 0) return BodyContactFall(sim, c);
     }
   }
   return {};
+}
+
+FallReport BodyContactFall(const Simulation& sim, const RobotContact& contact) {
+  const char* body = mj_id2name(sim.model(), mjOBJ_BODY, contact.robot_body);
+  const char* geom =
+      contact.world_geom >= 0 ? mj_id2name(sim.model(), mjOBJ_GEOM, contact.world_geom) : nullptr;
+  FallReport report;
+  report.fallen = true;
+  report.reason = std::string("body_contact:") + (body ? body : "?") + "/" + (geom ? geom : "?");
+  const double* frame = sim.data()->xpos + 3 * contact.robot_body;
+  char where[120];
+  std::snprintf(where, sizeof(where), " at (%.3f %.3f %.3f), body frame at (%.3f %.3f %.3f)",
+                contact.position.x(), contact.position.y(), contact.position.z(), frame[0],
+                frame[1], frame[2]);
+  report.detail = where;
+  return report;
 }
 
 }  // namespace hmp::sim

@@ -25,11 +25,15 @@ FallCriteria FallCriteriaForKeyframe(const Simulation& sim);
 
 struct FallReport {
   bool fallen = false;
-  std::string reason;  // "torso_low", "torso_tilt", "body_contact:<body>"
+  std::string reason;  // "torso_low", "torso_tilt", "body_contact:<body>/<world geom>"
   std::string detail;  // for a message: where the contact was
 };
 
 FallReport CheckFall(const Simulation& sim, const FallCriteria& criteria);
+
+// The fall of a robot body other than an end effector touching the world: which body, which
+// world geom (rung, stile, edge) and where.
+FallReport BodyContactFall(const Simulation& sim, const RobotContact& contact);
 
 // Tilt of the torso against a reference orientation, rad (rotation angle of the difference).
 double TiltFromReference(const Eigen::Quaterniond& orientation,
