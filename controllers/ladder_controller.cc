@@ -485,7 +485,14 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
       if (grasps_[mv.waypoint].hooked[l]) {
         const LatchResult r = robot.RequestLatch(mv.limb);
         done = r != LatchResult::kTooFar;
-        if (!done && t > config_.latch_timeout && RetrySeat(s, now)) break;
+        // Standing (the ladder not yet holding the body), a hook left sitting on top of its bar
+        // pushes the body over backwards: seat it again at once.
+        bool on_top = false;
+        if (!done && !TorsoHeld(s)) {
+          gait::MeasureBody(model_, s, &fk_);
+          on_top = fk_.HookPose(mv.limb).translation().z() - MoveTarget().z() > 0.015;
+        }
+        if (!done && (on_top || t > config_.latch_timeout) && RetrySeat(s, now)) break;
         if (!done && t > config_.latch_timeout) {
           std::ostringstream m;
           m << "waypoints[" << mv.waypoint << "]: " << kLimbNames[l]

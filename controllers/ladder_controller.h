@@ -13,10 +13,11 @@
 //            first, then forward, crossing the ladder's plane inside the stiles), down to
 //            before-above the target;
 //   seat     forward over the target, then onto it;
-//   latch    request the latch; a hook that does not latch within `latch_timeout` is lifted out
-//            and seated again, moved by its measured miss, up to `latch_retries` times, then the
-//            segment fails `latch_failed`. Targets with hooked = false (a foot set flat on the
-//            platform) need no latch.
+//   latch    request the latch; a hook that does not latch within `latch_timeout` (at once if
+//            it sits on top of its bar while the body stands: pressing there pushed the standing
+//            body over backwards) is lifted out and seated again, moved by its measured miss, up
+//            to `latch_retries` times, then the segment fails `latch_failed`. Targets with
+//            hooked = false (a foot set flat on the platform) need no latch.
 // A hook already within `reach_tolerance` of its target only latches. A latched limb then holds
 // where it latched (its measured hook pose).
 // Before each limb move the torso is driven (at `torso_speed`, at least `torso_time`) to the
