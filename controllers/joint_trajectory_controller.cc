@@ -74,11 +74,15 @@ JointTrajectoryConfig JointTrajectoryConfig::FromYamlFile(const std::string& pat
       {"abort_root_distance", &c.abort_root_distance},
       {"max_root_step", &c.max_root_step},
       {"limit_margin", &c.limit_margin}};
+  const std::vector<std::pair<const char*, bool*>> flags = {
+      {"sag_feedforward", &c.sag_feedforward}, {"swing_placement", &c.swing_placement}};
   if (!node.IsMap()) return c;
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
-    if (key == "sag_feedforward" || key == "swing_placement") {
-      (key == "sag_feedforward" ? c.sag_feedforward : c.swing_placement) = kv.second.as<bool>();
+    auto flag =
+        std::find_if(flags.begin(), flags.end(), [&](const auto& f) { return key == f.first; });
+    if (flag != flags.end()) {
+      *flag->second = kv.second.as<bool>();
       continue;
     }
     auto it =
@@ -266,7 +270,6 @@ JointTrajectoryController::PlannedBody JointTrajectoryController::PlanBody(
   planner::ForwardKinematics(*model_, p.torso, q_ref, fk_.get());
   p.com = fk_->com;
   p.sole_pose = {fk_->SolePose(Limb::kLeftLeg), fk_->SolePose(Limb::kRightLeg)};
-  p.sole = {p.sole_pose[0].translation(), p.sole_pose[1].translation()};
   return p;
 }
 
@@ -350,7 +353,8 @@ JointVector JointTrajectoryController::SagFeedforward(const RobotState& s,
   const Eigen::Vector3d& com = planned->com;
   std::array<double, 2> share = {down[0] ? 1.0 : 0.0, down[1] ? 1.0 : 0.0};
   if (down[0] && down[1]) {
-    const Eigen::Vector2d a = planned->sole[1].head<2>(), b = planned->sole[0].head<2>();
+    const Eigen::Vector2d a = planned->sole_pose[1].translation().head<2>(),
+                          b = planned->sole_pose[0].translation().head<2>();
     const double len2 = std::max(1e-6, (b - a).squaredNorm());
     share[0] = std::clamp((com.head<2>() - a).dot(b - a) / len2, 0.0, 1.0);
     share[1] = 1.0 - share[0];
@@ -366,8 +370,9 @@ JointVector JointTrajectoryController::SagFeedforward(const RobotState& s,
   for (int i = 0; i < 2; ++i) {
     if (share[i] <= 0.0) continue;
     // Single support: the centre of pressure lies under the COM; double: the sole centre.
+    const double sole_z = planned->sole_pose[i].translation().z();
     const Eigen::Vector3d point =
-        planned->torso.inverse() * Eigen::Vector3d(com.x(), com.y(), planned->sole[i].z());
+        planned->torso.inverse() * Eigen::Vector3d(com.x(), com.y(), sole_z);
     gait::AddSagFeedforward(*model_, kLegs[i], planned->torso.linear(), share[i] * weight,
                             single ? &point : nullptr, servo, &with_sag);
   }

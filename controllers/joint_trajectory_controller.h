@@ -135,8 +135,7 @@ class JointTrajectoryController : public SegmentController {
   struct PlannedBody {
     Eigen::Isometry3d torso;
     Eigen::Vector3d com;
-    std::array<Eigen::Vector3d, 2> sole;         // left, right leg
-    std::array<Eigen::Isometry3d, 2> sole_pose;  // the same, with orientation
+    std::array<Eigen::Isometry3d, 2> sole_pose;  // left, right leg
   };
   PlannedBody PlanBody(double t, const JointVector& q_ref) const;
   // `planned` is null when the COM feedback is off (no model, zero gain) or the arms support.

@@ -535,7 +535,9 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
   // Task-space feedback on the moving hook while it settles and latches: the servos sag under
   // the limb's weight, so the hook's measured position (FK of the measured state) is driven onto
   // its target by integrating the error into the IK target (a free limb: no closed chain).
-  if (MovingLimb() >= 0 && (phase_ == Phase::kSettle || phase_ == Phase::kLatch)) {
+  // Off (zero gain): no FK of the measured body for it every tick.
+  if (config_.hook_gain != 0.0 && MovingLimb() >= 0 &&
+      (phase_ == Phase::kSettle || phase_ == Phase::kLatch)) {
     const Move& mv = moves_.front();
     gait::MeasureBody(model_, s, &fk_);
     const Eigen::Vector3d error = grasps_[mv.waypoint].targets[LimbIndex(mv.limb)].position -
