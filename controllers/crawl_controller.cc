@@ -81,8 +81,6 @@ CrawlConfig CrawlConfig::FromYamlFile(const std::string& path) {
     ReadIfPresent(n, "max_height_change", &c.max_height_change);
     ReadIfPresent(n, "start_tolerance", &c.start_tolerance);
     ReadIfPresent(n, "goal_tolerance", &c.goal_tolerance);
-    ReadIfPresent(n, "fall_tilt", &c.fall_tilt);
-    ReadIfPresent(n, "fall_height", &c.fall_height);
     ReadIfPresent(n, "timeout_factor", &c.timeout_factor);
     ReadIfPresent(n, "timeout_margin", &c.timeout_margin);
   });
@@ -408,15 +406,7 @@ ControllerResult CrawlController::Tick(RobotInterface& robot) {
 
   const Eigen::Matrix3d r = s.torso_orientation.toRotationMatrix();
   const Eigen::AngleAxisd body_tilt = BodyTilt(r);
-  const double tilt = body_tilt.angle();
-  double lowest = sole_measured_[0].z();
-  for (const auto& p : sole_measured_) lowest = std::min(lowest, p.z());
-  if (tilt > config_.fall_tilt || s.torso_position.z() - lowest < config_.fall_height) {
-    return ControllerResult::Failed(reason::kFell,
-                                    "body tilt " + std::to_string(tilt) + " rad, torso " +
-                                        std::to_string(s.torso_position.z() - lowest) +
-                                        " m above the lowest sole");
-  }
+  // Falls are judged by the harness from the physics state (sim/fall_detector.h), not here.
   if (s.time - clock_.segment_start > allowed_time_) {
     return ControllerResult::Failed(reason::kTimeout,
                                     std::to_string(cycles_.size()) + " creep cycles left after " +

@@ -65,8 +65,6 @@ struct CrawlConfig {
   double start_tolerance = 0.08;    // m, robot COM to where the first pose starts from
   // Judging.
   double goal_tolerance = 0.05;  // m, measured COM xy to the last pose
-  double fall_tilt = 0.6;        // rad from the crawl orientation
-  double fall_height = 0.35;     // m, torso frame above the lowest sole
   double timeout_factor = 1.5;
   double timeout_margin = 10.0;  // s
 

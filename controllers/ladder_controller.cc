@@ -638,11 +638,17 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
           worst,
           (fk_.HookPose(static_cast<Limb>(l)).translation() - last.targets[l].position).norm());
     }
-    if (worst <= config_.reach_tolerance) return ControllerResult::Succeeded();
+    // Reached means in place and holding: every hook the last grasp asks for is latched.
+    std::string unlatched;
+    for (int l = 0; l < kNumLimbs; ++l) {
+      if (last.hooked[l] && !s.latched[l]) unlatched += std::string(" ") + kLimbNames[l];
+    }
+    if (worst <= config_.reach_tolerance && unlatched.empty()) return ControllerResult::Succeeded();
     if (now - phase_start_ > 3.0) {
       std::ostringstream m;
       m << "last grasp not reached: worst hook " << worst << " m from its target (tolerance "
         << config_.reach_tolerance << " m)";
+      if (!unlatched.empty()) m << "; not latched:" << unlatched;
       return ControllerResult::Failed(reason::kTimeout, m.str());
     }
   }

@@ -66,8 +66,6 @@ WalkingConfig WalkingConfig::FromYamlFile(const std::string& path) {
     ReadIfPresent(n, "pivot_tolerance", &c.pivot_tolerance);
     ReadIfPresent(n, "pivot_yaw_tolerance", &c.pivot_yaw_tolerance);
     ReadIfPresent(n, "goal_tolerance", &c.goal_tolerance);
-    ReadIfPresent(n, "fall_tilt", &c.fall_tilt);
-    ReadIfPresent(n, "fall_height", &c.fall_height);
     ReadIfPresent(n, "timeout_factor", &c.timeout_factor);
     ReadIfPresent(n, "timeout_margin", &c.timeout_margin);
   });
@@ -77,7 +75,7 @@ WalkingConfig WalkingConfig::FromYamlFile(const std::string& path) {
 WalkingController::WalkingController(WalkingConfig config, const planner::RobotModel& model)
     : config_(config), model_(model), kin_(model) {}
 
-Eigen::Vector2d WalkingController::GoalTorsoXY() const {
+Eigen::Vector2d WalkingController::GoalFeetMidpoint() const {
   return {0.5 * (last_.left.x + last_.right.x), 0.5 * (last_.left.y + last_.right.y)};
 }
 
@@ -438,15 +436,7 @@ ControllerResult WalkingController::Tick(RobotInterface& robot) {
   const double dt = clock_.Dt(s.time, robot.ControlPeriod());
   Measure(s);
 
-  const Eigen::Matrix3d r = s.torso_orientation.toRotationMatrix();
-  const double tilt = std::acos(std::clamp(r(2, 2), -1.0, 1.0));
-  const double lowest_sole =
-      std::min(sole_measured_[0].translation().z(), sole_measured_[1].translation().z());
-  if (tilt > config_.fall_tilt || s.torso_position.z() - lowest_sole < config_.fall_height) {
-    return ControllerResult::Failed(reason::kFell,
-                                    "torso tilt " + std::to_string(tilt) + " rad, height " +
-                                        std::to_string(s.torso_position.z() - lowest_sole) + " m");
-  }
+  // Falls are judged by the harness from the physics state (sim/fall_detector.h), not here.
   if (s.time - clock_.segment_start > allowed_time_) {
     return ControllerResult::Failed(reason::kTimeout,
                                     std::to_string(queue_.size()) + " waypoints left after " +
@@ -459,8 +449,8 @@ ControllerResult WalkingController::Tick(RobotInterface& robot) {
   if (phase_ == Phase::kFinalHold || phase_ == Phase::kDone) {
     const ControllerResult judged = gait::JudgeFinalHold(
         phase_ == Phase::kDone, s.time - phase_start_,
-        (s.torso_position.head<2>() - GoalTorsoXY()).norm(), config_.final_hold_time,
-        config_.goal_tolerance, "torso", "the last waypoint's mid-point");
+        (com_measured_.head<2>() - GoalFeetMidpoint()).norm(), config_.final_hold_time,
+        config_.goal_tolerance, "COM", "the last waypoint's mid-point");
     if (judged.status == ControllerStatus::kSucceeded) phase_ = Phase::kDone;
     return judged;
   }

@@ -19,7 +19,7 @@
 //   land   a short pause with both feet down.
 // After the last waypoint the COM moves so that the torso frame is over the mid-point of the
 // feet, and the controller holds until it has settled, then judges success from the measured
-// torso position (within goal_tolerance of the mid-point of the last waypoint's feet).
+// COM position (within goal_tolerance of the mid-point of the last waypoint's feet).
 //
 // Closed loop every tick, from the measured state only (RobotState): the measured COM (URDF FK of
 // the measured torso pose and joints) is driven to the planned COM by a PID correction of the
@@ -92,9 +92,7 @@ struct WalkingConfig {
   double pivot_tolerance = 0.05;      // m, pivot foot vs where that foot is
   double pivot_yaw_tolerance = 0.15;  // rad (lattice bins of 5 deg plus start perturbations)
   // Judging.
-  double goal_tolerance = 0.05;  // m, torso xy to the mid-point of the last waypoint's feet
-  double fall_tilt = 0.6;        // rad, torso tilt taken as a fall
-  double fall_height = 0.55;     // m, torso frame above the lower sole taken as a fall
+  double goal_tolerance = 0.05;  // m, COM xy to the mid-point of the last waypoint's feet
   double timeout_factor = 1.5;   // allowed time = factor * planned time + timeout_margin
   double timeout_margin = 10.0;  // s
 
@@ -114,7 +112,7 @@ class WalkingController : public SegmentController {
   ControllerResult Tick(RobotInterface& robot) override;
 
   // Torso xy target of the segment: the mid-point of the last waypoint's soles (world, m).
-  Eigen::Vector2d GoalTorsoXY() const;
+  Eigen::Vector2d GoalFeetMidpoint() const;
   const WalkingConfig& config() const { return config_; }
   // Diagnostics of the last tick (world frame, m): planned and measured COM.
   Eigen::Vector2d DesiredCom() const { return com_desired_; }

@@ -19,6 +19,8 @@
 #include "controllers/walking_controller.h"
 #include "planner/kinematics/robot_model.h"
 #include "planner/path/path_json.h"
+#include "sim/disturbance.h"
+#include "sim/execution_judge.h"
 #include "sim/fall_detector.h"
 #include "sim/sim_robot_interface.h"
 #include "sim/world_loader.h"
@@ -39,126 +41,6 @@ Eigen::Vector3d RollPitchYaw(const Eigen::Quaterniond& q) {
   const double roll = std::atan2(r(2, 1), r(2, 2));
   const double yaw = std::atan2(r(1, 0), r(0, 0));
   return {roll, pitch, yaw};
-}
-
-// Mode-appropriate fall bounds (see execute_run.h).
-struct ModeBounds {
-  double min_clearance;
-  double max_tilt;
-};
-ModeBounds BoundsFor(Representation mode) {
-  switch (mode) {
-    case Representation::kBiped:
-      return {0.45, 0.7};
-    case Representation::kCrawl:
-      return {0.30, 0.7};
-    case Representation::kLadder:
-      return {0.30, 0.7};
-    case Representation::kFullBody:
-      return {0.20, 0.7};
-  }
-  return {0.3, 0.7};
-}
-
-// Angle between the torso's z axis and the reference's z axis: tilt, whatever the heading.
-double AxisTilt(const Eigen::Quaterniond& torso, const Eigen::Quaterniond& reference) {
-  const Eigen::Vector3d a = torso * Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d b = reference * Eigen::Vector3d::UnitZ();
-  return std::acos(std::clamp(a.dot(b), -1.0, 1.0));
-}
-
-FallReport CheckModeFall(const Simulation& sim, Representation mode,
-                         const Eigen::Quaterniond& reference) {
-  FallReport report;
-  const mjData* d = sim.data();
-  const RobotIndex& index = sim.robot();
-  double lowest_sole = std::numeric_limits<double>::infinity();
-  for (int l = 0; l < kNumLimbs; ++l) {
-    lowest_sole = std::min(lowest_sole, d->site_xpos[3 * index.sole_site[l] + 2]);
-  }
-  const ModeBounds bounds = BoundsFor(mode);
-  if (sim.TorsoPosition().z() - lowest_sole < bounds.min_clearance) {
-    report.fallen = true;
-    report.reason = "torso_low";
-    return report;
-  }
-  if (AxisTilt(sim.TorsoOrientation(), reference) > bounds.max_tilt) {
-    report.fallen = true;
-    report.reason = "torso_tilt";
-    return report;
-  }
-  for (const RobotContact& c : sim.RobotContacts()) {
-    if (c.effector_limb >= 0) continue;
-    return BodyContactFall(sim, c);
-  }
-  return report;
-}
-
-// Tilt reference of a mode: upright (walking, ladder) or torso horizontal facing its heading
-// (crawling); full-body motion uses the planned root instead.
-Eigen::Quaterniond ModeReference(Representation mode, const Eigen::Quaterniond& torso) {
-  if (mode == Representation::kCrawl) {
-    return Eigen::Quaterniond(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()));
-  }
-  return Eigen::Quaterniond::Identity();
-  (void)torso;
-}
-
-Eigen::Vector3d SitePosition(const mjData* d, int site) {
-  return {d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]};
-}
-
-// Error to the last waypoint of the path, by its representation.
-double ErrorToLastWaypoint(const Simulation& sim, const planner::HybridPath& path,
-                           std::string* measure) {
-  const planner::Segment& last = path.segments.back();
-  const mjData* d = sim.data();
-  const RobotIndex& index = sim.robot();
-  const Eigen::Vector3d com(d->subtree_com[3 * index.root_body],
-                            d->subtree_com[3 * index.root_body + 1],
-                            d->subtree_com[3 * index.root_body + 2]);
-  switch (last.representation()) {
-    case Representation::kBiped: {
-      const auto& w = last.As<planner::FootstepWaypoint>().back();
-      *measure = "com_xy_to_feet_midpoint";
-      return (com.head<2>() -
-              Eigen::Vector2d(0.5 * (w.left.x + w.right.x), 0.5 * (w.left.y + w.right.y)))
-          .norm();
-    }
-    case Representation::kCrawl: {
-      const auto& w = last.As<planner::CrawlPose>().back();
-      *measure = "com_xy";
-      return (com.head<2>() - Eigen::Vector2d(w.x, w.y)).norm();
-    }
-    case Representation::kLadder: {
-      const auto& w = last.As<planner::LadderGrasp>().back();
-      *measure = "max_hook_site_error";
-      double e = 0.0;
-      for (int l = 0; l < kNumLimbs; ++l) {
-        e = std::max(e, (SitePosition(d, index.hook_site[l]) - w.targets[l].position).norm());
-      }
-      return e;
-    }
-    case Representation::kFullBody: {
-      const auto& w = last.As<planner::FullBodyWaypoint>().back();
-      *measure = "torso_position";
-      return (sim.TorsoPosition() - Eigen::Vector3d(w.root.x, w.root.y, w.root.z)).norm();
-    }
-  }
-  return -1.0;
-}
-
-double GoalToleranceFor(const ExecuteOptions& o, Representation r) {
-  switch (r) {
-    case Representation::kBiped:
-    case Representation::kCrawl:
-      return o.goal_tolerance;
-    case Representation::kLadder:
-      return o.ladder_goal_tolerance;
-    case Representation::kFullBody:
-      return o.fullbody_goal_tolerance;
-  }
-  return o.goal_tolerance;
 }
 
 void ApplyModelPerturbation(mjModel* m, const Perturbation& p,
@@ -184,25 +66,6 @@ std::string StartKeyframe(const ExecuteOptions& o, const planner::HybridPath& pa
     return "crawl";
   }
   return "stand";
-}
-
-// Both leg soles on the support of the goal, when the goal is raised (platform, landing).
-bool OnGoalSupport(const Simulation& sim, const planner::WorldModel& world,
-                   const std::string& goal_name, std::string* why) {
-  auto it = world.goals.find(goal_name);
-  if (goal_name.empty() || it == world.goals.end()) return true;
-  const double goal_z = it->second.z();
-  if (goal_z < 0.05) return true;
-  for (Limb leg : {Limb::kLeftLeg, Limb::kRightLeg}) {
-    const Eigen::Vector3d p = SitePosition(sim.data(), sim.robot().sole_site[LimbIndex(leg)]);
-    const auto support = world.SupportHeightAt(p.x(), p.y(), 0.0, p.z() + 0.1);
-    if (!support || std::abs(*support - goal_z) > 0.03 || std::abs(p.z() - goal_z) > 0.05) {
-      *why = std::string(kLimbNames[LimbIndex(leg)]) + " sole at z=" + std::to_string(p.z()) +
-             " is not on the support of goal " + goal_name + " (z=" + std::to_string(goal_z) + ")";
-      return false;
-    }
-  }
-  return true;
 }
 
 }  // namespace
@@ -231,6 +94,8 @@ nlohmann::json ExecuteResult::ToJson() const {
   }
   nlohmann::json latches = nlohmann::json::array();
   for (const auto& e : latch_events) latches.push_back(e.ToJson());
+  nlohmann::json pushes_json = nlohmann::json::array();
+  for (const auto& p : pushes) pushes_json.push_back(p.ToJson());
   nlohmann::json j = {
       {"success", success},
       {"reason", reason},
@@ -252,9 +117,12 @@ nlohmann::json ExecuteResult::ToJson() const {
       {"realtime_factor", realtime_factor},
       {"max_latch_force", max_latch_force},
       {"frames", frames},
+      {"hold_duration", hold_duration},
+      {"pushes", pushes_json},
       {"segments", segs},
       {"latch_events", latches}};
   j["seed"] = seed ? nlohmann::json(*seed) : nlohmann::json(nullptr);
+  j["goal_distance"] = goal_distance ? nlohmann::json(*goal_distance) : nlohmann::json(nullptr);
   return j;
 }
 
@@ -331,6 +199,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
 
   ExecuteResult result;
   result.seed = options.seed;
+  result.pushes = options.pushes;
   result.keyframe = StartKeyframe(options, path);
   sim.ResetToKeyframe(result.keyframe);
   if (options.seed) {
@@ -412,13 +281,14 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   const auto start = Clock::now();
   record();
   ControllerResult status = ControllerResult::Running();
-  double done_time = -1.0;
+  ExecutionJudge judge(sim, world, path, options.judge);
+  bool finished = false;
   Representation mode = path.segments.front().representation();
   Eigen::Quaterniond reference = sim.TorsoOrientation();
   int ticks = 0;
   while (true) {
     robot.Refresh();
-    if (done_time < 0) {
+    if (!finished) {
       status = meta.Tick(robot);
       if (meta.current_index() >= 0) {
         mode = planner::ParseRepresentation(meta.reports().back().representation).value();
@@ -430,11 +300,22 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
         result.message = status.message;
         break;
       }
-      if (status.status == ControllerStatus::kSucceeded) done_time = sim.time();
-    } else if (sim.time() - done_time >= options.hold_time) {
-      break;
+      finished = status.status == ControllerStatus::kSucceeded;
+    }
+    if (finished) {
+      const HoldState hold = judge.UpdateHold();
+      if (hold == HoldState::kHeld) break;
+      if (hold == HoldState::kNotSettled) {
+        result.reason = "not_settled";
+        result.message = "the robot was still moving " +
+                         std::to_string(options.judge.hold_time + options.judge.settle_time) +
+                         " s after the path ended (it must hold still for " +
+                         std::to_string(options.judge.hold_time) + " s)";
+        break;
+      }
     }
     ++ticks;
+    ApplyPushes(options.pushes, &sim);
     const StepReport report = sim.Step(robot.StepsPerTick());
     if (!report.ok()) {
       result.reason = controllers::reason::kDiverged;
@@ -448,9 +329,9 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
       reference =
           mode == Representation::kFullBody
               ? joint_trajectory->PlannedRootOrientation(joint_trajectory->SegmentTime(sim.time()))
-              : ModeReference(mode, sim.TorsoOrientation());
+              : ModeReference(mode);
     }
-    const FallReport fall = CheckModeFall(sim, mode, reference);
+    const FallReport fall = CheckFall(sim, FallCriteriaFor(mode, reference));
     if (fall.fallen) {
       result.fallen = true;
       result.fall_reason = fall.reason;
@@ -506,22 +387,15 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   result.max_latch_force = latch.max_force();
   result.final_torso_position = sim.TorsoPosition();
   result.final_torso_rpy = RollPitchYaw(sim.TorsoOrientation());
-  result.error_to_last_waypoint = ErrorToLastWaypoint(sim, path, &result.error_measure);
-
-  if (result.reason.empty()) {
-    const double tolerance = GoalToleranceFor(options, path.segments.back().representation());
-    std::string why;
-    if (result.error_to_last_waypoint > tolerance) {
-      result.reason = controllers::reason::kTrackingError;
-      result.message = result.error_measure + " error " +
-                       std::to_string(result.error_to_last_waypoint) + " m > " +
-                       std::to_string(tolerance) + " m";
-    } else if (!OnGoalSupport(sim, world, path.metadata.goal_name, &why)) {
-      result.reason = controllers::reason::kTrackingError;
-      result.message = why;
-    } else {
-      result.success = true;
-    }
+  const Verdict verdict = judge.Judge(latch.available() ? &latch : nullptr);
+  result.error_to_last_waypoint = verdict.error_to_last_waypoint;
+  result.error_measure = verdict.error_measure;
+  result.goal_distance = verdict.goal_distance;
+  result.hold_duration = verdict.hold_duration;
+  if (result.reason.empty()) {  // finished the path, held still: the judge decides
+    result.success = verdict.success;
+    result.reason = verdict.reason;
+    result.message = verdict.message;
   }
   return result;
 }

@@ -1,16 +1,9 @@
 #pragma once
 // `hmp execute`: runs a hybrid path closed-loop in a world. The meta-controller dispatches the
 // path's segments to the mode controllers; the robot moves only through its actuators, contacts
-// and the logged hook latch; success is judged from the physics state:
-//   - the meta-controller finished every segment and the robot then held still for `hold_time`;
-//   - it never fell: torso above the lowest sole and within the tilt bound of the mode it is in
-//     (upright for walking and ladder, torso horizontal for crawling, the planned root for
-//     full-body motion), and no robot body other than a limb's end-effector link (sole plate and
-//     hook) touched the world; crawling allows the same (the arms' soles are its hands);
-//   - the error to the last waypoint is within `goal_tolerance`: COM xy for walking and crawling,
-//     torso position for full-body, hook sites for ladder grasps;
-//   - if the path names a goal that lies on a raised support (platform, landing), both leg soles
-//     ended on that support.
+// and the logged hook latch. Success is judged from the physics state: falls on every tick by
+// sim/fall_detector.h, the outcome by sim/execution_judge.h (the path finished, the robot held
+// still, at the last waypoint, with the latches it asks for, at the path's goal if it has one).
 //
 // Seeded perturbations (RunExecute with `seed`), all applied before the first step and reported:
 // the initial pose (x, y +-2 cm, yaw +-3 degrees, at reset), friction of every geom (one factor in
@@ -26,6 +19,8 @@
 
 #include "controllers/meta_controller.h"
 #include "planner/path/hybrid_path.h"
+#include "sim/disturbance.h"
+#include "sim/execution_judge.h"
 #include "sim/frame_recorder.h"
 #include "sim/hook_latch.h"
 
@@ -41,11 +36,9 @@ struct ExecuteOptions {
   std::string source_dir = ".";           // where models/ lives (URDF twin, latch file)
   std::string keyframe;                   // start posture; empty: path metadata, else "stand"
   double control_period = 0.002;          // s
-  double hold_time = 1.0;                 // s held after the last segment before judging
   double max_sim_time = 0.0;              // s; 0: a budget from the path (see ExecuteBudget)
-  double goal_tolerance = 0.05;           // m, walking and crawling
-  double fullbody_goal_tolerance = 0.10;  // m, torso vs the last full-body root
-  double ladder_goal_tolerance = 0.05;    // m, hook sites vs the last grasp's targets
+  JudgeOptions judge;                     // hold and goal tolerances
+  std::vector<Push> pushes;               // declared disturbances (sim/disturbance.h)
   HookLatchConfig latch;
 };
 
@@ -59,7 +52,7 @@ struct Perturbation {
 struct ExecuteResult {
   bool success = false;
   bool rejected = false;  // bad input: refused before anything moved (CLI exit 2)
-  std::string reason;     // fell, timeout, latch_failed, diverged, waypoint_unreachable, ...
+  std::string reason;  // fell, timeout, latch_failed, diverged, not_settled, goal_missed, ...
   std::string message;
   std::string keyframe;
   std::optional<std::uint64_t> seed;
@@ -68,6 +61,9 @@ struct ExecuteResult {
   Eigen::Vector3d final_torso_rpy = Eigen::Vector3d::Zero();  // roll, pitch, yaw (RootPose's)
   double error_to_last_waypoint = -1.0;                       // m
   std::string error_measure;                                  // what was compared, e.g. "com_xy"
+  std::optional<double> goal_distance;  // m, COM xy to the path's goal; none without a goal
+  double hold_duration = 0.0;           // s from the path's end to the verdict
+  std::vector<Push> pushes;             // the declared disturbances of this run
   bool fallen = false;
   std::string fall_reason;
   double fall_time = -1.0;

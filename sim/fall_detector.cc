@@ -7,33 +7,63 @@
 
 namespace hmp::sim {
 
+using planner::Representation;
+
 double TiltFromReference(const Eigen::Quaterniond& orientation,
                          const Eigen::Quaterniond& reference) {
-  // Heading does not count as tilt: compare where the reference's up axis went.
   const Eigen::Vector3d up_now = orientation * (reference.conjugate() * Eigen::Vector3d::UnitZ());
   return std::acos(std::clamp(up_now.z(), -1.0, 1.0));
 }
 
-FallCriteria FallCriteriaForKeyframe(const Simulation& sim) {
+FallCriteria FallCriteriaFor(Representation mode, const Eigen::Quaterniond& reference) {
   FallCriteria criteria;
-  criteria.reference = sim.TorsoOrientation();
-  const double tilt = sim.TorsoTilt();
-  if (tilt > 0.8) {  // on all fours: torso frame about 0.6 m up, lying along the floor
-    criteria.min_torso_clearance = 0.35;
+  criteria.reference = reference;
+  switch (mode) {
+    case Representation::kBiped: criteria.min_torso_clearance = 0.45; break;
+    case Representation::kCrawl:
+    case Representation::kLadder: criteria.min_torso_clearance = 0.30; break;
+    case Representation::kFullBody: criteria.min_torso_clearance = 0.20; break;
   }
   return criteria;
 }
 
-FallReport CheckFall(const Simulation& sim, const FallCriteria& criteria) {
-  const mjData* d = sim.data();
-  const RobotIndex& index = sim.robot();
-  double lowest_sole = std::numeric_limits<double>::infinity();
-  for (int l = 0; l < kNumLimbs; ++l) lowest_sole = std::min(lowest_sole, d->site_xpos[3 * index.sole_site[l] + 2]);
-  if (sim.TorsoPosition().z() - lowest_sole < criteria.min_torso_clearance) {
-    return {true, "torso_low", ""};
+Eigen::Quaterniond ModeReference(Representation mode) {
+  if (mode == Representation::kCrawl) {
+    return Eigen::Quaterniond(Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitY()));
   }
-  if (TiltFromReference(sim.TorsoOrientation(), criteria.reference) > criteria.max_tilt) {
-    return {true, "torso_tilt", ""};
+  return Eigen::Quaterniond::Identity();
+}
+
+FallCriteria FallCriteriaForKeyframe(const Simulation& sim) {
+  // Lying forward on all fours, the torso's z axis is near horizontal.
+  const Representation mode = sim.TorsoTilt() > 0.8 ? Representation::kCrawl : Representation::kBiped;
+  return FallCriteriaFor(mode, sim.TorsoOrientation());
+}
+
+double TorsoClearance(const Simulation& sim) {
+  // Measured from the lowest sole, not from the contacts: on a ladder the latched hooks carry the
+  // robot without touching their rungs, and the contacts left may all be above the torso.
+  double lowest_sole = std::numeric_limits<double>::infinity();
+  const mjData* d = sim.data();
+  for (int l = 0; l < kNumLimbs; ++l) {
+    lowest_sole = std::min(lowest_sole, d->site_xpos[3 * sim.robot().sole_site[l] + 2]);
+  }
+  return sim.TorsoPosition().z() - lowest_sole;
+}
+
+FallReport CheckFall(const Simulation& sim, const FallCriteria& criteria) {
+  char detail[96];
+  const double clearance = TorsoClearance(sim);
+  if (clearance < criteria.min_torso_clearance) {
+    std::snprintf(detail, sizeof(detail), ": torso %.3f m above its support, bound %.2f m",
+                  clearance, criteria.min_torso_clearance);
+    return {true, "torso_low", detail};
+  }
+  const double tilt = TiltFromReference(sim.TorsoOrientation(), criteria.reference);
+  if (tilt > criteria.max_tilt) {
+    std::snprintf(detail, sizeof(detail), ": %.3f rad from the mode's posture, bound %.2f rad",
+                  tilt, criteria.max_tilt);
+    return {true, "torso_tilt", detail};
   }
   if (criteria.only_effectors_touch) {
     for (const RobotContact& c : sim.RobotContacts()) {

@@ -147,7 +147,12 @@ PlanResult AdaptivePlanner::Plan(const PlanQuery& query, const PlannerOptions& o
     result.path.metadata.planner_info = {
         {"planner", "mr_mha_star phase 1"}, {"w1", options.w1},       {"w2", options.w2},
         {"cost_s", found.cost},             {"expansions", stats.expansions},
-        {"suboptimality_bound", stats.suboptimality_bound}};
+        {"suboptimality_bound", stats.suboptimality_bound},
+        // The goal region the path was planned to, for judging an execution against it.
+        {"goal",
+         {{"position", {goal.position.x(), goal.position.y(), goal.position.z()}},
+          {"radius", goal.radius},
+          {"z_tolerance", goal.z_tolerance}}}};
   }
   result.planning_time = Seconds(start_time);
   result.cpu_time = ThreadCpuSeconds() - cpu_start;

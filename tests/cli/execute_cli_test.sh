@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Bad input to `hmp execute` and `hmp bench-controllers`: a message on stderr naming the problem,
-# exit code 2, nothing simulated. Usage: execute_cli_test.sh HMP_BINARY SOURCE_DIR
+# exit code 2, nothing simulated; a run in which the robot falls: exit code 1. Usage: execute_cli_test.sh HMP_BINARY SOURCE_DIR
 set -u
 HERE=$(cd "$(dirname "$0")" && pwd)
 HMP=$1
@@ -24,6 +24,8 @@ expect_exit2 "execute empty path" "segments" "$HMP" execute worlds/flat.xml "$TM
 expect_exit2 "execute non-executable segment" "not executable" "$HMP" execute worlds/flat.xml "$TMP/not_executable.json"
 expect_exit2 "execute bad controller config" "no_such_key" "$HMP" execute worlds/flat.xml "$FIX" --controller-config "$TMP/bad_key.yaml"
 expect_exit2 "execute negative seed" "seed" "$HMP" execute worlds/flat.xml "$FIX" --seed -3
+expect_exit2 "execute malformed push" "T:FX,FY,FZ:D" "$HMP" execute worlds/flat.xml "$FIX" --push 1:2:3
+expect_exit1 "execute pushed over" '"fallen": true' "$HMP" execute worlds/flat.xml tests/data/paths/walk_3m.json --push 10:0,1000,0:0.3
 expect_exit2 "bench missing fixtures" "does not exist" "$HMP" bench-controllers --fixtures-dir "$TMP/none"
 
 finish

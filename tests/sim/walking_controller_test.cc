@@ -79,7 +79,7 @@ WalkRun RunWalk(const planner::HybridPath& path, unsigned seed, double max_sim_t
   WalkRun run;
   robot.Refresh();
   run.result = controller.Accept(path.segments.at(0), robot.State());
-  run.goal = controller.GoalTorsoXY();
+  run.goal = controller.GoalFeetMidpoint();
   while (run.result.status == ControllerStatus::kRunning && sim.time() < max_sim_time) {
     robot.Refresh();
     run.result = controller.Tick(robot);
@@ -256,7 +256,7 @@ TEST_F(WalkRejectTest, AppendChecksAgainstTheLastWaypoint) {
             controllers::reason::kWaypointUnreachable);
   auto next = std::vector<FootstepWaypoint>(steps.begin() + 2, steps.begin() + 4);
   EXPECT_EQ(controller.Append(planner::Segment(next, true)).status, ControllerStatus::kRunning);
-  EXPECT_NEAR(controller.GoalTorsoXY().x(), 0.5 * (steps[3].left.x + steps[3].right.x), 1e-12);
+  EXPECT_NEAR(controller.GoalFeetMidpoint().x(), 0.5 * (steps[3].left.x + steps[3].right.x), 1e-12);
 }
 
 }  // namespace

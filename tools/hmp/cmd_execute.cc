@@ -16,6 +16,7 @@ Command AddExecuteCommand(CLI::App& app) {
     std::string world, path, controller_config, metrics, keyframe;
     std::string source_dir = ".";
     std::int64_t seed = -1;
+    std::vector<std::string> pushes;
     VideoArgs video;
   };
   auto a = std::make_shared<Args>();
@@ -27,6 +28,9 @@ Command AddExecuteCommand(CLI::App& app) {
                   "perturb the start pose (+-2 cm, +-3 deg), friction (+-20%) and actuator gains "
                   "(+-10%) from this seed; none: nominal")
       ->check(CLI::Range(static_cast<std::int64_t>(0), static_cast<std::int64_t>(1) << 62));
+  cmd->add_option("--push", a->pushes,
+                  "declared disturbance T:FX,FY,FZ:D: a force (N, world frame) on the torso from "
+                  "time T for D s; repeatable");
   cmd->add_option("--controller-config", a->controller_config,
                   "YAML with joint_trajectory:/ladder: sections (controllers/config/*.yaml)");
   cmd->add_option("--keyframe", a->keyframe, "start posture (default: the path's metadata)");
@@ -41,6 +45,7 @@ Command AddExecuteCommand(CLI::App& app) {
     options.source_dir = a->source_dir;
     options.keyframe = a->keyframe;
     if (a->seed >= 0) options.seed = static_cast<std::uint64_t>(a->seed);
+    for (const std::string& text : a->pushes) options.pushes.push_back(sim::ParsePush(text));
     options.recording = RecorderFromArgs(a->video, a->world);
     const sim::ExecuteResult result = sim::RunExecute(options);
     nlohmann::json metrics = result.ToJson();
