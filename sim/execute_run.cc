@@ -119,6 +119,10 @@ nlohmann::json ExecuteResult::ToJson() const {
       {"frames", frames},
       {"hold_duration", hold_duration},
       {"pushes", pushes_json},
+      {"clearance",
+       {{"obstacle", clearance_obstacle.ToJson()},
+        {"body", clearance_body.ToJson()},
+        {"sweep", sweep.ToJson()}}},
       {"segments", segs},
       {"latch_events", latches}};
   j["seed"] = seed ? nlohmann::json(*seed) : nlohmann::json(nullptr);
@@ -277,6 +281,9 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
     recorder->Step(sim.data());
     render_wall += std::chrono::duration<double>(Clock::now() - t0).count();
   };
+  std::optional<ClearanceMonitor> clearance;
+  if (options.clearance_period > 0) clearance.emplace(sim.model(), sim.robot());
+  double next_clearance_sample = 0.0;
   const double budget = options.max_sim_time > 0 ? options.max_sim_time : ExecuteBudget(path);
   const auto start = Clock::now();
   record();
@@ -323,6 +330,10 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
       break;
     }
     latch.CheckLoads();
+    if (clearance && sim.time() >= next_clearance_sample) {
+      clearance->Sample(sim.data(), mode);
+      next_clearance_sample = sim.time() + options.clearance_period;
+    }
     // Tilt reference of the running segment; between segments (and after the last) the one of
     // the segment that just ended.
     if (meta.current_index() >= 0) {
@@ -382,6 +393,11 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   result.sim_time = sim.time();
   result.wall_time = std::chrono::duration<double>(Clock::now() - start).count();
   result.realtime_factor = result.sim_time / std::max(1e-9, result.wall_time - render_wall);
+  if (clearance) {
+    result.clearance_obstacle = clearance->obstacle();
+    result.clearance_body = clearance->body();
+    result.sweep = clearance->sweep();
+  }
   result.segments = meta.reports();
   result.latch_events = latch.events();
   result.max_latch_force = latch.max_force();

@@ -19,6 +19,7 @@
 
 #include "controllers/meta_controller.h"
 #include "planner/path/hybrid_path.h"
+#include "sim/clearance_monitor.h"
 #include "sim/disturbance.h"
 #include "sim/execution_judge.h"
 #include "sim/frame_recorder.h"
@@ -39,6 +40,7 @@ struct ExecuteOptions {
   double max_sim_time = 0.0;              // s; 0: a budget from the path (see ExecuteBudget)
   JudgeOptions judge;                     // hold and goal tolerances
   std::vector<Push> pushes;               // declared disturbances (sim/disturbance.h)
+  double clearance_period = 0.01;         // s between closest-approach samples; 0: off
   HookLatchConfig latch;
 };
 
@@ -64,6 +66,9 @@ struct ExecuteResult {
   std::optional<double> goal_distance;  // m, COM xy to the path's goal; none without a goal
   double hold_duration = 0.0;           // s from the path's end to the verdict
   std::vector<Push> pushes;             // the declared disturbances of this run
+  Approach clearance_obstacle;          // closest approach to class obstacle (clearance_monitor.h)
+  Approach clearance_body;              // closest approach of a non-effector body to the world
+  SweepExtent sweep;                    // the robot's extent in its stance frame
   bool fallen = false;
   std::string fall_reason;
   double fall_time = -1.0;

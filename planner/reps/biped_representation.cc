@@ -74,9 +74,11 @@ bool BipedRepresentation::BodyFree(const BipedState& s) const {
   const YawTrig& trig = HalfBinTrig();
   const double z_lo = FromCell(std::min(s.z[0], s.z[1])) + geometry_.stand_body_bottom;
   const double z_hi = FromCell(std::max(s.z[0], s.z[1])) + geometry_.stand_body_top;
-  return terrain_.BoxFree(mid.head<2>(), trig.cos[half_bin], trig.sin[half_bin],
-                          -geometry_.stand_body_half, geometry_.stand_body_half, z_lo, z_hi,
-                          /*include_bars=*/true);
+  const double c = trig.cos[half_bin], sn = trig.sin[half_bin];
+  const Eigen::Vector2d& body = geometry_.stand_body_half;
+  const Eigen::Vector2d& torso = geometry_.stand_torso_half;
+  return terrain_.BoxFree(mid.head<2>(), c, sn, -body, body, z_lo, z_hi, /*include_bars=*/false) &&
+         terrain_.BoxFree(mid.head<2>(), c, sn, -torso, torso, z_lo, z_hi, /*include_bars=*/true);
 }
 
 bool BipedRepresentation::IsValid(const BipedState& s, bool allow_crawl_zone, const char** why) {

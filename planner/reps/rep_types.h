@@ -80,9 +80,17 @@ struct RobotGeometry {
   // Standing.
   double foot_separation = 0.22;                  // lateral distance of the sole centres
   Eigen::Vector2d sole_half{0.12, 0.065};          // sole plate half extents (x, y)
-  // Upright box around the feet midpoint: torso and hips (arms kept in), so it fits between the
-  // handrails of a 1.2 m staircase.
-  Eigen::Vector2d stand_body_half{0.16, 0.25};
+  // Upright boxes around the feet midpoint (heading frame), above the legs. The body box holds
+  // what the walking controller sweeps on level ground: the torso and the hanging arms, swaying
+  // over each stance sole. Measured (sim/clearance_monitor, `clearance.sweep.walking.upper` of
+  // the walking fixtures and of planned walks in every direction): 0.29 m forward, 0.33 m back,
+  // 0.455 m to either side; plus 3 cm. It must be free of every solid (walls, obstacles, stair
+  // blocks). (The former 0.16 x 0.25 m, the torso only, let an arm touch a wall that the feet
+  // passed 0.16 m from.) Handrails and rungs are there to be held and stand where the arms
+  // reach: against them only the torso box is checked, so that the robot fits between the
+  // handrails of a staircase and the grab rails at a ladder's top (phase 2 moves the arms there).
+  Eigen::Vector2d stand_body_half{0.36, 0.48};
+  Eigen::Vector2d stand_torso_half{0.16, 0.25};
   double stand_body_bottom = 0.35;                // above the lower foot
   double stand_body_top = 1.75;                   // above the higher foot
   // Crawling. Offsets from the COM (the crawl state) to things, heading frame.
