@@ -60,6 +60,32 @@ SwingProfile SwingAt(double u) {
   return s;
 }
 
+PlanarAnchor PlanarAnchor::Between(const Eigen::Vector2d& planned, double planned_yaw,
+                                   const Eigen::Vector2d& measured, double measured_yaw) {
+  PlanarAnchor a;
+  a.centre = planned;
+  a.shift = measured - planned;
+  a.yaw = WrapAngle(measured_yaw - planned_yaw);
+  return a;
+}
+
+Eigen::Vector2d PlanarAnchor::Apply(const Eigen::Vector2d& p, double s) const {
+  return centre + s * shift + Rot2(s * yaw) * (p - centre);
+}
+
+bool PlanarAnchor::Within(double max_shift, double max_yaw, std::string* why) const {
+  if (shift.norm() <= max_shift && std::abs(yaw) <= max_yaw) return true;
+  *why = std::to_string(shift.norm()) + " m and " + std::to_string(std::abs(yaw)) +
+         " rad from the planned start (re-anchoring allows " + std::to_string(max_shift) +
+         " m and " + std::to_string(max_yaw) + " rad)";
+  return false;
+}
+
+double AnchorFade(int index, int count, int fade_waypoints) {
+  const int n = std::max(1, std::min(fade_waypoints, count - 2));
+  return std::clamp(1.0 - static_cast<double>(index) / n, 0.0, 1.0);
+}
+
 void MeasureBody(const planner::RobotModel& model, const RobotState& s,
                  planner::KinematicsData* kin) {
   planner::ForwardKinematics(model, s.torso_position, s.torso_orientation, s.q, kin);

@@ -52,6 +52,34 @@ struct SwingProfile {
 };
 SwingProfile SwingAt(double u);
 
+// ---- Re-anchoring a plan on the measured start ----
+
+// A rigid motion of the floor plane that carries a plan's start pose onto the measured one,
+// p -> centre + s shift + R(s yaw) (p - centre), applied in a fraction s in [0, 1] (0: the
+// identity, 1: the whole motion). A plan is in world coordinates, but the robot never starts
+// exactly where it was planned from (perturbed start, servo sag, an earlier segment's error); the
+// controllers map the plan's start onto the measured one and fade the correction out over the
+// first waypoints so that the robot rejoins the planned (collision-checked) poses and goal.
+struct PlanarAnchor {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // m, world: the planned start point
+  Eigen::Vector2d shift = Eigen::Vector2d::Zero();   // m: measured - planned start point
+  double yaw = 0.0;                                  // rad, measured - planned heading, wrapped
+
+  // The anchor that maps the planned pose (point, heading) onto the measured one.
+  static PlanarAnchor Between(const Eigen::Vector2d& planned, double planned_yaw,
+                              const Eigen::Vector2d& measured, double measured_yaw);
+  Eigen::Vector2d Apply(const Eigen::Vector2d& p, double s = 1.0) const;
+  double ApplyYaw(double heading, double s = 1.0) const { return heading + s * yaw; }
+  // True when |shift| <= max_shift and |yaw| <= max_yaw; otherwise fills *why with both figures
+  // and the bounds.
+  bool Within(double max_shift, double max_yaw, std::string* why) const;
+};
+
+// Fraction of the anchor applied to what waypoint `index` of `count` moves: 1 at waypoint 0,
+// falling linearly to 0 at waypoint min(fade_waypoints, count - 2) (at least 1) and after, so that
+// on paths long enough both feet (or all limbs) of the last two waypoints are where planned.
+double AnchorFade(int index, int count, int fade_waypoints);
+
 // ---- Measured state and limb commands ----
 
 // Runs the URDF FK of the measured torso pose and joints into `kin` (whole-body COM kin->com,

@@ -65,6 +65,11 @@ WalkingConfig WalkingConfig::FromYamlFile(const std::string& path) {
     ReadIfPresent(n, "max_step_height", &c.max_step_height);
     ReadIfPresent(n, "pivot_tolerance", &c.pivot_tolerance);
     ReadIfPresent(n, "pivot_yaw_tolerance", &c.pivot_yaw_tolerance);
+    ReadIfPresent(n, "max_reanchor_shift", &c.max_reanchor_shift);
+    ReadIfPresent(n, "max_reanchor_yaw", &c.max_reanchor_yaw);
+    if (n["reanchor_fade_waypoints"]) {
+      c.reanchor_fade_waypoints = n["reanchor_fade_waypoints"].as<int>();
+    }
     ReadIfPresent(n, "goal_tolerance", &c.goal_tolerance);
     ReadIfPresent(n, "timeout_factor", &c.timeout_factor);
     ReadIfPresent(n, "timeout_margin", &c.timeout_margin);
@@ -134,6 +139,52 @@ bool WalkingController::CheckWaypoint(const FootstepWaypoint& w, const Foot& lef
   return true;
 }
 
+bool WalkingController::Reanchor(const std::vector<FootstepWaypoint>& planned,
+                                 const std::array<Foot, 2>& feet,
+                                 std::vector<FootstepWaypoint>* list,
+                                 ControllerResult* failure) const {
+  const FootstepWaypoint& first = planned.front();
+  if (!Finite(first.left) || !Finite(first.right)) {
+    *failure =
+        ControllerResult::Failed(reason::kInvalidSegment, Where(0) + ": non-finite foot pose");
+    return false;
+  }
+  // Anchored on the pivot sole alone: it is the one foot waypoint 0 says is standing (a fixture's
+  // waypoint 0 may already be a step of the other foot), and a rigid start offset moves both.
+  const int pivot = first.pivot == planner::Foot::kLeft ? 0 : 1;
+  const FootPose& p = pivot == 0 ? first.left : first.right;
+  const gait::PlanarAnchor anchor = gait::PlanarAnchor::Between(
+      Eigen::Vector2d(p.x, p.y), p.yaw, feet[pivot].p.head<2>(), feet[pivot].yaw);
+  std::string why;
+  if (!anchor.Within(config_.max_reanchor_shift, config_.max_reanchor_yaw, &why)) {
+    *failure = ControllerResult::Failed(
+        reason::kWaypointUnreachable,
+        Where(0) + ": the " + (pivot == 0 ? "left" : "right") + " (pivot) sole stands " + why +
+            "; the robot is not where the path starts, plan from where it stands");
+    return false;
+  }
+  // Each foot keeps the anchor fraction of the waypoint that last moved it, so that a pivot foot
+  // stays exactly where the previous waypoint put it (the fraction only changes on a swing).
+  std::array<double, 2> fraction = {1.0, 1.0};
+  const int count = static_cast<int>(planned.size());
+  list->clear();
+  list->reserve(planned.size());
+  for (int i = 0; i < count; ++i) {
+    FootstepWaypoint w = planned[i];
+    const int active = w.pivot == planner::Foot::kLeft ? 1 : 0;
+    fraction[active] = gait::AnchorFade(i, count, config_.reanchor_fade_waypoints);
+    for (int f = 0; f < 2; ++f) {
+      FootPose& foot = f == 0 ? w.left : w.right;
+      const Eigen::Vector2d q = anchor.Apply(Eigen::Vector2d(foot.x, foot.y), fraction[f]);
+      foot.x = q.x();
+      foot.y = q.y();
+      foot.yaw = anchor.ApplyYaw(foot.yaw, fraction[f]);
+    }
+    list->push_back(w);
+  }
+  return true;
+}
+
 bool WalkingController::CheckWaypoints(const std::vector<FootstepWaypoint>& list, Foot* left,
                                        Foot* right, ControllerResult* failure) const {
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -151,15 +202,16 @@ ControllerResult WalkingController::Accept(const planner::Segment& segment,
       segment, state, "walking controller takes biped segments, got ",
       "biped segment is not executable (needs full-body motion)");
   if (refused.status != ControllerStatus::kRunning) return refused;
-  const auto& list = segment.As<FootstepWaypoint>();
   Measure(state);
   std::array<Foot, 2> feet;
   for (int i = 0; i < 2; ++i) {
     feet[i].p = sole_measured_[i].translation();
     feet[i].yaw = HeadingOf(sole_measured_[i].linear());
   }
-  Foot left = feet[0], right = feet[1];
+  std::vector<FootstepWaypoint> list;
   ControllerResult failure;
+  if (!Reanchor(segment.As<FootstepWaypoint>(), feet, &list, &failure)) return failure;
+  Foot left = feet[0], right = feet[1];
   if (!CheckWaypoints(list, &left, &right, &failure)) return failure;
   // Accepted: nothing has moved yet; set up from the measured state.
   queue_.assign(list.begin(), list.end());
@@ -265,8 +317,13 @@ void WalkingController::AdvancePhases(double now) {
         swing_from_ = feet_[swing_];
         swing_to_ = {Eigen::Vector3d(target.x, target.y, target.z), target.yaw};
         yaw_from_ = yaw_to_;
+        // The torso turns to the mean heading of the feet by the shortest way: headings are
+        // angles (measured ones in (-pi, pi], planned ones in [0, 2 pi)), so near +-pi their
+        // plain difference is off by 2 pi and the torso would spin a full turn over the stance
+        // sole, crossing the legs. yaw_to_ stays continuous; only differences are wrapped.
         const double pivot_yaw = feet_[1 - swing_].yaw;
-        yaw_to_ = pivot_yaw + 0.5 * WrapAngle(swing_to_.yaw - pivot_yaw);
+        const double mean = pivot_yaw + 0.5 * WrapAngle(swing_to_.yaw - pivot_yaw);
+        yaw_to_ = yaw_from_ + WrapAngle(mean - yaw_from_);
         queue_.pop_front();
         StartPhase(Phase::kSwing, end);
         break;
@@ -327,7 +384,8 @@ JointVector WalkingController::ComputeCommand(const RobotState& s, double dt) {
   } else {
     com_desired_ = com_to_;
   }
-  const double yaw = phase_ == Phase::kSwing ? yaw_from_ + blend * (yaw_to_ - yaw_from_) : yaw_to_;
+  const double yaw =
+      phase_ == Phase::kSwing ? yaw_from_ + blend * WrapAngle(yaw_to_ - yaw_from_) : yaw_to_;
   const double height =
       phase_ == Phase::kLower ? height_from_ + blend * (height_to_ - height_from_) : height_to_;
 

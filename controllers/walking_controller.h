@@ -11,11 +11,20 @@
 // stable at every instant and a pause anywhere is safe. It is slower (about 3.9 s per step); the
 // paper's steps of 2-24 cm and turns in place need no more.
 //
+// Start: the plan is in world coordinates, the robot never stands exactly where it was planned
+// from (the planner puts the feet mid-point at the start position, the stand keyframe has its
+// soles 3 cm ahead of the torso, seeded starts are shifted and turned). Accept re-anchors: the
+// footsteps are carried by the rigid floor motion that maps waypoint 0's pivot sole onto the
+// measured one, faded out over the first waypoints (WalkingConfig::reanchor_fade_waypoints), so
+// the robot starts from where it stands and rejoins the planned footsteps and goal; beyond
+// max_reanchor_shift / max_reanchor_yaw the segment is refused.
+//
 // Per waypoint (pivot foot stays, the other foot moves to its pose):
 //   shift  COM from where it is to over the pivot sole (slightly inward), both feet down;
 //   hold   a short pause so the servos settle before unloading the swing leg;
 //   swing  the active foot lifts, moves and yaws to its target and lands flat; the torso yaw
-//          turns to the mean heading of the two feet;
+//          turns to the mean heading of the two feet (by the shortest way, continuous across
+//          the +-pi seam of the headings);
 //   land   a short pause with both feet down.
 // After the last waypoint the COM moves so that the torso frame is over the mid-point of the
 // feet, and the controller holds until it has settled, then judges success from the measured
@@ -91,6 +100,13 @@ struct WalkingConfig {
   double max_step_height = 0.03;      // m, |z| difference (even terrain only)
   double pivot_tolerance = 0.05;      // m, pivot foot vs where that foot is
   double pivot_yaw_tolerance = 0.15;  // rad (lattice bins of 5 deg plus start perturbations)
+  // Re-anchoring (Accept): the footsteps are carried by the rigid floor motion that maps waypoint
+  // 0's pivot sole onto where that sole measurably stands, faded out linearly over this many
+  // waypoints so that the robot rejoins the planned footsteps and goal. Beyond these bounds the
+  // robot is not where the plan starts and the segment is refused (replan from where it stands).
+  double max_reanchor_shift = 0.10;  // m
+  double max_reanchor_yaw = 0.1745;  // rad (10 deg)
+  int reanchor_fade_waypoints = 6;   // three steps of each foot
   // Judging.
   double goal_tolerance = 0.05;  // m, COM xy to the mid-point of the last waypoint's feet
   double timeout_factor = 1.5;   // allowed time = factor * planned time + timeout_margin
@@ -126,6 +142,11 @@ class WalkingController : public SegmentController {
     double yaw = 0.0;
   };
 
+  // The waypoints of `planned` re-anchored on the measured `feet` (see WalkingConfig); refuses
+  // (fills the failure, returns false) beyond the re-anchoring bounds.
+  bool Reanchor(const std::vector<planner::FootstepWaypoint>& planned,
+                const std::array<Foot, 2>& feet, std::vector<planner::FootstepWaypoint>* list,
+                ControllerResult* failure) const;
   // Checks one waypoint against the previous feet; fills the failure and returns false.
   bool CheckWaypoint(const planner::FootstepWaypoint& w, const Foot& left, const Foot& right,
                      int index, ControllerResult* failure) const;

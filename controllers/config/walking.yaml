@@ -28,4 +28,7 @@ walking:
   max_step_length: 0.30   # m, active foot from its nominal spot beside the pivot
   max_relative_yaw: 0.5236  # rad
   max_swing_yaw: 1.0472     # rad
+  max_reanchor_shift: 0.10  # m, measured vs planned start (pivot sole) still re-anchored
+  max_reanchor_yaw: 0.1745  # rad (10 deg)
+  reanchor_fade_waypoints: 6  # the start correction fades out over this many waypoints
   goal_tolerance: 0.05    # m
