@@ -242,6 +242,41 @@ TEST_F(WalkRejectTest, RefusesUnreachableSteps) {
   ExpectRefused(planner::Segment(steps, true), controllers::reason::kWaypointUnreachable);
 }
 
+// The whole path moved rigidly on the floor (as a start perturbation or a planner's start
+// convention moves it): re-anchored on the measured soles within 10 cm / 10 degrees, refused
+// beyond with a message naming the re-anchoring.
+std::vector<FootstepWaypoint> Moved(std::vector<FootstepWaypoint> steps, double dx, double dy,
+                                    double dyaw) {
+  const double c = std::cos(dyaw), s = std::sin(dyaw);
+  for (FootstepWaypoint& w : steps) {
+    for (planner::FootPose* f : {&w.left, &w.right}) {
+      const double x = f->x, y = f->y;
+      f->x = c * x - s * y + dx;
+      f->y = s * x + c * y + dy;
+      f->yaw += dyaw;
+    }
+  }
+  return steps;
+}
+
+TEST_F(WalkRejectTest, ReanchorsAMovedPathWithinBoundsAndRefusesBeyond) {
+  for (const double dyaw : {0.15, -0.15}) {
+    WalkingController controller(Config(), Model());
+    const auto result = controller.Accept(planner::Segment(Moved(Steps(), 0.06, -0.05, dyaw), true),
+                                          robot_->State());
+    EXPECT_EQ(result.status, ControllerStatus::kRunning) << result.message;
+  }
+  WalkingController controller(Config(), Model());
+  const auto far =
+      controller.Accept(planner::Segment(Moved(Steps(), 0.12, 0.0, 0.0), true), robot_->State());
+  EXPECT_EQ(far.reason, controllers::reason::kWaypointUnreachable);
+  EXPECT_NE(far.message.find("re-anchoring allows"), std::string::npos) << far.message;
+  const auto turned =
+      controller.Accept(planner::Segment(Moved(Steps(), 0.0, 0.0, 0.25), true), robot_->State());
+  EXPECT_EQ(turned.reason, controllers::reason::kWaypointUnreachable);
+  EXPECT_NE(turned.message.find("re-anchoring allows"), std::string::npos) << turned.message;
+}
+
 TEST_F(WalkRejectTest, AppendChecksAgainstTheLastWaypoint) {
   WalkingController controller(Config(), Model());
   auto steps = Steps();

@@ -1,0 +1,80 @@
+// Planner-made walks, not only fixtures: the phase-1 planner (the call behind `hmp plan`) plans
+// flat walks to goals in every direction on worlds/flat.xml, turn-arounds included (the robot
+// starts facing +x, so (-1, 0) turns through the +-pi seam), and `hmp execute`'s RunExecute runs
+// each in physics, judged from the physics state. Two run from perturbed starts (seeded), which
+// the walking controller re-anchors on. Bounded by planner expansions and simulated time.
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <optional>
+#include <ostream>
+
+#include "planner/adaptive/adaptive_planner.h"
+#include "sim/execute_run.h"
+#include "sim/plan_query.h"
+#include "tests/support/test_paths.h"
+
+namespace hmp::sim {
+namespace {
+
+constexpr std::int64_t kMaxExpansions = 200000;  // deterministic budget; these take < 5000
+
+struct PlannedWalk {
+  double x = 0.0, y = 0.0;  // goal (m), start at the origin facing +x
+  std::optional<std::uint64_t> seed;
+};
+
+std::ostream& operator<<(std::ostream& out, const PlannedWalk& w) {
+  out << "goal (" << w.x << ", " << w.y << ")";
+  if (w.seed) out << " seed " << *w.seed;
+  return out;
+}
+
+const PlanningWorld& FlatWorld() {
+  static const PlanningWorld world =
+      LoadPlanningWorld(test::SourcePath("worlds/flat.xml"), test::SourcePath(""));
+  return world;
+}
+
+class PlannedWalkTest : public ::testing::TestWithParam<PlannedWalk> {};
+
+TEST_P(PlannedWalkTest, PlansAndExecutes) {
+  const PlannedWalk& walk = GetParam();
+  planner::PlanQuery query;
+  query.goal_position = Eigen::Vector3d(walk.x, walk.y, 0.0);
+  planner::PlannerOptions options;
+  options.max_expansions = kMaxExpansions;
+  options.time_limit = 1e9;  // bounded by expansions, not wall time
+  const planner::PlanResult plan =
+      planner::Plan(FlatWorld().world, FlatWorld().robot.get(), query, options);
+  ASSERT_TRUE(plan.ok()) << planner::ToString(plan.status) << ": " << plan.message;
+  ASSERT_EQ(plan.modes, std::vector<std::string>{"biped"});
+
+  ExecuteOptions o;
+  o.world = test::SourcePath("worlds/flat.xml");
+  o.path = plan.path;
+  o.path->metadata.world_file = "worlds/flat.xml";
+  o.source_dir = test::SourcePath("");
+  o.seed = walk.seed;
+  const ExecuteResult r = RunExecute(o);
+  EXPECT_FALSE(r.rejected) << r.reason << ": " << r.message;
+  EXPECT_TRUE(r.success) << r.reason << ": " << r.message << " (t=" << r.sim_time << " s)";
+  EXPECT_FALSE(r.fallen) << r.fall_reason;
+  EXPECT_LE(r.error_to_last_waypoint, o.judge.goal_tolerance);
+  ::testing::Test::RecordProperty("sim_time_s", std::to_string(r.sim_time));
+  ::testing::Test::RecordProperty("error_m", std::to_string(r.error_to_last_waypoint));
+}
+
+INSTANTIATE_TEST_SUITE_P(FlatGoals, PlannedWalkTest,
+                         ::testing::Values(PlannedWalk{2.0, 2.0}, PlannedWalk{3.0, -2.0},
+                                           PlannedWalk{-1.0, 0.0}, PlannedWalk{-2.0, 1.0},
+                                           PlannedWalk{-3.0, -3.0}, PlannedWalk{0.0, -2.0},
+                                           // Perturbed starts (x, y +-2 cm, yaw +-3 deg, friction,
+                                           // gains) that put waypoint 0 more than 5 cm from the
+                                           // measured pivot sole: refused before re-anchoring.
+                                           PlannedWalk{-1.0, 0.0, 32u},
+                                           PlannedWalk{-2.0, 1.0, 47u}));
+
+}  // namespace
+}  // namespace hmp::sim
