@@ -49,10 +49,12 @@ LayeredGrid::LayeredGrid(const Terrain& terrain, const std::vector<Ladder>& ladd
       cell_begin_[cell] = static_cast<std::int32_t>(height_.size());
       for (float h : heights) {
         const Eigen::Vector3d probe(p.x(), p.y(), h + options_.clearance_probe);
-        bool blocked = false, near_solid = false;
-        // Clearance is probed at knee, hip and chest height (knee only in crawl zones, whose
-        // ceilings may be low): above the next treads of a staircase, at handrail height.
-        const bool in_zone = world.InCrawlZone(p.x(), p.y(), half_diag);
+        bool blocked = false, near_solid = false, near_solid_crawling = false;
+        // Clearance is probed separately for the two bodies: standing at knee, hip and chest
+        // height (above the next treads of a staircase, at handrail height), crawling at torso
+        // height. One rule for both would either let the standing layer walk under a low
+        // ceiling or cut the crawling layer off along the ceiling's edge, where the standing
+        // robot must stop and the crawling one passes (issue 8: no crawl under a ceiling).
         for (const CollisionObject& o : world.collision_geometry) {
           if (o.shape.type == ShapeType::kPlane) continue;
           const bool bar =
@@ -61,11 +63,14 @@ LayeredGrid::LayeredGrid(const Terrain& terrain, const std::vector<Ladder>& ladd
             blocked = true;
             break;
           }
-          for (double dz : {0.5, 1.0, 1.5}) {
-            if (in_zone && dz > 0.6) break;
-            const Eigen::Vector3d q(p.x(), p.y(), h + dz);
-            // Bars keep the torso's half width off (the robot cannot pass under a handrail).
-            if (o.shape.Contains(q, bar ? 0.25 : options_.robot_clearance)) near_solid = true;
+          // Bars keep the torso's half width off (the robot cannot pass under a handrail).
+          const double margin = bar ? 0.25 : options_.robot_clearance;
+          auto near = [&](double dz) {
+            return o.shape.Contains(Eigen::Vector3d(p.x(), p.y(), h + dz), margin);
+          };
+          for (double dz : options_.stand_probes) near_solid = near_solid || near(dz);
+          for (double dz : options_.crawl_probes) {
+            near_solid_crawling = near_solid_crawling || near(dz);
           }
         }
         if (blocked) continue;
@@ -77,6 +82,7 @@ LayeredGrid::LayeredGrid(const Terrain& terrain, const std::vector<Ladder>& ladd
           }
         }
         if (near_solid || !on_face) f |= kMarginal;
+        if (near_solid_crawling || !on_face) f |= kCrawlMarginal;
         if (world.InCrawlZone(p.x(), p.y(), half_diag)) f |= kNearZone;
         if (world.InCrawlZone(p.x(), p.y())) f |= kCrawlZone;
         if (world.InCrawlZone(p.x(), p.y(), -(costs.crawl_core_margin + half_diag))) f |= kCrawlCore;
@@ -99,6 +105,9 @@ LayeredGrid::LayeredGrid(const Terrain& terrain, const std::vector<Ladder>& ladd
     }
   }
   cell_begin_.back() = static_cast<std::int32_t>(height_.size());
+  MarkNoBiped(world);
+  no_biped_speed_ = std::max(costs.max_crawl_speed,
+                             options_.kneel_reach / std::min(costs.kneel_time, costs.stand_time));
 
   // Edges: 8-connected between faces at most one riser apart, plus ladder links.
   std::vector<std::vector<Edge>> extra(height_.size());
@@ -135,6 +144,112 @@ LayeredGrid::LayeredGrid(const Terrain& terrain, const std::vector<Ladder>& ladd
     for (const Edge& e : extra[n]) edges_.push_back(e);
   }
   edge_begin_.back() = static_cast<std::int32_t>(edges_.size());
+}
+
+bool LayeredGrid::SoleFitsInCell(const WorldModel& world, int ix, int iy) const {
+  // Superset test: some sole centre c in the cell, on a face, outside every crawl zone, with the
+  // sole's inscribed circle (in the sole's volume, 5 mm to 15 cm above the face) free of solids.
+  // Samples 1 cm apart stand for the points within kSampleSlack of them; solids are grown per
+  // axis (boxes), so a growth of m reaches at most m sqrt 2 horizontally.
+  const double c = options_.cell;
+  constexpr int kSamples = 5;
+  const double step = c / kSamples;
+  const double slack = 0.5 * std::sqrt(2.0) * step;
+  const double grow = (options_.sole_inradius - slack) / std::sqrt(2.0);
+  const Eigen::Vector2d corner =
+      origin_ + c * Eigen::Vector2d(ix, iy) - Eigen::Vector2d::Constant(0.5 * c - 0.5 * step);
+  for (int sy = 0; sy < kSamples; ++sy) {
+    for (int sx = 0; sx < kSamples; ++sx) {
+      const Eigen::Vector2d q = corner + step * Eigen::Vector2d(sx, sy);
+      if (world.InCrawlZone(q.x(), q.y(), -slack)) continue;
+      for (const auto* list : {&world.supports, &world.stair_treads}) {
+        for (const Surface& face : *list) {
+          if (!face.area.Contains(q, slack)) continue;
+          const Eigen::Vector3d centre(q.x(), q.y(), face.top_z + 0.075);
+          bool free = true;
+          for (const CollisionObject& o : world.collision_geometry) {
+            if (o.shape.type == ShapeType::kPlane) continue;
+            if (o.shape.Contains(centre, grow)) {
+              free = false;
+              break;
+            }
+          }
+          if (free) return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+void LayeredGrid::MarkNoBiped(const WorldModel& world) {
+  // A node is kNoBiped when no cell within biped_reach + one cell diagonal of its centre can hold
+  // a sole (the reference is within half a cell diagonal of its node centre, a sole centre within
+  // half a diagonal of its cell's centre), so the whole cell lies where no feet midpoint can be.
+  const double c = options_.cell;
+  const double reach = options_.biped_reach + std::sqrt(2.0) * c;
+  const int r = static_cast<int>(std::ceil(reach / c));
+  std::vector<std::int8_t> fits(static_cast<std::size_t>(nx_) * ny_, -1);  // -1: not yet known
+  auto sole_fits = [&](int ix, int iy) {
+    std::int8_t& f = fits[CellIndex(ix, iy)];
+    if (f < 0) f = SoleFitsInCell(world, ix, iy) ? 1 : 0;
+    return f == 1;
+  };
+  for (int n = 0; n < num_nodes(); ++n) {
+    const int ix = node_cell_[n] % nx_, iy = node_cell_[n] / nx_;
+    bool near_sole = false;
+    // Nearest cells first: on open floor the node's own cell decides at once.
+    for (int ring = 0; ring <= r && !near_sole; ++ring) {
+      for (int dy = -ring; dy <= ring && !near_sole; ++dy) {
+        for (int dx = -ring; dx <= ring && !near_sole; ++dx) {
+          if (std::max(std::abs(dx), std::abs(dy)) != ring) continue;
+          const int jx = ix + dx, jy = iy + dy;
+          if (jx < 0 || jy < 0 || jx >= nx_ || jy >= ny_) continue;
+          if (c * std::hypot(dx, dy) > reach) continue;
+          near_sole = sole_fits(jx, jy);
+        }
+      }
+    }
+    if (!near_sole || !BodyFitsNear(world, n)) flags_[n] |= kNoBiped;
+  }
+}
+
+bool LayeredGrid::BodyFitsNear(const WorldModel& world, int node) const {
+  // The standing body (checked for every biped state) spans at least from 0.56 to 1.54 m above
+  // the face (0.35 above the lower foot to 1.75 above the higher, feet within a riser of the
+  // face) right above the feet midpoint. If one convex solid reaches into that span above the
+  // four corners and the centre of the cell grown by half a diagonal, it does so above every
+  // point of it: no feet midpoint is there (a low ceiling), nor within half a diagonal of it.
+  // Sampling heights can only miss a solid, which leaves the cell to the biped (the safe side).
+  const double c = options_.cell;
+  const double half = 0.5 * c + 0.5 * std::sqrt(2.0) * c;
+  const Eigen::Vector3d p = NodePosition(node);
+  const double z0 = p.z() + 0.56, z1 = p.z() + 1.54;
+  const Eigen::Vector2d points[5] = {p.head<2>(), p.head<2>() + Eigen::Vector2d(half, half),
+                                     p.head<2>() + Eigen::Vector2d(-half, half),
+                                     p.head<2>() + Eigen::Vector2d(half, -half),
+                                     p.head<2>() + Eigen::Vector2d(-half, -half)};
+  for (const CollisionObject& o : world.collision_geometry) {
+    if (o.shape.type == ShapeType::kPlane) continue;
+    const Eigen::AlignedBox3d b = o.shape.Bounds();
+    if (b.max().z() < z0 || b.min().z() > z1 || b.min().x() > p.x() - half ||
+        b.max().x() < p.x() + half || b.min().y() > p.y() - half || b.max().y() < p.y() + half) {
+      continue;
+    }
+    bool covers = true;
+    for (const Eigen::Vector2d& q : points) {
+      bool hit = false;
+      for (double z = z0; z <= z1 + 1e-9 && !hit; z += 0.02) {
+        hit = o.shape.Contains({q.x(), q.y(), z});
+      }
+      if (!hit) {
+        covers = false;
+        break;
+      }
+    }
+    if (covers) return false;
+  }
+  return true;
 }
 
 Eigen::Vector3d LayeredGrid::NodePosition(int node) const {

@@ -25,7 +25,18 @@ struct LayeredGridOptions {
   double max_step_height = 0.21;   // m, faces joined across one riser
   double clearance_probe = 0.3;    // m above a face that must not lie deep inside a solid
   double stair_edge_width = 0.2;   // m from a tread's lateral ends: "close to the edge"
-  double robot_clearance = 0.15;   // m, solids closer than this to the probe mark kMarginal
+  double robot_clearance = 0.15;   // m, solids closer than this to a probe mark it marginal
+  // Probe heights above the face: the standing body (knee, hip, chest) and the crawling body
+  // (torso; its box reaches 0.82 m, so a 1 m ceiling leaves it free).
+  std::vector<double> stand_probes = {0.5, 1.0, 1.5};
+  std::vector<double> crawl_probes = {0.5};
+  // Where no biped reference point (feet midpoint) can be (kNoBiped): farther than half the
+  // largest feet separation from every place a sole fits (outside crawl zones, its inscribed
+  // circle free of solids). MakeLayeredGrid sets these from the robot's geometry.
+  double sole_inradius = 0.065;  // m, half the sole's width
+  double biped_reach = 0.25;     // m, kMaxFeetSeparation / 2
+  // How far kneeling down or standing up moves the reference point (feet midpoint <-> COM).
+  double kneel_reach = 0.31;     // m
 };
 
 class LayeredGrid {
@@ -35,12 +46,20 @@ class LayeredGrid {
     kCrawlCore = 2,   // inside a zone shrunk by CostModel::crawl_core_margin plus half a cell
     kStair = 4,       // on a stair tread
     kStairEdge = 8,   // on a tread, near its lateral ends
-    // Not for the inadmissible fields: the cell centre is off the face (the node exists only by
-    // the half-cell margin), or a solid is within robot clearance of the probe point. The anchor
-    // field ignores these (it needs a superset of where the robot can be); the guiding fields
-    // must not leak through gaps the robot cannot use.
+    // Not for the standing layer of the guiding fields: the cell centre is off the face (the
+    // node exists only by the half-cell margin), or a solid is within robot clearance of a
+    // standing probe. The anchor field ignores these (it needs a superset of where the robot can
+    // be); the guiding fields must not leak through gaps the robot cannot use.
     kMarginal = 16,
     kNearZone = 32,   // within half a cell of a crawl-only zone (guiding fields' zone test)
+    // The same for the crawling layer, with the crawling body's probes: under a low ceiling (and
+    // along its edge) a node is marginal for standing but not for crawling.
+    kCrawlMarginal = 64,
+    // No biped reference point can be in this cell: no sole fits within reach (see
+    // LayeredGridOptions::sole_inradius) or a solid hangs into the standing body's height span
+    // over the whole cell (a low ceiling). Only crawl poses, so the anchor charges crawling
+    // speed here (no_biped_speed).
+    kNoBiped = 128,
   };
   struct Edge {
     std::int32_t to = 0;
@@ -64,9 +83,16 @@ class LayeredGrid {
   // Nodes within `radius` (horizontally) of p at p's face height (within 0.05 m).
   std::vector<int> NodesNear(const Eigen::Vector3d& p, double radius) const;
   const std::vector<Ladder>& ladders() const { return ladders_; }
+  // The anchor's speed bound in kNoBiped cells (m/s): every edge whose reference point moves
+  // there is a crawl move (CostModel::max_crawl_speed) or kneeling / standing up (kneel_reach in
+  // kneel_time), so no edge moves it faster.
+  double no_biped_speed() const { return no_biped_speed_; }
 
  private:
   int CellIndex(int ix, int iy) const { return iy * nx_ + ix; }
+  bool SoleFitsInCell(const WorldModel& world, int ix, int iy) const;
+  void MarkNoBiped(const WorldModel& world);
+  bool BodyFitsNear(const WorldModel& world, int node) const;
   LayeredGridOptions options_;
   Eigen::Vector2d origin_;  // centre of cell (0, 0)
   int nx_ = 0, ny_ = 0;
@@ -77,6 +103,7 @@ class LayeredGrid {
   std::vector<std::int32_t> edge_begin_;
   std::vector<Edge> edges_;
   std::vector<Ladder> ladders_;
+  double no_biped_speed_ = 0.0;
 };
 
 // Cost of traversing an edge from node `from` to node `to` (seconds, >= 0, +inf blocks it).

@@ -52,7 +52,7 @@ std::pair<std::vector<float>, std::vector<float>> TwoLayerDijkstra(
       const std::uint8_t g = grid.flags(e->to);
       double cost = kInf;
       if (crawling) {
-        if (e->ladder < 0 && !((f | g) & (LayeredGrid::kStair | LayeredGrid::kMarginal)) &&
+        if (e->ladder < 0 && !((f | g) & (LayeredGrid::kStair | LayeredGrid::kCrawlMarginal)) &&
             std::abs(grid.NodePosition(node).z() - grid.NodePosition(e->to).z()) < 0.01) {
           cost = e->length / c.max_crawl_speed;
         }
@@ -78,8 +78,11 @@ std::shared_ptr<const LayeredGrid> MakeLayeredGrid(const Terrain& terrain,
                                                    const RobotGeometry& geometry,
                                                    const CostModel& costs,
                                                    const LayeredGridOptions& options) {
-  return std::make_shared<const LayeredGrid>(terrain, FindLadders(terrain, geometry), costs,
-                                             options);
+  LayeredGridOptions o = options;
+  o.sole_inradius = std::min(geometry.sole_half.x(), geometry.sole_half.y());
+  o.biped_reach = 0.5 * kMaxFeetSeparation;
+  o.kneel_reach = (0.5 * (geometry.crawl_sole[0] + geometry.crawl_sole[1])).norm();
+  return std::make_shared<const LayeredGrid>(terrain, FindLadders(terrain, geometry), costs, o);
 }
 
 std::shared_ptr<const GoalHeuristicGrids> MakeGoalHeuristicGrids(
@@ -102,9 +105,10 @@ std::shared_ptr<const GoalHeuristicGrids> MakeGoalHeuristicGrids(
           c.mount_time + RungsToTop(gr.ladders()[e.ladder]) * c.rung_time + c.dismount_time;
       return std::max(climb, e.length / c.max_speed);
     }
-    const bool slow = (gr.flags(from) & LayeredGrid::kCrawlCore) &&
-                      (gr.flags(e.to) & LayeredGrid::kCrawlCore) && e.ladder < 0;
-    return e.length / (slow ? c.max_crawl_speed : c.max_speed);
+    // Only crawl poses can be where no feet midpoint can be: the slow speed of the cost field.
+    const bool slow = (gr.flags(from) & LayeredGrid::kNoBiped) &&
+                      (gr.flags(e.to) & LayeredGrid::kNoBiped) && e.ladder < 0;
+    return e.length / (slow ? gr.no_biped_speed() : c.max_speed);
   };
   // Standing edges of the guiding fields: walking 0.35 m/s, stairs 0.125 m/s, ladder links
   // their climb; crawl-only zones are reached only through the crawling layer.
@@ -164,7 +168,7 @@ double GoalHeuristicGrids::AnchorAt(const Eigen::Vector3d& p) const {
   if (!std::isfinite(d)) return kInf;
   const double diag = std::sqrt(2.0) * grid->cell();
   const double v_start =
-      (grid->flags(n) & LayeredGrid::kCrawlCore) ? costs.max_crawl_speed : costs.max_speed;
+      (grid->flags(n) & LayeredGrid::kNoBiped) ? grid->no_biped_speed() : costs.max_speed;
   // Snapping: the point is this far from its node (the grid bounds paths from node centres),
   // and the goal region's boundary at most one cell from the nearest goal node.
   const double snap = (grid->NodePosition(n) - p).head<2>().norm();

@@ -79,8 +79,11 @@ std::optional<CrawlState> Transitions::CrawlLadderStance(const CrawlState& from,
   if (!s) return std::nullopt;
   s->special = CrawlSpecial::kLadderStance;
   s->ladder = static_cast<std::int8_t>(l);
-  *cost = std::max(costs_.crawl_move_time * 2.0,
-                   biped_->LowerBoundTime(ref, crawl_->Reference(*s)));
+  // The crawl shuffles its COM to the stance at crawling speed (and the anchor charges that
+  // speed where only crawl poses can be, docs/planner.md "Admissibility").
+  const double shift = (crawl_->Reference(*s) - ref).norm() / costs_.max_crawl_speed;
+  *cost = std::max({costs_.crawl_move_time * 2.0, shift,
+                    biped_->LowerBoundTime(ref, crawl_->Reference(*s))});
   return s;
 }
 

@@ -89,3 +89,66 @@ inline void AddLadder(WorldModel* w, double x0, double x1, double y, double z0, 
 }
 
 }  // namespace hmp::planner::testing
+
+namespace hmp::planner::testing {
+
+// A frame on the floor: origin (ox, oy), x axis at heading yaw. Builds the world geometry of
+// the turned and moved worlds below (so a test can check that nothing depends on the axes).
+struct Frame2 {
+  double ox = 0.0, oy = 0.0, yaw = 0.0;
+  Eigen::Vector2d Point(double u, double v) const {
+    return Eigen::Vector2d(ox, oy) + Eigen::Rotation2Dd(yaw) * Eigen::Vector2d(u, v);
+  }
+};
+
+// An upright box of half extents (hu, hv, hz) centred at (u, v, cz) in the frame, turned with it.
+inline Shape FrameBox(const Frame2& f, double u, double v, double cz, double hu, double hv,
+                      double hz) {
+  Shape s;
+  s.type = ShapeType::kBox;
+  const Eigen::Vector2d c = f.Point(u, v);
+  s.position = {c.x(), c.y(), cz};
+  s.rotation = Eigen::AngleAxisd(f.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  s.size = {hu, hv, hz};
+  return s;
+}
+
+// The crawl passage of worlds/crawl.xml, in frame f: a floor (plane patch) u in [-3, 5],
+// v in [-3, 3]; a passage u in [0, 2.5] between walls with inner faces at v = +-0.8 (1.1 m
+// high) under a ceiling slab at z in [ceiling_z, ceiling_z + 0.1] that covers the walls; a
+// crawl-only zone on the passage floor; a front wall (u in [-0.2, 0], |v| in [1, 3], 2 m high)
+// that leaves the passage the only way from u < 0 to u > 2.5.
+inline WorldModel CeilingPassageWorld(const Frame2& f, double ceiling_z = 1.0) {
+  WorldModel w;
+  Surface floor;
+  floor.name = "floor";
+  floor.area.center = f.Point(1.0, 0.0);
+  floor.area.half_extents = {4.0, 3.0};
+  floor.area.yaw = f.yaw;
+  floor.top_z = 0.0;
+  floor.shape.type = ShapeType::kPlane;
+  floor.shape.position = {floor.area.center.x(), floor.area.center.y(), 0.0};
+  floor.shape.rotation = Eigen::AngleAxisd(f.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  floor.shape.size = {4.0, 3.0, 0.0};
+  w.supports.push_back(floor);
+  w.collision_geometry.push_back({"floor", SemanticClass::kSupport, floor.shape});
+  auto obstacle = [&w](const std::string& name, const Shape& s) {
+    w.obstacles.push_back({name, s});
+    w.collision_geometry.push_back({name, SemanticClass::kObstacle, s});
+  };
+  obstacle("wall_left", FrameBox(f, 1.25, 0.9, 0.55, 1.25, 0.1, 0.55));
+  obstacle("wall_right", FrameBox(f, 1.25, -0.9, 0.55, 1.25, 0.1, 0.55));
+  obstacle("ceiling", FrameBox(f, 1.25, 0.0, ceiling_z + 0.05, 1.25, 1.0, 0.05));
+  obstacle("front_left", FrameBox(f, -0.1, 2.0, 1.0, 0.1, 1.0, 1.0));
+  obstacle("front_right", FrameBox(f, -0.1, -2.0, 1.0, 0.1, 1.0, 1.0));
+  CrawlZone zone;
+  zone.name = "passage";
+  zone.area.center = f.Point(1.25, 0.0);
+  zone.area.half_extents = {1.25, 0.8};
+  zone.area.yaw = f.yaw;
+  zone.z_max = 0.01;
+  w.crawl_zones.push_back(zone);
+  return w;
+}
+
+}  // namespace hmp::planner::testing
