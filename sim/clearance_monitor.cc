@@ -24,14 +24,17 @@ double HalfExtentAlong(const mjModel* m, const mjData* d, int g, const Eigen::Ve
   const Eigen::Vector3d local = GeomRotation(d, g).transpose() * u;  // u in the geom's frame
   const mjtNum* size = m->geom_size + 3 * g;
   switch (m->geom_type[g]) {
-    case mjGEOM_SPHERE: return size[0];
-    case mjGEOM_CAPSULE: return std::abs(local.z()) * size[1] + size[0];
+    case mjGEOM_SPHERE:
+      return size[0];
+    case mjGEOM_CAPSULE:
+      return std::abs(local.z()) * size[1] + size[0];
     case mjGEOM_CYLINDER:
       return std::abs(local.z()) * size[1] + size[0] * local.head<2>().norm();
     case mjGEOM_BOX:
       return std::abs(local.x()) * size[0] + std::abs(local.y()) * size[1] +
              std::abs(local.z()) * size[2];
-    default: return m->geom_rbound[g];  // meshes, ellipsoids: the bounding sphere
+    default:
+      return m->geom_rbound[g];  // meshes, ellipsoids: the bounding sphere
   }
 }
 
@@ -39,11 +42,16 @@ double HalfExtentAlong(const mjModel* m, const mjData* d, int g, const Eigen::Ve
 std::shared_ptr<fcl::CollisionGeometryd> FclShape(const mjModel* m, int g) {
   const mjtNum* s = m->geom_size + 3 * g;
   switch (m->geom_type[g]) {
-    case mjGEOM_BOX: return std::make_shared<fcl::Boxd>(2 * s[0], 2 * s[1], 2 * s[2]);
-    case mjGEOM_CAPSULE: return std::make_shared<fcl::Capsuled>(s[0], 2 * s[1]);
-    case mjGEOM_CYLINDER: return std::make_shared<fcl::Cylinderd>(s[0], 2 * s[1]);
-    case mjGEOM_SPHERE: return std::make_shared<fcl::Sphered>(s[0]);
-    default: return nullptr;
+    case mjGEOM_BOX:
+      return std::make_shared<fcl::Boxd>(2 * s[0], 2 * s[1], 2 * s[2]);
+    case mjGEOM_CAPSULE:
+      return std::make_shared<fcl::Capsuled>(s[0], 2 * s[1]);
+    case mjGEOM_CYLINDER:
+      return std::make_shared<fcl::Cylinderd>(s[0], 2 * s[1]);
+    case mjGEOM_SPHERE:
+      return std::make_shared<fcl::Sphered>(s[0]);
+    default:
+      return nullptr;
   }
 }
 
@@ -69,7 +77,9 @@ struct ClearanceMonitor::Shapes {
 
 nlohmann::json Approach::ToJson() const {
   if (!found()) return nullptr;
-  return {{"distance", distance}, {"time", time}, {"robot_body", robot_body},
+  return {{"distance", distance},
+          {"time", time},
+          {"robot_body", robot_body},
           {"world_geom", world_geom}};
 }
 
@@ -79,8 +89,12 @@ nlohmann::json Extent::ToJson() const {
 }
 
 nlohmann::json SweepExtent::ToJson() const {
-  return {{"walking", {{"legs", walking_legs.ToJson()}, {"upper", walking_upper.ToJson()}}},
-          {"crawling", {{"legs", crawling_legs.ToJson()}, {"upper", crawling_upper.ToJson()}}}};
+  auto mode = [](const Extent& legs, const Extent& arms, const Extent& trunk) {
+    return nlohmann::json{
+        {"legs", legs.ToJson()}, {"arms", arms.ToJson()}, {"trunk", trunk.ToJson()}};
+  };
+  return {{"walking", mode(walking_legs, walking_arms, walking_trunk)},
+          {"crawling", mode(crawling_legs, crawling_arms, crawling_trunk)}};
 }
 
 ClearanceMonitor::ClearanceMonitor(const mjModel* model, const RobotIndex& index, double range)
@@ -99,10 +113,12 @@ ClearanceMonitor::ClearanceMonitor(const mjModel* model, const RobotIndex& index
     shapes_->obstacle.push_back(m->nuser_geom > 0 &&
                                 std::lround(m->geom_user[g * m->nuser_geom]) == obstacle_code);
   }
-  is_leg_.assign(m->nbody, false);
+  part_.assign(m->nbody, Part::kTrunk);
   for (int b = 0; b < m->nbody; ++b) {
     const std::string n = GeomOrBodyName(m, mjOBJ_BODY, b);
-    is_leg_[b] = n.rfind("left_leg", 0) == 0 || n.rfind("right_leg", 0) == 0;
+    auto starts = [&n](const char* prefix) { return n.rfind(prefix, 0) == 0; };
+    if (starts("left_leg") || starts("right_leg")) part_[b] = Part::kLeg;
+    if (starts("left_arm") || starts("right_arm")) part_[b] = Part::kArm;
   }
 }
 
@@ -154,7 +170,7 @@ void ClearanceMonitor::Sample(const mjData* d, planner::Representation mode) {
 void ClearanceMonitor::SampleSweep(const mjData* d, planner::Representation mode) {
   const mjModel* m = model_;
   Eigen::Vector3d origin, forward;
-  Extent *legs, *upper;
+  Extent *legs, *arms, *trunk;
   if (mode == planner::Representation::kBiped) {
     const int left = index_.sole_site[LimbIndex(Limb::kLeftLeg)];
     const int right = index_.sole_site[LimbIndex(Limb::kRightLeg)];
@@ -164,13 +180,15 @@ void ClearanceMonitor::SampleSweep(const mjData* d, planner::Representation mode
     forward = {d->site_xmat[9 * left] + d->site_xmat[9 * right],
                d->site_xmat[9 * left + 3] + d->site_xmat[9 * right + 3], 0.0};
     legs = &sweep_.walking_legs;
-    upper = &sweep_.walking_upper;
+    arms = &sweep_.walking_arms;
+    trunk = &sweep_.walking_trunk;
   } else if (mode == planner::Representation::kCrawl) {
     const int root = index_.root_body;
     origin = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * root);
     forward = {d->xmat[9 * root + 2], d->xmat[9 * root + 5], 0.0};  // torso z axis
     legs = &sweep_.crawling_legs;
-    upper = &sweep_.crawling_upper;
+    arms = &sweep_.crawling_arms;
+    trunk = &sweep_.crawling_trunk;
   } else {
     return;
   }
@@ -181,7 +199,8 @@ void ClearanceMonitor::SampleSweep(const mjData* d, planner::Representation mode
     const Eigen::Vector3d c = GeomPosition(d, r.id) - origin;
     const double along = HalfExtentAlong(m, d, r.id, forward);
     const double across = HalfExtentAlong(m, d, r.id, leftward);
-    Extent* e = is_leg_[m->geom_bodyid[r.id]] ? legs : upper;
+    const Part part = part_[m->geom_bodyid[r.id]];
+    Extent* e = part == Part::kLeg ? legs : part == Part::kArm ? arms : trunk;
     e->forward = std::max(e->forward, c.dot(forward) + along);
     e->back = std::max(e->back, -c.dot(forward) + along);
     e->left = std::max(e->left, c.dot(leftward) + across);

@@ -14,8 +14,8 @@
 // And the robot's sweep in the frame of the mode it is in: walking, origin the midpoint of the leg
 // soles and x the mean heading of the two soles; crawling, origin the COM and x where the torso
 // lies (its z axis). How far its collision geoms reached forward, back and to either side over
-// the run, for the legs and for the rest (torso, head, arms) apart: what the planner's body boxes
-// must contain.
+// the run, for the legs, the arms and the trunk (torso and head) apart: what the planner's body
+// boxes must contain.
 
 #include <mujoco/mujoco.h>
 
@@ -45,7 +45,7 @@ struct Extent {
   nlohmann::json ToJson() const;
 };
 struct SweepExtent {
-  Extent walking_legs, walking_upper, crawling_legs, crawling_upper;
+  Extent walking_legs, walking_arms, walking_trunk, crawling_legs, crawling_arms, crawling_trunk;
   nlohmann::json ToJson() const;
 };
 
@@ -70,7 +70,8 @@ class ClearanceMonitor {
   const RobotIndex& index_;
   double range_;
   std::unique_ptr<Shapes> shapes_;
-  std::vector<bool> is_leg_;  // by body id: a leg link
+  enum class Part { kTrunk, kLeg, kArm };
+  std::vector<Part> part_;  // by body id
   Approach obstacle_;
   Approach body_;
   SweepExtent sweep_;

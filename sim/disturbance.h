@@ -14,8 +14,8 @@ namespace hmp::sim {
 
 // A force on the torso's centre of mass, world frame, during [time, time + duration).
 struct Push {
-  double time = 0.0;      // s of simulated time
-  double duration = 0.2;  // s
+  double time = 0.0;                                // s of simulated time
+  double duration = 0.2;                            // s
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  // N
   nlohmann::json ToJson() const;
 };

@@ -68,6 +68,51 @@ std::string StartKeyframe(const ExecuteOptions& o, const planner::HybridPath& pa
   return "stand";
 }
 
+// Where a walking path's start puts the robot: the first waypoint's pivot sole (the foot that
+// stays put while the other makes the first step), its position and heading on the ground.
+struct GroundPose {
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();
+  double yaw = 0.0;
+};
+
+// nullopt unless the path starts walking: a crawl, ladder or full-body path's first waypoint is
+// its first target, not where the robot stands.
+std::optional<GroundPose> PathStartPose(const planner::HybridPath& path) {
+  const planner::Segment& first = path.segments.front();
+  if (!first.Holds<planner::FootstepWaypoint>()) return std::nullopt;
+  const planner::FootstepWaypoint& w = first.As<planner::FootstepWaypoint>().front();
+  const planner::FootPose& pivot = w.pivot == planner::Foot::kLeft ? w.left : w.right;
+  return GroundPose{{pivot.x, pivot.y}, pivot.yaw};
+}
+
+// The same measure of the robot as it stands in the simulation.
+GroundPose MeasuredPose(const Simulation& sim, const planner::HybridPath& path) {
+  const mjData* d = sim.data();
+  const planner::Segment& first = path.segments.front();
+  const bool left = first.As<planner::FootstepWaypoint>().front().pivot == planner::Foot::kLeft;
+  const int site = sim.robot().sole_site[LimbIndex(left ? Limb::kLeftLeg : Limb::kRightLeg)];
+  return {{d->site_xpos[3 * site], d->site_xpos[3 * site + 1]},
+          std::atan2(d->site_xmat[9 * site + 3], d->site_xmat[9 * site])};
+}
+
+// Starts the run where the path starts: the keyframe's posture moved over the floor (a rigid
+// move about the vertical, before the first step) so that it stands as the path's first waypoint
+// says. A plan from (3, 2, heading 1.2) executes from there, not from the keyframe's origin; a
+// path that starts where the keyframe stands (the fixtures) is left exactly as it is.
+void PlaceAtPathStart(const planner::HybridPath& path, Simulation* sim, Eigen::Vector3d* moved) {
+  *moved = Eigen::Vector3d::Zero();
+  const std::optional<GroundPose> target = PathStartPose(path);
+  if (!target) return;
+  const GroundPose now = MeasuredPose(*sim, path);
+  const double dyaw = std::remainder(target->yaw - now.yaw, 2 * kPi);
+  const Eigen::Vector2d root = sim->TorsoPosition().head<2>();
+  const Eigen::Vector2d turned = root + Eigen::Rotation2Dd(dyaw) * (now.point - root);
+  const Eigen::Vector2d shift = target->point - turned;
+  if (shift.norm() < 2e-3 && std::abs(dyaw) < 2e-3) return;
+  sim->OffsetRootAtStart(shift.x(), shift.y(), dyaw);
+  *moved = {shift.x(), shift.y(), dyaw};
+}
+
 }  // namespace
 
 nlohmann::json Perturbation::ToJson() const {
@@ -119,6 +164,8 @@ nlohmann::json ExecuteResult::ToJson() const {
       {"frames", frames},
       {"hold_duration", hold_duration},
       {"pushes", pushes_json},
+      {"start_placement",
+       {{"dx", start_placement.x()}, {"dy", start_placement.y()}, {"dyaw", start_placement.z()}}},
       {"clearance",
        {{"obstacle", clearance_obstacle.ToJson()},
         {"body", clearance_body.ToJson()},
@@ -206,6 +253,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   result.pushes = options.pushes;
   result.keyframe = StartKeyframe(options, path);
   sim.ResetToKeyframe(result.keyframe);
+  PlaceAtPathStart(path, &sim, &result.start_placement);
   if (options.seed) {
     std::vector<double> gains;
     result.perturbation = DrawPerturbation(*options.seed, kNumActuatedJoints, &gains);
@@ -348,8 +396,8 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
       result.fall_reason = fall.reason;
       result.fall_time = sim.time();
       result.reason = controllers::reason::kFell;
-      result.message = "fell at t=" + std::to_string(sim.time()) + " s (" + fall.reason +
-                       fall.detail + ")";
+      result.message =
+          "fell at t=" + std::to_string(sim.time()) + " s (" + fall.reason + fall.detail + ")";
       spdlog::warn("{}", result.message);
       break;
     }
@@ -373,9 +421,8 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
           "ap {:.3f} contacts {} {} {} {}",
           d->site_xpos[3 * ls], d->site_xpos[3 * ls + 1], d->site_xpos[3 * ls + 2],
           d->site_xpos[3 * rs], d->site_xpos[3 * rs + 1], d->site_xpos[3 * rs + 2],
-          ref[2] - st.q[2], ref[3] - st.q[3], ref[4] - st.q[4],
-          st.contacts[0].in_contact, st.contacts[1].in_contact, st.contacts[2].in_contact,
-          st.contacts[3].in_contact);
+          ref[2] - st.q[2], ref[3] - st.q[3], ref[4] - st.q[4], st.contacts[0].in_contact,
+          st.contacts[1].in_contact, st.contacts[2].in_contact, st.contacts[3].in_contact);
     }
     record();
     if (sim.time() > budget) {

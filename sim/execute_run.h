@@ -5,6 +5,10 @@
 // sim/fall_detector.h, the outcome by sim/execution_judge.h (the path finished, the robot held
 // still, at the last waypoint, with the latches it asks for, at the path's goal if it has one).
 //
+// A walking path starts the run where it starts: the keyframe's posture is moved over the floor
+// (before the first step) so that its pivot sole stands where the first waypoint's does;
+// reported as `start_placement`.
+//
 // Seeded perturbations (RunExecute with `seed`), all applied before the first step and reported:
 // the initial pose (x, y +-2 cm, yaw +-3 degrees, at reset), friction of every geom (one factor in
 // +-20%) and every actuator's gain (independent factors in +-10%, kp and the matching bias term).
@@ -66,6 +70,7 @@ struct ExecuteResult {
   std::optional<double> goal_distance;  // m, COM xy to the path's goal; none without a goal
   double hold_duration = 0.0;           // s from the path's end to the verdict
   std::vector<Push> pushes;             // the declared disturbances of this run
+  Eigen::Vector3d start_placement = Eigen::Vector3d::Zero();  // dx, dy, dyaw moved to the start
   Approach clearance_obstacle;          // closest approach to class obstacle (clearance_monitor.h)
   Approach clearance_body;              // closest approach of a non-effector body to the world
   SweepExtent sweep;                    // the robot's extent in its stance frame

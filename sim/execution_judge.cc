@@ -110,7 +110,8 @@ double ExecutionJudge::ErrorToLastWaypoint(std::string* measure) const {
       *measure = "max_hook_site_error";
       double e = 0.0;
       for (int l = 0; l < kNumLimbs; ++l) {
-        e = std::max(e, (SitePosition(d, sim_.robot().hook_site[l]) - w.targets[l].position).norm());
+        e = std::max(e,
+                     (SitePosition(d, sim_.robot().hook_site[l]) - w.targets[l].position).norm());
       }
       return e;
     }
@@ -126,9 +127,12 @@ double ExecutionJudge::ErrorToLastWaypoint(std::string* measure) const {
 double ExecutionJudge::ToleranceOfLastWaypoint() const {
   switch (path_.segments.back().representation()) {
     case Representation::kBiped:
-    case Representation::kCrawl: return options_.goal_tolerance;
-    case Representation::kLadder: return options_.ladder_goal_tolerance;
-    case Representation::kFullBody: return options_.fullbody_goal_tolerance;
+    case Representation::kCrawl:
+      return options_.goal_tolerance;
+    case Representation::kLadder:
+      return options_.ladder_goal_tolerance;
+    case Representation::kFullBody:
+      return options_.fullbody_goal_tolerance;
   }
   return options_.goal_tolerance;
 }
@@ -154,8 +158,7 @@ bool ExecutionJudge::SolesOnGoalSupport(const PathGoal& goal, std::string* why) 
     const Eigen::Vector3d p = SitePosition(sim_.data(), sim_.robot().sole_site[LimbIndex(leg)]);
     const auto support = world_.SupportHeightAt(p.x(), p.y(), 0.0, p.z() + 0.1);
     const double tol = options_.goal_support_tolerance;
-    if (!support || std::abs(*support - goal.position.z()) > tol ||
-        p.z() - *support > tol) {
+    if (!support || std::abs(*support - goal.position.z()) > tol || p.z() - *support > tol) {
       *why = std::string(kLimbNames[LimbIndex(leg)]) + " sole at z=" + Metres(p.z()) +
              " is not on the goal's support (goal z=" + Metres(goal.position.z()) + ")";
       return false;
@@ -178,8 +181,8 @@ Verdict ExecutionJudge::Judge(const HookLatch* latch) const {
     v.message = "the path's goal '" + unknown + "' is not a goal of this world";
   } else if (v.error_to_last_waypoint > tolerance) {
     v.reason = reason::kTrackingError;
-    v.message = v.error_measure + " error " + Metres(v.error_to_last_waypoint) + " > " +
-                Metres(tolerance);
+    v.message =
+        v.error_measure + " error " + Metres(v.error_to_last_waypoint) + " > " + Metres(tolerance);
   } else if (!LatchesAsAsked(latch, &why)) {
     v.reason = reason::kLatchFailed;
     v.message = why;

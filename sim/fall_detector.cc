@@ -19,10 +19,16 @@ FallCriteria FallCriteriaFor(Representation mode, const Eigen::Quaterniond& refe
   FallCriteria criteria;
   criteria.reference = reference;
   switch (mode) {
-    case Representation::kBiped: criteria.min_torso_clearance = 0.45; break;
+    case Representation::kBiped:
+      criteria.min_torso_clearance = 0.45;
+      break;
     case Representation::kCrawl:
-    case Representation::kLadder: criteria.min_torso_clearance = 0.30; break;
-    case Representation::kFullBody: criteria.min_torso_clearance = 0.20; break;
+    case Representation::kLadder:
+      criteria.min_torso_clearance = 0.30;
+      break;
+    case Representation::kFullBody:
+      criteria.min_torso_clearance = 0.20;
+      break;
   }
   return criteria;
 }
@@ -36,7 +42,8 @@ Eigen::Quaterniond ModeReference(Representation mode) {
 
 FallCriteria FallCriteriaForKeyframe(const Simulation& sim) {
   // Lying forward on all fours, the torso's z axis is near horizontal.
-  const Representation mode = sim.TorsoTilt() > 0.8 ? Representation::kCrawl : Representation::kBiped;
+  const Representation mode =
+      sim.TorsoTilt() > 0.8 ? Representation::kCrawl : Representation::kBiped;
   return FallCriteriaFor(mode, sim.TorsoOrientation());
 }
 

@@ -1,8 +1,8 @@
 #include "planner/adaptive/adaptive_planner.h"
 
 #include <chrono>
-#include <ctime>
 #include <cmath>
+#include <ctime>
 #include <sstream>
 
 #include "planner/kinematics/robot_model.h"
@@ -25,24 +25,81 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 const char* ToString(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kSuccess: return "success";
-    case PlanStatus::kNoPathExists: return "no_path_exists";
-    case PlanStatus::kTimeLimit: return "time_limit";
-    case PlanStatus::kInvalidStart: return "invalid_start";
-    case PlanStatus::kInvalidGoal: return "invalid_goal";
-    case PlanStatus::kInvalidWorld: return "invalid_world";
+    case PlanStatus::kSuccess:
+      return "success";
+    case PlanStatus::kNoPathExists:
+      return "no_path_exists";
+    case PlanStatus::kTimeLimit:
+      return "time_limit";
+    case PlanStatus::kInvalidStart:
+      return "invalid_start";
+    case PlanStatus::kInvalidGoal:
+      return "invalid_goal";
+    case PlanStatus::kInvalidWorld:
+      return "invalid_world";
+    case PlanStatus::kInvalidOptions:
+      return "invalid_options";
   }
   return "unknown";
 }
 
 int ExitCode(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kSuccess: return 0;
+    case PlanStatus::kSuccess:
+      return 0;
     case PlanStatus::kNoPathExists:
-    case PlanStatus::kTimeLimit: return 1;
-    default: return 2;
+    case PlanStatus::kTimeLimit:
+      return 1;
+    default:
+      return 2;
   }
 }
+
+namespace {
+
+// Checks what enters the planner before anything is discretised: converting a NaN or a huge
+// number to a lattice cell is undefined behaviour. Positions must lie in the world's bounds
+// (grown by 1 m); a start or goal outside them cannot be on a support anyway.
+bool CheckQuery(const WorldModel& world, const PlanQuery& q, const PlannerOptions& o,
+                PlanResult* result) {
+  auto refuse = [result](PlanStatus status, const std::string& message) {
+    result->status = status;
+    result->message = message;
+    return false;
+  };
+  if (!std::isfinite(o.time_limit) || o.time_limit < 0.0) {
+    return refuse(PlanStatus::kInvalidOptions,
+                  "time limit " + std::to_string(o.time_limit) + " s: must be a number >= 0");
+  }
+  if (o.max_expansions && *o.max_expansions < 0) {
+    return refuse(PlanStatus::kInvalidOptions, "expansion budget must be >= 0");
+  }
+  if (!(o.w1 >= 1.0 && o.w2 >= 1.0 && std::isfinite(o.w1) && std::isfinite(o.w2))) {
+    return refuse(PlanStatus::kInvalidOptions, "heuristic weights w1, w2 must be finite and >= 1");
+  }
+  Eigen::AlignedBox3d bounds = world.Bounds();
+  bounds.extend(bounds.min() - Eigen::Vector3d::Ones())
+      .extend(bounds.max() + Eigen::Vector3d::Ones());
+  std::ostringstream where;
+  where << "the world's bounds grown by 1 m, x in [" << bounds.min().x() << ", " << bounds.max().x()
+        << "], y in [" << bounds.min().y() << ", " << bounds.max().y() << "]";
+  if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.yaw) ||
+      std::abs(q.yaw) > 1e3 || !bounds.contains(Eigen::Vector3d(q.x, q.y, bounds.center().z()))) {
+    std::ostringstream m;
+    m << "start (" << q.x << ", " << q.y << ", yaw " << q.yaw
+      << "): must be finite, yaw within +-1000 rad, and inside " << where.str();
+    return refuse(PlanStatus::kInvalidStart, m.str());
+  }
+  if (q.goal_name.empty() && (!q.goal_position.allFinite() || !bounds.contains(q.goal_position))) {
+    std::ostringstream m;
+    m << "goal (" << q.goal_position.transpose() << "): must be finite and inside " << where.str()
+      << " (z too)";
+    return refuse(PlanStatus::kInvalidGoal, m.str());
+  }
+  return true;
+}
+
+}  // namespace
 
 AdaptivePlanner::AdaptivePlanner(const WorldModel& world, const RobotModel* robot, CostModel costs)
     : world_(world),
@@ -67,6 +124,7 @@ PlanResult AdaptivePlanner::Plan(const PlanQuery& query, const PlannerOptions& o
   const auto start_time = std::chrono::steady_clock::now();
   const double cpu_start = ThreadCpuSeconds();
   PlanResult result;
+  if (!CheckQuery(world_, query, options, &result)) return result;
   if (world_.supports.empty() && world_.stair_treads.empty()) {
     result.status = PlanStatus::kInvalidWorld;
     result.message = "the world has no support surface (no geom of class support or stair)";
@@ -80,8 +138,8 @@ PlanResult AdaptivePlanner::Plan(const PlanQuery& query, const PlannerOptions& o
       std::string known;
       for (const auto& [name, unused] : world_.goals) known += (known.empty() ? "" : ", ") + name;
       result.status = PlanStatus::kInvalidGoal;
-      result.message = "unknown goal '" + query.goal_name + "'; the world has: " +
-                       (known.empty() ? "(none)" : known);
+      result.message = "unknown goal '" + query.goal_name +
+                       "'; the world has: " + (known.empty() ? "(none)" : known);
       return result;
     }
     goal.position = it->second;
@@ -131,9 +189,15 @@ PlanResult AdaptivePlanner::Plan(const PlanQuery& query, const PlannerOptions& o
   result.generated = stats.generated;
   result.message = found.message;
   switch (found.status) {
-    case SearchStatus::kSuccess: result.status = PlanStatus::kSuccess; break;
-    case SearchStatus::kNoPathExists: result.status = PlanStatus::kNoPathExists; break;
-    default: result.status = PlanStatus::kTimeLimit; break;
+    case SearchStatus::kSuccess:
+      result.status = PlanStatus::kSuccess;
+      break;
+    case SearchStatus::kNoPathExists:
+      result.status = PlanStatus::kNoPathExists;
+      break;
+    default:
+      result.status = PlanStatus::kTimeLimit;
+      break;
   }
   if (found.ok()) {
     result.cost = found.cost;
@@ -145,8 +209,11 @@ PlanResult AdaptivePlanner::Plan(const PlanQuery& query, const PlannerOptions& o
       if (result.modes.empty() || result.modes.back() != mode) result.modes.push_back(mode);
     }
     result.path.metadata.planner_info = {
-        {"planner", "mr_mha_star phase 1"}, {"w1", options.w1},       {"w2", options.w2},
-        {"cost_s", found.cost},             {"expansions", stats.expansions},
+        {"planner", "mr_mha_star phase 1"},
+        {"w1", options.w1},
+        {"w2", options.w2},
+        {"cost_s", found.cost},
+        {"expansions", stats.expansions},
         {"suboptimality_bound", stats.suboptimality_bound},
         // The goal region the path was planned to, for judging an execution against it.
         {"goal",

@@ -36,6 +36,7 @@ enum class PlanStatus {
   kInvalidStart,
   kInvalidGoal,
   kInvalidWorld,
+  kInvalidOptions,  // a budget or weight that is negative, not a number, or out of range
 };
 const char* ToString(PlanStatus status);  // "success", "no_path_exists", ...
 // CLI exit code convention: 0 success, 1 no plan (no path, time limit), 2 bad input.

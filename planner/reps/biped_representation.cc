@@ -4,10 +4,7 @@
 #include <cmath>
 
 namespace hmp::planner {
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 BipedRepresentation::BipedRepresentation(const Terrain& terrain, const RobotGeometry& geometry,
                                          const CostModel& costs)
@@ -77,7 +74,13 @@ bool BipedRepresentation::BodyFree(const BipedState& s) const {
   const double c = trig.cos[half_bin], sn = trig.sin[half_bin];
   const Eigen::Vector2d& body = geometry_.stand_body_half;
   const Eigen::Vector2d& torso = geometry_.stand_torso_half;
-  return terrain_.BoxFree(mid.head<2>(), c, sn, -body, body, z_lo, z_hi, /*include_bars=*/false) &&
+  auto body_free_at = [&](const Eigen::Vector2d& centre) {
+    return terrain_.BoxFree(centre, c, sn, -body, body, z_lo, z_hi, /*include_bars=*/false);
+  };
+  // The swing into the state carried the body over the pivot sole; a start (or the stance after
+  // standing up or dismounting) was not reached by a swing.
+  if (!s.free_pivot && !body_free_at(s.Foot(s.pivot).head<2>())) return false;
+  return body_free_at(mid.head<2>()) &&
          terrain_.BoxFree(mid.head<2>(), c, sn, -torso, torso, z_lo, z_hi, /*include_bars=*/true);
 }
 
@@ -149,8 +152,7 @@ std::optional<BipedState> BipedRepresentation::Apply(const BipedState& s, int mo
   n.special = BipedSpecial::kNone;
   n.ladder = -1;
   if (FromCell(std::abs(n.z[moving] - n.z[stay])) > kMaxStepHeight) return std::nullopt;
-  const double separation =
-      std::hypot(FromCell(n.x[0] - n.x[1]), FromCell(n.y[0] - n.y[1]));
+  const double separation = std::hypot(FromCell(n.x[0] - n.x[1]), FromCell(n.y[0] - n.y[1]));
   if (separation > kMaxFeetSeparation) return std::nullopt;
   if (!BodyFree(n)) return std::nullopt;
   const bool flat = n.z[moving] == n.z[stay] && n.z[moving] == s.z[moving];

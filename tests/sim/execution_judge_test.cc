@@ -3,6 +3,8 @@
 // fails, an unknown goal never succeeds, a crawl turned in place is no fall, and a collapsing
 // robot is not "held still".
 
+#include "sim/execution_judge.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include "planner/path/path_json.h"
 #include "sim/disturbance.h"
 #include "sim/execute_run.h"
-#include "sim/execution_judge.h"
 #include "sim/fall_detector.h"
 #include "sim/world_loader.h"
 #include "tests/support/test_paths.h"
@@ -147,7 +148,8 @@ TEST(ExecutionJudgeTest, CollapsingRobotIsNotHeldStill) {
   Simulation sim = Simulation::FromFile(test::SourcePath("worlds/flat.xml"));
   sim.ResetToKeyframe("stand");
   for (int i = 0; i < sim.model()->nu; ++i) sim.mutable_model()->actuator_gainprm[mjNGAIN * i] = 0;
-  for (int i = 0; i < sim.model()->nu; ++i) sim.mutable_model()->actuator_biasprm[mjNBIAS * i + 1] = 0;
+  for (int i = 0; i < sim.model()->nu; ++i)
+    sim.mutable_model()->actuator_biasprm[mjNBIAS * i + 1] = 0;
   const planner::WorldModel world = LoadWorldModel(sim.model());
   const planner::HybridPath path = Fixture("walk_3m");
   JudgeOptions options;

@@ -66,15 +66,15 @@ TEST_P(PlannedWalkTest, PlansAndExecutes) {
   ::testing::Test::RecordProperty("error_m", std::to_string(r.error_to_last_waypoint));
 }
 
-INSTANTIATE_TEST_SUITE_P(FlatGoals, PlannedWalkTest,
-                         ::testing::Values(PlannedWalk{2.0, 2.0}, PlannedWalk{3.0, -2.0},
-                                           PlannedWalk{-1.0, 0.0}, PlannedWalk{-2.0, 1.0},
-                                           PlannedWalk{-3.0, -3.0}, PlannedWalk{0.0, -2.0},
-                                           // Perturbed starts (x, y +-2 cm, yaw +-3 deg, friction,
-                                           // gains) that put waypoint 0 more than 5 cm from the
-                                           // measured pivot sole: refused before re-anchoring.
-                                           PlannedWalk{-1.0, 0.0, 32u},
-                                           PlannedWalk{-2.0, 1.0, 47u}));
+INSTANTIATE_TEST_SUITE_P(
+    FlatGoals, PlannedWalkTest,
+    ::testing::Values(PlannedWalk{2.0, 2.0, std::nullopt}, PlannedWalk{3.0, -2.0, std::nullopt},
+                      PlannedWalk{-1.0, 0.0, std::nullopt}, PlannedWalk{-2.0, 1.0, std::nullopt},
+                      PlannedWalk{-3.0, -3.0, std::nullopt}, PlannedWalk{0.0, -2.0, std::nullopt},
+                      // Perturbed starts (x, y +-2 cm, yaw +-3 deg, friction,
+                      // gains) that put waypoint 0 more than 5 cm from the
+                      // measured pivot sole: refused before re-anchoring.
+                      PlannedWalk{-1.0, 0.0, 32u}, PlannedWalk{-2.0, 1.0, 47u}));
 
 }  // namespace
 }  // namespace hmp::sim

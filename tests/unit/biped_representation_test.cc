@@ -55,6 +55,28 @@ TEST(BipedRepresentation, StepsStayOnSupportAndOutOfCrawlZones) {
   EXPECT_FALSE(edge);
 }
 
+// A wall face along y = -0.42: standing with the feet midpoint at y = 0 clears it (the body box
+// reaches 0.37 m to the side), but a swing whose pivot is the right sole (y = -0.11) carries the
+// body 0.11 m towards the wall: that state is refused.
+TEST(BipedRepresentation, BodySwaysOverThePivotSole) {
+  WorldModel w = testing::FlatWorld(-1, 1, -1, 1);
+  testing::AddObstacle(&w, "wall", 0.0, -0.52, 1.0, 1.0, 0.1, 1.0);
+  Terrain terrain(w);
+  const RobotGeometry g;
+  BipedRepresentation biped(terrain, g, CostModel{});
+  ASSERT_GT(0.42 - g.stand_body_half.y(), 0.0);         // the midpoint box is clear
+  ASSERT_LT(0.42 - 0.11 - g.stand_body_half.y(), 0.0);  // the right-pivot box is not
+  auto s = biped.MakeState({0.0, 0.11, 0, 0}, {0.0, -0.11, 0, 0}, Foot::kLeft, true);
+  ASSERT_TRUE(s);
+  EXPECT_TRUE(biped.IsValid(*s));  // the start: no swing carried the body there
+  ActionKind kind;
+  double cost;
+  // Moving the left foot keeps the right one as the pivot, beside the wall: refused.
+  EXPECT_FALSE(biped.Apply(*s, kLeft, {0.12, 0.0, false}, &kind, &cost));
+  // Moving the right foot pivots on the left sole, away from the wall: fine.
+  EXPECT_TRUE(biped.Apply(*s, kRight, {0.12, 0.0, false}, &kind, &cost));
+}
+
 TEST(BipedRepresentation, StairStepsAreNotExecutable) {
   WorldModel w = testing::FlatWorld(-1, 2, -1, 1);
   Surface tread = testing::Box("step_1", 0.5, 0.0, 0.15, 0.6, 1.0 / 6.0);
