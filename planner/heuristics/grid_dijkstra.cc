@@ -31,6 +31,12 @@ LayeredGrid::LayeredGrid(const Terrain& terrain, const std::vector<Ladder>& ladd
   // Nodes: every face height whose face reaches into the cell (a superset of where reference
   // points can be, which keeps the anchor a lower bound), unless the cell lies wholly inside a
   // solid just above the face.
+  // Shape::Contains grows boxes per axis (cylinders radially and axially), which reaches at
+  // most sqrt 2 times the margin away. A centre within body_margin of a solid at body_probe is
+  // within reference_clearance - half_diag of a solid point at most body_window higher or lower,
+  // so every point of its cell is within reference_clearance of it: no polyline point there.
+  const double body_margin =
+      std::min(options_.reference_clearance - half_diag, options_.body_window) / std::sqrt(2.0);
   std::vector<float> heights;
   for (int iy = 0; iy < ny_; ++iy) {
     for (int ix = 0; ix < nx_; ++ix) {
@@ -71,6 +77,19 @@ LayeredGrid::LayeredGrid(const Terrain& terrain, const std::vector<Ladder>& ladd
           for (double dz : options_.stand_probes) near_solid = near_solid || near(dz);
           for (double dz : options_.crawl_probes) {
             near_solid_crawling = near_solid_crawling || near(dz);
+          }
+        }
+        if (!blocked && body_margin > 0.0) {
+          const Eigen::Vector3d body(p.x(), p.y(), h + options_.body_probe);
+          for (const CollisionObject& o : world.collision_geometry) {
+            if (o.shape.type == ShapeType::kPlane || o.semantic == SemanticClass::kRung ||
+                o.semantic == SemanticClass::kHandrail) {
+              continue;
+            }
+            if (o.shape.Contains(body, body_margin)) {
+              blocked = true;
+              break;
+            }
           }
         }
         if (blocked) continue;

@@ -37,6 +37,18 @@ struct LayeredGridOptions {
   double biped_reach = 0.25;     // m, kMaxFeetSeparation / 2
   // How far kneeling down or standing up moves the reference point (feet midpoint <-> COM).
   double kneel_reach = 0.31;     // m
+  // Every point of the reference-point polyline (docs/planner.md, admissibility of the anchor)
+  // has a horizontal disc of radius reference_clearance free of solids (bars aside) at every
+  // height within body_window of body_probe above its face: that band lies inside both the
+  // standing and the crawling body box, and the point lies in the union of the body boxes of the
+  // states at its edge's ends (two discs of radius r whose centres are d apart cover the disc of
+  // radius sqrt(r^2 - d^2 / 4) around every point between them). A node whose cell could hold
+  // no such point is dropped. This closes zero-width gaps (two walls touching along an edge)
+  // and the cells along a wall's faces, which otherwise carry the anchor through walls
+  // (issue 8). MakeLayeredGrid sets these from the robot's geometry; 0 disables the test.
+  double reference_clearance = 0.19;  // m
+  double body_probe = 0.69;           // m above the face
+  double body_window = 0.13;          // m, half height of the band
 };
 
 class LayeredGrid {

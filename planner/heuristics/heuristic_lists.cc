@@ -6,6 +6,8 @@
 #include <queue>
 #include <utility>
 
+#include "planner/reps/transitions.h"
+
 namespace hmp::planner {
 namespace {
 
@@ -82,6 +84,25 @@ std::shared_ptr<const LayeredGrid> MakeLayeredGrid(const Terrain& terrain,
   o.sole_inradius = std::min(geometry.sole_half.x(), geometry.sole_half.y());
   o.biped_reach = 0.5 * kMaxFeetSeparation;
   o.kneel_reach = (0.5 * (geometry.crawl_sole[0] + geometry.crawl_sole[1])).norm();
+  // Clearance of the reference polyline (LayeredGridOptions::reference_clearance): r = the
+  // smallest disc around the reference point inside a body box (standing box around the feet
+  // midpoint, crawling box around the COM), d = the farthest an edge of the graph moves the
+  // reference point: a footstep (the moving foot stays within kMaxFeetSeparation of the staying
+  // one before and after, so the midpoint moves <= kMaxFeetSeparation), a ladder stance
+  // (Transitions::kStanceReach), kneeling / standing up (kneel_reach), a crawl move (0.1 m).
+  const double r = std::min({geometry.stand_body_half.minCoeff(), -geometry.crawl_box_min.x(),
+                             -geometry.crawl_box_min.y(), geometry.crawl_box_max.x(),
+                             geometry.crawl_box_max.y()});
+  const double d = std::max({kMaxFeetSeparation, Transitions::kStanceReach, o.kneel_reach, 0.1});
+  o.reference_clearance = std::sqrt(std::max(0.0, r * r - 0.25 * d * d));
+  // The height band inside both bodies on any face: standing from stand_body_bottom above the
+  // lower foot to stand_body_top above the higher (feet within a riser of the face), crawling
+  // from crawl_box_bottom to crawl_box_top above its support.
+  const double lo = std::max(geometry.stand_body_bottom + kMaxStepHeight, geometry.crawl_box_bottom);
+  const double hi = std::min(geometry.stand_body_top - kMaxStepHeight, geometry.crawl_box_top);
+  o.body_probe = 0.5 * (lo + hi);
+  o.body_window = std::max(0.0, 0.5 * (hi - lo));
+  if (hi <= lo) o.reference_clearance = 0.0;
   return std::make_shared<const LayeredGrid>(terrain, FindLadders(terrain, geometry), costs, o);
 }
 

@@ -47,6 +47,31 @@ TEST(CrawlCeiling, GuidingFieldsLeadThroughThePassage) {
   EXPECT_GT(at(*grids->anchor, 1.25, 0.0), 0.9 * crawl_length / grid->no_biped_speed());
 }
 
+// The anchor is not carried past the front wall: the front walls touch the passage walls only
+// along an edge and end at the floor's edge, and grid cells along those faces (and the diagonal
+// past the shared edge) used to give the anchor a way round at walking speed (h0(start) 11 s
+// against the guides' 143 s, which kept every guiding queue suspended). Now its cheapest route
+// is the passage, crawled at crawling speed under the ceiling.
+TEST(CrawlCeiling, AnchorTakesThePassage) {
+  for (const testing::Frame2 f :
+       {testing::Frame2{1.0, 0.0, 0.0}, testing::Frame2{0.37, -1.21, 37.0 * kDeg},
+        testing::Frame2{-2.3, 0.8, 128.0 * kDeg}, testing::Frame2{4.1, 2.6, 251.0 * kDeg}}) {
+    const WorldModel w = testing::CeilingPassageWorld(f);
+    const Terrain terrain(w);
+    auto grid = MakeLayeredGrid(terrain, RobotGeometry{}, CostModel{});
+    GoalRegion goal;
+    const Eigen::Vector2d g = f.Point(4.0, 0.0);
+    goal.position = {g.x(), g.y(), 0.0};
+    auto grids = MakeGoalHeuristicGrids(grid, CostModel{}, goal);
+    const Eigen::Vector2d s = f.Point(-1.0, 0.0);
+    const double h0 = grids->AnchorAt({s.x(), s.y(), 0.0});
+    // At least the 2.5 m under the ceiling less the feet's reach at both ends, crawled.
+    EXPECT_GT(h0, (2.5 - 2 * 0.4) / grid->no_biped_speed() / grids->options.grid_stretch)
+        << "yaw " << f.yaw / kDeg;
+    EXPECT_LE(h0, grids->FieldAt(*grids->nominal, {s.x(), s.y(), 0.0})) << "yaw " << f.yaw / kDeg;
+  }
+}
+
 struct CeilingCase {
   const char* name;
   testing::Frame2 frame;
@@ -55,9 +80,7 @@ struct CeilingCase {
 
 class CrawlCeilingPlan : public ::testing::TestWithParam<CeilingCase> {};
 
-// Disabled: still fails (see docs/planner.md, "Crawl passages under a ceiling": the anchor
-// leaks round the front wall through the half-cell margin of the floor's edge).
-TEST_P(CrawlCeilingPlan, DISABLED_PlansBipedCrawlBiped) {
+TEST_P(CrawlCeilingPlan, PlansBipedCrawlBiped) {
   const CeilingCase& c = GetParam();
   const WorldModel w = testing::CeilingPassageWorld(c.frame);
   const AdaptivePlanner planner(w, /*robot=*/nullptr);

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <tuple>
+
 #include "planner/heuristics/heuristic_lists.h"
 #include "planner/search/weighted_a_star.h"
 #include "tests/unit/planner_test_worlds.h"
@@ -86,6 +89,72 @@ TEST(AnchorHeuristic, NeverExceedsExactCostUpALadder) {
   ExpectAnchorBelowExactCost(&f, start, 200000, reps);
   EXPECT_GE(reps[static_cast<int>(Representation::kLadder)], 4);
   EXPECT_GE(reps[static_cast<int>(Representation::kBiped)], 1);
+}
+
+// A crawl passage under a 1 m ceiling between side walls, closed off by front walls that touch
+// the side walls only along an edge and end at the floor's edge (as in worlds/crawl.xml). From a
+// crawl pose under the ceiling: crawl out, stand up, walk to the goal.
+TEST(AnchorHeuristic, NeverExceedsExactCostUnderACeiling) {
+  WorldModel w = testing::FlatWorld(-1, 2.4, -1.2, 1.2);
+  testing::AddCrawlZone(&w, 0.5, 1.5, -0.8, 0.8);
+  testing::AddObstacle(&w, "side_left", 1.0, 0.9, 0.55, 0.5, 0.1, 0.55);
+  testing::AddObstacle(&w, "side_right", 1.0, -0.9, 0.55, 0.5, 0.1, 0.55);
+  testing::AddObstacle(&w, "ceiling", 1.0, 0.0, 1.05, 0.5, 1.0, 0.05);
+  testing::AddObstacle(&w, "front_left", 0.4, 1.1, 1.0, 0.1, 0.1, 1.0);
+  testing::AddObstacle(&w, "front_right", 0.4, -1.1, 1.0, 0.1, 0.1, 1.0);
+  GoalRegion goal;
+  goal.position = {1.9, 0.0, 0.0};
+  Fixture f(std::move(w), goal);
+  const char* why = "";
+  const auto c = f.graph->crawl_rep().MakeState(1.1, 0.0, 0.0, &why);
+  ASSERT_TRUE(c.has_value()) << why;
+  const StateId start = f.graph->AddCrawl(*c);
+  int reps[4] = {0, 0, 0, 0};
+  ExpectAnchorBelowExactCost(&f, start, 400000, reps);
+  EXPECT_GT(reps[static_cast<int>(Representation::kCrawl)], 3);
+  EXPECT_GE(reps[static_cast<int>(Representation::kBiped)], 1);
+  // Informative: the crawl out from under the ceiling is charged at crawling speed.
+  AnchorHeuristic anchor(f.graph.get(), f.grids.get());
+  EXPECT_GT(anchor.Value(start), 5.0);
+}
+
+// Two walls that touch only along a vertical edge, each reaching the floor's edge, divide the
+// floor: no way from one side to the other, so the anchor must be +inf there (a grid that keeps
+// the cells along the walls' faces, or lets a diagonal edge pass the shared edge, leaks through),
+// whatever the world's heading.
+TEST(AnchorHeuristic, NoWayThroughWallsTouchingAlongAnEdge) {
+  for (const double yaw : {0.0, 37.0, 128.0}) {
+    const testing::Frame2 fr{0.3, -0.7, yaw * M_PI / 180.0};
+    WorldModel w;
+    Surface floor;
+    floor.name = "floor";
+    floor.area.center = fr.Point(0.0, 0.0);
+    floor.area.half_extents = {2.0, 2.0};
+    floor.area.yaw = fr.yaw;
+    floor.shape.type = ShapeType::kPlane;
+    floor.shape.position = {floor.area.center.x(), floor.area.center.y(), 0.0};
+    floor.shape.rotation = Eigen::AngleAxisd(fr.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    floor.shape.size = {2.0, 2.0, 0.0};
+    w.supports.push_back(floor);
+    w.collision_geometry.push_back({"floor", SemanticClass::kSupport, floor.shape});
+    for (const auto& [name, u, v] : {std::tuple<const char*, double, double>{"a", -0.1, 1.0},
+                                     std::tuple<const char*, double, double>{"b", 0.1, -1.0}}) {
+      const Shape s = testing::FrameBox(fr, u, v, 1.0, 0.1, 1.0, 1.0);
+      w.obstacles.push_back({name, s});
+      w.collision_geometry.push_back({name, SemanticClass::kObstacle, s});
+    }
+    const Terrain terrain(w);
+    auto grid = MakeLayeredGrid(terrain, RobotGeometry{}, CostModel{});
+    GoalRegion goal;
+    const Eigen::Vector2d g = fr.Point(1.2, 0.0);
+    goal.position = {g.x(), g.y(), 0.0};
+    auto grids = MakeGoalHeuristicGrids(grid, CostModel{}, goal);
+    const Eigen::Vector2d near_side = fr.Point(0.6, 0.3), far_side = fr.Point(-1.2, 0.0);
+    EXPECT_TRUE(std::isfinite(grids->AnchorAt({near_side.x(), near_side.y(), 0.0})))
+        << "yaw " << yaw;
+    EXPECT_FALSE(std::isfinite(grids->AnchorAt({far_side.x(), far_side.y(), 0.0})))
+        << "yaw " << yaw;
+  }
 }
 
 TEST(HeuristicLists, EachRepresentationGetsThePapersList) {
