@@ -81,19 +81,20 @@ struct RobotGeometry {
   double foot_separation = 0.22;                  // lateral distance of the sole centres
   Eigen::Vector2d sole_half{0.12, 0.065};          // sole plate half extents (x, y)
   // Upright boxes above the legs, in the stance's heading frame. The body box holds the standing
-  // upper body (torso, head, hanging arms and their hooks and plates): 0.21 m back, 0.335 m to
-  // either side of its centre in the stand keyframe (models/mhi_humanoid.xml), plus 3 cm. The
-  // walking controller sways it over each stance sole: the box is checked over the feet midpoint
-  // (double support) and over the pivot sole (the swing into the state). Measured with
-  // sim/clearance_monitor (`clearance.sweep.walking`, walking fixtures and planned walks in every
-  // direction): the arms reach 0.455 m to the side of the feet midpoint and 0.34 m back in turns,
-  // inside 0.11 + 0.37 and 0.12 + 0.24. It must be free of every solid (walls, obstacles, stair
-  // blocks). (The former 0.16 x 0.25 m box about the midpoint, the torso only, let an arm touch
-  // a wall that the feet passed 0.16 m from.) Handrails and rungs are there to be held and stand
-  // where the arms reach: against them only the torso box over the midpoint is checked, so that
-  // the robot fits between a staircase's handrails and a ladder's grab rails (phase 2 moves the
-  // arms there).
-  Eigen::Vector2d stand_body_half{0.24, 0.37};
+  // upper body (torso, head, hanging arms with their hooks and plates) and how the walking
+  // controller moves it, as sim/clearance_monitor measured it (`clearance.sweep.walking`, walking
+  // fixtures and planned walks in every direction): the arms reach 0.455 m to the side of the
+  // feet midpoint, because the body sways over each stance sole, and up to 0.335 m back or
+  // forward of it while the torso turns ahead of the feet. The stand keyframe's upper body
+  // reaches 0.335 m to the side (models/mhi_humanoid.xml). So: 0.33 m fore and aft and 0.37 m to
+  // either side (0.335 + 3 cm), over the feet midpoint (double support) and, for a state reached
+  // by a swing, over the pivot sole too (0.11 + 0.37 >= 0.455). It must be free of every solid
+  // (walls, obstacles, stair blocks). (The former 0.16 x 0.25 m box about the midpoint, the torso
+  // only, let an arm touch a wall the feet passed 0.16 m from.) Handrails and rungs are there to
+  // be held and stand where the arms reach: against them only the torso box over the midpoint is
+  // checked, so that the robot fits between a staircase's handrails and a ladder's grab rails
+  // (phase 2 moves the arms there).
+  Eigen::Vector2d stand_body_half{0.33, 0.37};
   Eigen::Vector2d stand_torso_half{0.16, 0.25};
   double stand_body_bottom = 0.35;                // above the lower foot
   double stand_body_top = 1.75;                   // above the higher foot
