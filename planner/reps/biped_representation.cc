@@ -6,6 +6,17 @@
 namespace hmp::planner {
 namespace {
 
+// A step onto a stair tread takes the tread's heading (the yaw bin nearest to it) when the
+// primitive's heading is within this of it; a step that changes level and misses the face
+// slides along the step direction by at most kMaxSlideCells to lie wholly on it. Treads are 0.30 m deep and the sole 0.24 m long: without
+// this, a stair that is not aligned with a yaw bin reachable by the primitives (every start
+// heading + multiples of 15 degrees) or whose risers fall between the 1 cm lattice's sums of
+// primitive lengths cannot be climbed (issue 8 item 5: the facility turned by a non-multiple
+// of 15 degrees solved none of 24 starts).
+constexpr double kTreadSnapYaw = 20.0 * M_PI / 180.0;
+constexpr int kMaxSlideCells = 8;
+
+double WrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 }  // namespace
 
@@ -138,12 +149,39 @@ std::optional<BipedState> BipedRepresentation::Apply(const BipedState& s, int mo
   const double x = FromCell(s.x[stay]) + ct * lx - st * ly;
   const double y = FromCell(s.y[stay]) + st * lx + ct * ly;
   BipedState n = s;
-  n.x[moving] = ToCell(x);
-  n.y[moving] = ToCell(y);
   n.yaw[moving] = WrapYawBin(s.yaw[stay] + static_cast<int>(std::lround(p.yaw / kYawStep)));
-  const CachedFoothold& h = Foothold(n.x[moving], n.y[moving], n.yaw[moving]);
-  if (!h.ok) return std::nullopt;
-  n.z[moving] = ToCell(h.z);
+  const Eigen::Vector2d target(x, y);
+  Eigen::Vector2d slide;
+  AlignWithTread(target, &n.yaw[moving], &slide);
+  n.x[moving] = ToCell(target.x());
+  n.y[moving] = ToCell(target.y());
+  const CachedFoothold* h = &Foothold(n.x[moving], n.y[moving], n.yaw[moving]);
+  if (!h->ok) {
+    // A step that changes level and misses the face's edge slides onto it (the shortest slide
+    // along the step direction, 1 cm at a time): stair treads and ledges are met wherever the
+    // lattice and the primitive lengths put the foot, not only where they line up with them.
+    const auto landing = terrain_.world().SupportHeightAt(target.x(), target.y());
+    const bool level_change =
+        landing && std::abs(*landing - FromCell(s.z[stay])) > 0.5 * kCellSize;
+    if (!level_change && !terrain_.TreadAt(target.x(), target.y())) return std::nullopt;
+    bool found = false;
+    for (int k = 1; k <= kMaxSlideCells && !found; ++k) {
+      for (const double sign : {1.0, -1.0}) {
+        const Eigen::Vector2d q = target + sign * FromCell(k) * slide;
+        const int cx = ToCell(q.x()), cy = ToCell(q.y());
+        const CachedFoothold& c = Foothold(cx, cy, n.yaw[moving]);
+        if (c.ok && landing && std::abs(c.z - *landing) < 1e-6) {
+          n.x[moving] = cx;
+          n.y[moving] = cy;
+          h = &c;
+          found = true;
+          break;
+        }
+      }
+    }
+    if (!found) return std::nullopt;
+  }
+  n.z[moving] = ToCell(h->z);
   n.pivot = static_cast<std::int8_t>(stay);
   n.free_pivot = false;
   n.special = BipedSpecial::kNone;
@@ -159,6 +197,19 @@ std::optional<BipedState> BipedRepresentation::Apply(const BipedState& s, int mo
   const double nominal = flat ? costs_.step_time : costs_.stair_step_time;
   *cost = std::max(nominal, LowerBoundTime(s.Reference(), n.Reference()));
   return n;
+}
+
+void BipedRepresentation::AlignWithTread(const Eigen::Vector2d& p, int* yaw_bin,
+                                         Eigen::Vector2d* slide) const {
+  *slide = Eigen::Vector2d(std::cos(FromYawBin(*yaw_bin)), std::sin(FromYawBin(*yaw_bin)));
+  const auto tread = terrain_.TreadAt(p.x(), p.y());
+  if (!tread) return;
+  const double nominal = FromYawBin(*yaw_bin);
+  double heading = std::atan2(tread->step.y(), tread->step.x());
+  if (std::abs(WrapAngle(nominal - heading)) > M_PI / 2) heading += M_PI;
+  if (std::abs(WrapAngle(nominal - heading)) > kTreadSnapYaw) return;  // turning on the stairs
+  *yaw_bin = ToYawBin(heading);
+  *slide = Eigen::Vector2d(std::cos(heading), std::sin(heading));
 }
 
 bool BipedRepresentation::IsSquared(const BipedState& s) const {

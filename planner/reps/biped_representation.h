@@ -2,7 +2,8 @@
 // The bipedal representation (paper, Section "Low-Dimensional Representations for Humanoid
 // Mobility"): state (x_l, y_l, z_l, yaw_l, x_r, y_r, z_r, yaw_r, pivot) at 1 cm / 5 degrees,
 // 15 primitives that place the active foot relative to the pivot foot (13 forward from 2 to
-// 24 cm, 2 turning), left-right alternation.
+// 24 cm, 2 turning), left-right alternation. A step that lands on a stair tread is aligned with
+// the tread (its heading and depth), so stairs are climbable at any heading and position.
 //
 // Conventions (as planner/path's FootstepWaypoint): `pivot` is the foot that stayed put on the
 // step into this state; the other foot just moved. The next step moves the pivot foot, placed
@@ -117,6 +118,10 @@ class BipedRepresentation {
   };
   const CachedFoothold& Foothold(int cx, int cy, int yaw_bin);
   bool BodyFree(const BipedState& s) const;
+  // A footstep landing at p (sole centre, world frame) on a stair tread takes the tread's heading
+  // (yaw_bin, unless far from it: turning on the stairs); *slide is the unit direction along
+  // which a missed foothold is searched: across the tread, else the foot's heading.
+  void AlignWithTread(const Eigen::Vector2d& p, int* yaw_bin, Eigen::Vector2d* slide) const;
 
   const Terrain& terrain_;
   RobotGeometry geometry_;

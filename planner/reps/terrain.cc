@@ -25,6 +25,26 @@ bool RectsOverlap(const Eigen::Vector2d& ca, const Eigen::Vector2d* ax, const Ei
   return true;
 }
 
+// The upright footprint of a cylinder or capsule: the rectangle along its axis's horizontal
+// projection, grown by the radius, with the vertical extent of the whole solid. It contains the
+// solid (a disc of radius r stays within r of the axis). Unlike the axis-aligned bounds, it does
+// not grow when the bar is turned about z: a handrail at 37 degrees keeps its 5 cm width instead of
+// a 0.9 m square that closes a staircase (issue 8 item 5).
+std::optional<Footprint> BarFootprint(const Shape& shape) {
+  if (shape.type != ShapeType::kCylinder && shape.type != ShapeType::kCapsule) return std::nullopt;
+  const Eigen::Vector3d half = shape.size.y() * shape.rotation.col(2);
+  const double r = shape.size.x();
+  const Eigen::Vector2d h = half.head<2>();
+  Footprint out;
+  out.area.center = shape.position.head<2>();
+  const double len = h.norm();
+  out.area.yaw = len > 1e-9 ? std::atan2(h.y(), h.x()) : 0.0;
+  out.area.half_extents = {len + r, r};
+  out.z_min = shape.position.z() - std::abs(half.z()) - r;
+  out.z_max = shape.position.z() + std::abs(half.z()) + r;
+  return out;
+}
+
 }  // namespace
 
 int Terrain::FaceAt(double x, double y) const {
@@ -38,6 +58,21 @@ int Terrain::FaceAt(double x, double y) const {
     if (best < 0 || f.top_z > faces_[best].top_z) best = i;
   }
   return best;
+}
+
+std::optional<Terrain::Tread> Terrain::TreadAt(double x, double y) const {
+  const int i = FaceAt(x, y);
+  if (i < 0 || !faces_[i].stair) return std::nullopt;
+  const Face& f = faces_[i];
+  Tread t;
+  t.center = f.center;
+  t.top_z = f.top_z;
+  const Eigen::Vector2d axis_y(-f.axis_x.y(), f.axis_x.x());
+  const bool x_short = f.half.x() <= f.half.y();
+  t.step = x_short ? f.axis_x : axis_y;
+  t.half_step = x_short ? f.half.x() : f.half.y();
+  t.half_width = x_short ? f.half.y() : f.half.x();
+  return t;
 }
 
 Terrain::Terrain(const WorldModel& world) : world_(world) {
@@ -57,7 +92,9 @@ Terrain::Terrain(const WorldModel& world) : world_(world) {
     Solid solid;
     solid.bar = object.semantic == SemanticClass::kRung ||
                 object.semantic == SemanticClass::kHandrail;
-    if (auto footprint = UprightFootprint(object.shape)) {
+    auto footprint = UprightFootprint(object.shape);
+    if (!footprint) footprint = BarFootprint(object.shape);
+    if (footprint) {
       solid.area = footprint->area;
       solid.z_min = footprint->z_min;
       solid.z_max = footprint->z_max;

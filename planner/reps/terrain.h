@@ -3,9 +3,11 @@
 // one support face, is an upright (yaw-only) box around the robot free of world solids, is a
 // point inside a crawl-only zone's core. Immutable after construction, shared across threads.
 //
-// Bodies are tested as upright boxes against each world solid's upright footprint (boxes rotated
-// about z) or its axis-aligned bounds (cylinders, capsules, spheres, tilted boxes): exact for the
-// facility's walls, treads and platforms, conservative for bars.
+// Bodies are tested as upright boxes against each world solid's upright footprint: boxes rotated
+// about z exactly, cylinders and capsules as the rectangle along their axis grown by the radius
+// (over the bar's whole height range), spheres and tilted boxes by their axis-aligned bounds.
+// Exact for walls, treads and platforms, conservative for bars, and no footprint depends on how
+// the world is turned except the (small) spheres and tilted boxes.
 
 #include <Eigen/Core>
 #include <optional>
@@ -45,6 +47,16 @@ class Terrain {
   // The same with the heading given as its cosine and sine.
   bool BoxFree(const Eigen::Vector2d& c, double cos_yaw, double sin_yaw, const Eigen::Vector2d& lo,
                const Eigen::Vector2d& hi, double z_lo, double z_hi, bool include_bars) const;
+
+  // The stair tread whose face is the highest face at (x, y), in its own frame: `step` is the
+  // unit direction across the tread (its shorter horizontal axis, the direction one climbs or
+  // descends, either sign), `half_step` the tread's half depth along it. nullopt if the highest
+  // face there is not a tread. Lets primitives align with treads, not with the world's axes.
+  struct Tread {
+    Eigen::Vector2d center, step;
+    double half_step = 0.0, half_width = 0.0, top_z = 0.0;
+  };
+  std::optional<Tread> TreadAt(double x, double y) const;
 
   // Inside a crawl-only zone shrunk by `margin` (the CostModel's "crawl core").
   bool InCrawlCore(double x, double y, double margin) const;

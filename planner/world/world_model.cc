@@ -247,4 +247,36 @@ Eigen::AlignedBox3d WorldModel::Bounds() const {
   return box;
 }
 
+WorldModel TransformWorld(const WorldModel& world, double yaw, const Eigen::Vector2d& offset) {
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d t(offset.x(), offset.y(), 0.0);
+  auto point = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d { return r * p + t; };
+  auto shape = [&](Shape* s) {
+    s->position = point(s->position);
+    s->rotation = r * s->rotation;
+  };
+  auto rect = [&](Rect2* a) {
+    a->center = (r.topLeftCorner<2, 2>() * a->center + offset).eval();
+    a->yaw = std::remainder(a->yaw + yaw, 2.0 * M_PI);
+  };
+  WorldModel out = world;
+  for (auto* list : {&out.supports, &out.stair_treads}) {
+    for (Surface& s : *list) {
+      rect(&s.area);
+      shape(&s.shape);
+    }
+  }
+  for (auto* list : {&out.rungs, &out.handrails}) {
+    for (Bar& b : *list) {
+      b.a = point(b.a);
+      b.b = point(b.b);
+    }
+  }
+  for (CrawlZone& z : out.crawl_zones) rect(&z.area);
+  for (Obstacle& o : out.obstacles) shape(&o.shape);
+  for (CollisionObject& c : out.collision_geometry) shape(&c.shape);
+  for (auto& [name, p] : out.goals) p = point(p);
+  return out;
+}
+
 }  // namespace hmp::planner

@@ -148,4 +148,9 @@ struct WorldModel {
   Eigen::AlignedBox3d Bounds() const;
 };
 
+// The world turned by `yaw` about +z and then moved by `offset`: p' = R(yaw) p + offset for every
+// shape, face, bar, crawl zone and goal (names and order kept). Heights are unchanged. Nothing in
+// the planner may behave differently on the result (tests/unit/world_transform_test.cc).
+WorldModel TransformWorld(const WorldModel& world, double yaw, const Eigen::Vector2d& offset);
+
 }  // namespace hmp::planner

@@ -72,8 +72,15 @@ TEST(BipedRepresentation, StairStepsAreNotExecutable) {
   EXPECT_EQ(kind, ActionKind::kBipedStairStep);
   EXPECT_FALSE(IsExecutable(kind));
   EXPECT_EQ(up->z[kRight], ToCell(1.0 / 6.0));
-  // Half a sole on the tread: rejected.
-  EXPECT_FALSE(biped.Apply(*s, kRight, {0.16, 0.0, false}, &kind, &cost));
+  // Half a sole on the tread: the step slides onto it (the shortest slide, at most 8 cm).
+  auto slid = biped.Apply(*s, kRight, {0.16, 0.0, false}, &kind, &cost);
+  ASSERT_TRUE(slid);
+  EXPECT_EQ(slid->x[kRight], ToCell(0.47));
+  EXPECT_EQ(kind, ActionKind::kBipedStairStep);
+  // The toe over the tread, the centre on the floor: no level change, rejected.
+  EXPECT_FALSE(biped.Apply(*s, kRight, {0.06, 0.0, false}, &kind, &cost));
+  // Too far from the tread's face to slide onto it.
+  EXPECT_FALSE(biped.Apply(*s, kRight, {0.12, 0.0, false}, &kind, &cost));
 }
 
 TEST(BipedRepresentation, StartInsideCrawlZoneMustKneel) {
