@@ -214,7 +214,8 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"ladder", &LadderWorld, {{0.0, -1.0, 90 * kDeg, "goal"}, {1.0, -1.5, 0.0, "goal"}},
              {"biped", "ladder", "biped"}, 300000},
         Case{"facility", &FacilityWorld,
-             {{5.5, -2.8, 0.0, "goal_mid"}, {5.5, 2.1, 240 * kDeg, "goal_top"}}, {}, 600000}),
+             {{3.0, -2.4, 0.0, "goal_mid"}, {5.5, 0.0, 0.0, "goal_top"}},
+             {"biped", "crawl", "biped"}, 600000}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
 // The world's transform itself: every feature moves rigidly.
