@@ -51,10 +51,14 @@ RobotGeometry RobotGeometry::FromRobot(const RobotModel& robot) {
     top = std::max(top, pose.translation().z());
   }
   // Link origins are joint centres; the geometry around them reaches ~0.1 m further (sole
-  // plates 0.12 forward of the ankle, capsule radii 0.06, the head box and torso shell).
-  constexpr double kGeometryMargin = 0.12;
-  g.crawl_box_min = lo - Eigen::Vector2d::Constant(kGeometryMargin);
-  g.crawl_box_max = hi + Eigen::Vector2d::Constant(kGeometryMargin);
+  // plates 0.12 forward of the ankle, capsule radii 0.06, the head box and torso shell), and the
+  // creep gait carries each limb and the body beyond the keyframe's pose. sim/clearance_monitor
+  // measured the crawling sweep about the COM (`clearance.sweep.crawling`, crawl_2m and
+  // stand_crawl_stand): arms 0.61 m ahead and 0.45 m to either side, legs 0.54 m behind, that is
+  // 0.17, 0.19 and 0.22 m beyond these link origins; the margins below add 3 cm to those.
+  const Eigen::Vector2d behind_and_right(0.25, 0.22), ahead_and_left(0.20, 0.22);
+  g.crawl_box_min = lo - behind_and_right;
+  g.crawl_box_max = hi + ahead_and_left;
   g.crawl_box_top = std::max(top + 0.15, 0.8);
   return g;
 }
