@@ -2,35 +2,30 @@
 failures=0
 checks=0
 
-expect_exit2() {  # description, expected stderr fragment, command...
-  local what=$1 fragment=$2
-  shift 2
+# expect_exit CODE STREAM description fragment command...: the command exits with CODE and the
+# named output (err: stderr, case-insensitive; out: stdout) contains the fragment.
+expect_exit() {
+  local code=$1 stream=$2 what=$3 fragment=$4
+  shift 4
   checks=$((checks + 1))
   "$@" >"$TMP/out" 2>"$TMP/err"
   local rc=$?
-  if [[ $rc -ne 2 ]]; then
-    echo "FAIL: $what: exit $rc, expected 2"; cat "$TMP/err"; failures=$((failures + 1)); return
+  if [[ $rc -ne $code ]]; then
+    echo "FAIL: $what: exit $rc, expected $code"; cat "$TMP/err"; failures=$((failures + 1)); return
   fi
-  if ! grep -qi -- "$fragment" "$TMP/err"; then
-    echo "FAIL: $what: stderr lacks '$fragment':"; cat "$TMP/err"; failures=$((failures + 1)); return
+  local grep_flags=-q
+  [[ $stream == err ]] && grep_flags=-qi
+  if ! grep $grep_flags -- "$fragment" "$TMP/$stream"; then
+    echo "FAIL: $what: std$stream lacks '$fragment':"; cat "$TMP/$stream"
+    failures=$((failures + 1)); return
   fi
   echo "ok: $what"
 }
 
-expect_exit1() {  # description, expected stdout fragment, command...: a run that failed
-  local what=$1 fragment=$2
-  shift 2
-  checks=$((checks + 1))
-  "$@" >"$TMP/out" 2>"$TMP/err"
-  local rc=$?
-  if [[ $rc -ne 1 ]]; then
-    echo "FAIL: $what: exit $rc, expected 1"; cat "$TMP/err"; failures=$((failures + 1)); return
-  fi
-  if ! grep -q -- "$fragment" "$TMP/out"; then
-    echo "FAIL: $what: stdout lacks '$fragment'"; failures=$((failures + 1)); return
-  fi
-  echo "ok: $what"
-}
+# Bad input: exit 2 and a message naming the problem on stderr.
+expect_exit2() { expect_exit 2 err "$@"; }
+# A run that failed (fell, diverged, no plan): exit 1, the result on stdout.
+expect_exit1() { expect_exit 1 out "$@"; }
 
 finish() {
   echo "$((checks - failures)) passed, $failures failed"
