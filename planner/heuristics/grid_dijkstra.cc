@@ -104,7 +104,8 @@ LayeredGrid::LayeredGrid(const Terrain& terrain, const std::vector<Ladder>& ladd
         if (near_solid_crawling || !on_face) f |= kCrawlMarginal;
         if (world.InCrawlZone(p.x(), p.y(), half_diag)) f |= kNearZone;
         if (world.InCrawlZone(p.x(), p.y())) f |= kCrawlZone;
-        if (world.InCrawlZone(p.x(), p.y(), -(costs.crawl_core_margin + half_diag))) f |= kCrawlCore;
+        if (world.InCrawlZone(p.x(), p.y(), -(costs.crawl_core_margin + half_diag)))
+          f |= kCrawlCore;
         for (const Surface& t : world.stair_treads) {
           if (std::abs(t.top_z - h) > 0.01 || !t.area.Contains(p)) continue;
           f |= kStair;

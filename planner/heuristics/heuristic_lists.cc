@@ -98,7 +98,8 @@ std::shared_ptr<const LayeredGrid> MakeLayeredGrid(const Terrain& terrain,
   // The height band inside both bodies on any face: standing from stand_body_bottom above the
   // lower foot to stand_body_top above the higher (feet within a riser of the face), crawling
   // from crawl_box_bottom to crawl_box_top above its support.
-  const double lo = std::max(geometry.stand_body_bottom + kMaxStepHeight, geometry.crawl_box_bottom);
+  const double lo =
+      std::max(geometry.stand_body_bottom + kMaxStepHeight, geometry.crawl_box_bottom);
   const double hi = std::min(geometry.stand_body_top - kMaxStepHeight, geometry.crawl_box_top);
   o.body_probe = 0.5 * (lo + hi);
   o.body_window = std::max(0.0, 0.5 * (hi - lo));

@@ -7,12 +7,12 @@ namespace hmp::planner {
 namespace {
 
 // A step onto a stair tread takes the tread's heading (the yaw bin nearest to it) when the
-// primitive's heading is within this of it; a step that changes level and misses the face
-// slides along the step direction by at most kMaxSlideCells to lie wholly on it. Treads are
-// 0.30 m deep and the sole 0.24 m long: without this, a stair that is not aligned with a yaw bin reachable by the primitives (every start
-// heading + multiples of 15 degrees) or whose risers fall between the 1 cm lattice's sums of
-// primitive lengths cannot be climbed (issue 8 item 5: the facility turned by a non-multiple
-// of 15 degrees solved none of 24 starts).
+// primitive's heading is within this of it; a step that changes level and misses the face slides
+// along the step direction by at most kMaxSlideCells to lie wholly on it. Treads are 0.30 m deep
+// and the sole 0.24 m long: without this, a stair that is not aligned with a yaw bin reachable by
+// the primitives (every start heading + multiples of 15 degrees), or whose risers fall between
+// the 1 cm lattice's sums of primitive lengths, cannot be climbed (issue 8 item 5: the facility
+// turned by a non-multiple of 15 degrees solved none of 24 starts).
 constexpr double kTreadSnapYaw = 20.0 * M_PI / 180.0;
 constexpr int kMaxSlideCells = 8;
 

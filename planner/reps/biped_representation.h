@@ -11,8 +11,8 @@
 // dismounting) may move either foot first.
 
 #include <array>
-#include <cstdint>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -56,7 +56,8 @@ struct BipedStateHash {
     auto foot = [&s](int f) {
       return (static_cast<std::uint64_t>(s.x[f] & 0xffff) << 33) ^
              (static_cast<std::uint64_t>(s.y[f] & 0xffff) << 17) ^
-             (static_cast<std::uint64_t>(s.z[f] & 0x3ff) << 7) ^ static_cast<std::uint64_t>(s.yaw[f]);
+             (static_cast<std::uint64_t>(s.z[f] & 0x3ff) << 7) ^
+             static_cast<std::uint64_t>(s.yaw[f]);
     };
     const std::uint64_t flags = static_cast<std::uint64_t>(
         s.pivot | (s.free_pivot << 1) | (static_cast<int>(s.special) << 2) | ((s.ladder + 1) << 4));

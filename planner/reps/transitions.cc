@@ -19,8 +19,8 @@ std::optional<CrawlState> Transitions::Kneel(const BipedState& squared, double* 
   if (!crawl || crawl->yaw != squared.yaw[kLeft]) return std::nullopt;
   // Kneeling happens on the face the feet stand on.
   if (std::abs(crawl_->SupportZ(*crawl) - FromCell(squared.z[kLeft])) > 0.015) return std::nullopt;
-  *cost = std::max(costs_.kneel_time, biped_->LowerBoundTime(squared.Reference(),
-                                                             crawl_->Reference(*crawl)));
+  *cost = std::max(costs_.kneel_time,
+                   biped_->LowerBoundTime(squared.Reference(), crawl_->Reference(*crawl)));
   return crawl;
 }
 
@@ -39,13 +39,13 @@ std::optional<BipedState> Transitions::StandUp(const CrawlState& crawl, double* 
   const RobotGeometry& g = crawl_->geometry();
   const double yaw = FromYawBin(crawl.yaw);
   const Eigen::Vector2d hind = 0.5 * (g.crawl_sole[0] + g.crawl_sole[1]);
-  const Eigen::Vector2d mid = Eigen::Vector2d(FromCell(crawl.x), FromCell(crawl.y)) +
-                              Eigen::Rotation2Dd(yaw) * hind;
+  const Eigen::Vector2d mid =
+      Eigen::Vector2d(FromCell(crawl.x), FromCell(crawl.y)) + Eigen::Rotation2Dd(yaw) * hind;
   auto s = StanceAt(mid, yaw, /*allow_zone=*/false);
   if (!s) return std::nullopt;
   if (std::abs(FromCell(s->z[kLeft]) - crawl_->SupportZ(crawl)) > 0.015) return std::nullopt;
-  *cost = std::max(costs_.stand_time,
-                   biped_->LowerBoundTime(crawl_->Reference(crawl), s->Reference()));
+  *cost =
+      std::max(costs_.stand_time, biped_->LowerBoundTime(crawl_->Reference(crawl), s->Reference()));
   return s;
 }
 
@@ -72,7 +72,8 @@ std::optional<CrawlState> Transitions::CrawlLadderStance(const CrawlState& from,
   if (!ladder.base_height) return std::nullopt;
   const Eigen::Vector3d ref = crawl_->Reference(from);
   const Eigen::Vector2d com = ladder.base_stance - 0.2 * ladder.behind;
-  if (std::abs(ref.z() - *ladder.base_height) > 0.015 || (ref.head<2>() - com).norm() > kStanceReach) {
+  if (std::abs(ref.z() - *ladder.base_height) > 0.015 ||
+      (ref.head<2>() - com).norm() > kStanceReach) {
     return std::nullopt;
   }
   auto s = crawl_->MakeState(com.x(), com.y(), ladder.heading());
@@ -82,14 +83,15 @@ std::optional<CrawlState> Transitions::CrawlLadderStance(const CrawlState& from,
   // The crawl shuffles its COM to the stance at crawling speed (and the anchor charges that
   // speed where only crawl poses can be, docs/planner.md "Admissibility").
   const double shift = (crawl_->Reference(*s) - ref).norm() / costs_.max_crawl_speed;
-  *cost = std::max({costs_.crawl_move_time * 2.0, shift,
-                    biped_->LowerBoundTime(ref, crawl_->Reference(*s))});
+  *cost = std::max(
+      {costs_.crawl_move_time * 2.0, shift, biped_->LowerBoundTime(ref, crawl_->Reference(*s))});
   return s;
 }
 
 LadderState Transitions::Mount(int l, const Eigen::Vector3d& from_reference, double* cost) const {
   LadderState s{l, 0};
-  *cost = std::max(costs_.mount_time, biped_->LowerBoundTime(from_reference, ladder_->Reference(s)));
+  *cost =
+      std::max(costs_.mount_time, biped_->LowerBoundTime(from_reference, ladder_->Reference(s)));
   return s;
 }
 
@@ -98,8 +100,8 @@ std::optional<BipedState> Transitions::DismountTop(const LadderState& s, double*
   if (!ladder.CanDismountTop(s.rung)) return std::nullopt;
   auto b = StanceAt(ladder.top_stance, ladder.heading(), false);
   if (!b) return std::nullopt;
-  *cost = std::max(costs_.dismount_time,
-                   biped_->LowerBoundTime(ladder_->Reference(s), b->Reference()));
+  *cost =
+      std::max(costs_.dismount_time, biped_->LowerBoundTime(ladder_->Reference(s), b->Reference()));
   return b;
 }
 
@@ -108,8 +110,8 @@ std::optional<BipedState> Transitions::DismountBottom(const LadderState& s, doub
   if (s.rung != 0 || !ladder.base_height) return std::nullopt;
   auto b = StanceAt(ladder.base_stance, ladder.heading(), false);
   if (!b) return std::nullopt;
-  *cost = std::max(costs_.mount_time,
-                   biped_->LowerBoundTime(ladder_->Reference(s), b->Reference()));
+  *cost =
+      std::max(costs_.mount_time, biped_->LowerBoundTime(ladder_->Reference(s), b->Reference()));
   return b;
 }
 

@@ -15,7 +15,8 @@ namespace hmp::planner {
 namespace {
 
 struct Fixture {
-  explicit Fixture(WorldModel world, const GoalRegion& g) : w(std::move(world)), terrain(w), goal(g) {
+  explicit Fixture(WorldModel world, const GoalRegion& g)
+      : w(std::move(world)), terrain(w), goal(g) {
     grid = MakeLayeredGrid(terrain, RobotGeometry{}, CostModel{});
     grids = MakeGoalHeuristicGrids(grid, CostModel{}, goal);
     graph = std::make_unique<MultiRepGraph>(terrain, RobotGeometry{}, CostModel{}, goal);
