@@ -52,7 +52,7 @@ struct SweepExtent {
 class ClearanceMonitor {
  public:
   // Pairs farther apart than `range` (bounding spheres) are not measured.
-  ClearanceMonitor(const mjModel* model, const RobotIndex& index, double range = 0.5);
+  ClearanceMonitor(const mjModel* model, const RobotIndex& index, double range = 0.3);
   ~ClearanceMonitor();
 
   // Measures the state of `data` after a step; the sweep only in biped and crawl mode.

@@ -44,7 +44,7 @@ struct ExecuteOptions {
   double max_sim_time = 0.0;              // s; 0: a budget from the path (see ExecuteBudget)
   JudgeOptions judge;                     // hold and goal tolerances
   std::vector<Push> pushes;               // declared disturbances (sim/disturbance.h)
-  double clearance_period = 0.01;         // s between closest-approach samples; 0: off
+  double clearance_period = 0.02;         // s between closest-approach samples; 0: off
   HookLatchConfig latch;
 };
 
