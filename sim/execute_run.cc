@@ -78,6 +78,8 @@ struct GroundPose {
 // nullopt unless the path starts walking: a crawl, ladder or full-body path's first waypoint is
 // its first target, not where the robot stands.
 std::optional<GroundPose> PathStartPose(const planner::HybridPath& path) {
+  // An empty path is the meta-controller's to refuse, with its message.
+  if (path.segments.empty() || path.segments.front().empty()) return std::nullopt;
   const planner::Segment& first = path.segments.front();
   if (!first.Holds<planner::FootstepWaypoint>()) return std::nullopt;
   const planner::FootstepWaypoint& w = first.As<planner::FootstepWaypoint>().front();
