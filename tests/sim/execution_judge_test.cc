@@ -8,8 +8,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "planner/path/path_json.h"
+#include "planner/reps/crawl_representation.h"
 #include "sim/disturbance.h"
 #include "sim/execute_run.h"
 #include "sim/fall_detector.h"
@@ -129,6 +131,32 @@ TEST_P(CrawlTurnTest, HeadingIsNoTilt) {
 }
 
 INSTANTIATE_TEST_SUITE_P(QuarterAndHalfTurn, CrawlTurnTest, ::testing::Values(kPi / 2, kPi));
+
+// Any sequence of the planner's crawl primitives (10 cm forward or back, 45 degrees either way)
+// executes: 14 drawn with a seeded generator from the crawl keyframe's pose on flat ground.
+class CrawlSequenceTest : public ::testing::TestWithParam<unsigned> {};
+
+TEST_P(CrawlSequenceTest, RandomPrimitiveSequenceExecutes) {
+  planner::HybridPath path = Fixture("crawl_2m");
+  planner::CrawlPose pose = path.segments[0].As<planner::CrawlPose>()[0];
+  std::vector<planner::CrawlPose> poses = {pose};
+  const auto& primitives = planner::CrawlRepresentation::Primitives();
+  std::mt19937 rng(GetParam());
+  std::uniform_int_distribution<std::size_t> pick(0, primitives.size() - 1);
+  for (int i = 0; i < 14; ++i) {
+    const planner::CrawlPrimitive& p = primitives[pick(rng)];
+    pose.yaw += p.turn_bins * 5.0 * kPi / 180.0;
+    pose.x += p.forward * std::cos(pose.yaw);
+    pose.y += p.forward * std::sin(pose.yaw);
+    poses.push_back(pose);
+  }
+  path.segments = {planner::Segment(poses, true)};
+  const ExecuteResult r = RunExecute(OptionsFor(path, "worlds/flat.xml"));
+  EXPECT_TRUE(r.success) << r.reason << " " << r.message;
+  EXPECT_FALSE(r.fallen) << r.fall_reason;
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, CrawlSequenceTest, ::testing::Values(1u, 2u));
 
 TEST(FallDetectorTest, TiltIgnoresHeadingInEveryPosture) {
   const Eigen::Quaterniond crawl = ModeReference(planner::Representation::kCrawl);
