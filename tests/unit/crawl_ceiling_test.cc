@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "planner/adaptive/adaptive_planner.h"
@@ -16,18 +17,24 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
+// The heuristic grids of a ceiling passage in frame f, to a goal 4 m along it (past its end).
+std::shared_ptr<const GoalHeuristicGrids> PassageGrids(const testing::Frame2& f) {
+  const WorldModel w = testing::CeilingPassageWorld(f);
+  const Terrain terrain(w);
+  GoalRegion goal;
+  const Eigen::Vector2d g = f.Point(4.0, 0.0);
+  goal.position = {g.x(), g.y(), 0.0};
+  return MakeGoalHeuristicGrids(MakeLayeredGrid(terrain, RobotGeometry{}, CostModel{}), CostModel{},
+                                goal);
+}
+
 // The guiding fields must lead through the passage: the standing layer from in front of it,
 // the crawling layer all along it (the standing robot's clearance band under the ceiling's edge
 // must not cut the crawling layer).
 TEST(CrawlCeiling, GuidingFieldsLeadThroughThePassage) {
   const testing::Frame2 f{0.37, -1.21, 37.0 * kDeg};
-  const WorldModel w = testing::CeilingPassageWorld(f);
-  const Terrain terrain(w);
-  auto grid = MakeLayeredGrid(terrain, RobotGeometry{}, CostModel{});
-  GoalRegion goal;
-  const Eigen::Vector2d g = f.Point(4.0, 0.0);
-  goal.position = {g.x(), g.y(), 0.0};
-  auto grids = MakeGoalHeuristicGrids(grid, CostModel{}, goal);
+  const auto grids = PassageGrids(f);
+  const auto& grid = grids->grid;
   auto at = [&](const GridDistances& field, double u, double v) {
     const Eigen::Vector2d p = f.Point(u, v);
     return grids->FieldAt(field, {p.x(), p.y(), 0.0});
@@ -56,13 +63,8 @@ TEST(CrawlCeiling, AnchorTakesThePassage) {
   for (const testing::Frame2 f :
        {testing::Frame2{1.0, 0.0, 0.0}, testing::Frame2{0.37, -1.21, 37.0 * kDeg},
         testing::Frame2{-2.3, 0.8, 128.0 * kDeg}, testing::Frame2{4.1, 2.6, 251.0 * kDeg}}) {
-    const WorldModel w = testing::CeilingPassageWorld(f);
-    const Terrain terrain(w);
-    auto grid = MakeLayeredGrid(terrain, RobotGeometry{}, CostModel{});
-    GoalRegion goal;
-    const Eigen::Vector2d g = f.Point(4.0, 0.0);
-    goal.position = {g.x(), g.y(), 0.0};
-    auto grids = MakeGoalHeuristicGrids(grid, CostModel{}, goal);
+    const auto grids = PassageGrids(f);
+    const auto& grid = grids->grid;
     const Eigen::Vector2d s = f.Point(-1.0, 0.0);
     const double h0 = grids->AnchorAt({s.x(), s.y(), 0.0});
     // At least the 2.5 m under the ceiling less the feet's reach at both ends, crawled.
@@ -92,7 +94,7 @@ TEST_P(CrawlCeilingPlan, PlansBipedCrawlBiped) {
   q.yaw = c.start_yaw;
   q.goal_position = {goal.x(), goal.y(), 0.0};
   PlannerOptions o;
-  o.time_limit = 1e9;            // bounded by expansions: deterministic
+  o.time_limit = 1e9;  // bounded by expansions: deterministic
   o.max_expansions = 300000;
   const PlanResult r = planner.Plan(q, o);
   ASSERT_TRUE(r.ok()) << ToString(r.status) << ": " << r.message << " after " << r.expansions
