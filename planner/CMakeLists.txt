@@ -4,6 +4,6 @@ hmp_module(hmp_path DIRS planner/path
 hmp_module(hmp_kinematics DIRS planner/kinematics
   DEPS hmp_path urdfdom::urdfdom_model fcl Eigen3::Eigen)
 hmp_module(hmp_planner
-  DIRS planner/world planner/search planner/reps planner/heuristics planner/adaptive
+  DIRS planner/world planner/search planner/reps planner/heuristics planner/fullbody planner/adaptive
        planner/egraph planner/interleave
   DEPS hmp_kinematics hmp_path spdlog::spdlog yaml-cpp)

@@ -39,9 +39,13 @@ const char* ToString(PlanStatus status) {
       return "invalid_world";
     case PlanStatus::kInvalidOptions:
       return "invalid_options";
+    case PlanStatus::kTrackingFailed:
+      return "tracking_failed";
   }
   return "unknown";
 }
+
+const char* ToString(PlanPhase phase) { return phase == PlanPhase::kLow ? "low" : "full"; }
 
 int ExitCode(PlanStatus status) {
   switch (status) {
@@ -49,6 +53,7 @@ int ExitCode(PlanStatus status) {
       return 0;
     case PlanStatus::kNoPathExists:
     case PlanStatus::kTimeLimit:
+    case PlanStatus::kTrackingFailed:
       return 1;
     default:
       return 2;
@@ -103,6 +108,7 @@ bool CheckQuery(const WorldModel& world, const PlanQuery& q, const PlannerOption
 
 AdaptivePlanner::AdaptivePlanner(const WorldModel& world, const RobotModel* robot, CostModel costs)
     : world_(world),
+      robot_(robot),
       terrain_(world),
       geometry_(robot != nullptr ? RobotGeometry::FromRobot(*robot) : RobotGeometry{}),
       costs_(costs),
@@ -223,7 +229,32 @@ PlanResult AdaptivePlanner::Plan(const PlanQuery& query, const PlannerOptions& o
   }
   result.planning_time = Seconds(start_time);
   result.cpu_time = ThreadCpuSeconds() - cpu_start;
+  if (result.ok() && options.phase == PlanPhase::kFull) Track(options.tracking, &result);
   return result;
+}
+
+void AdaptivePlanner::Track(const TrackingOptions& options, PlanResult* result) const {
+  if (robot_ == nullptr) {
+    result->status = PlanStatus::kTrackingFailed;
+    result->message = "tracking needs the robot model (the planner was built without one)";
+    return;
+  }
+  TrackingResult tracked = TrackPath(result->path, world_, *robot_, options);
+  if (tracked.ok()) {
+    tracked.path.metadata.planner_info["planner"] = "mr_mha_star phase 1 + tracking";
+    tracked.path.metadata.planner_info["tracking"] = {
+        {"time_s", tracked.time},
+        {"motions", tracked.motions},
+        {"candidates_tried", tracked.candidates_tried},
+        {"fullbody_waypoints", tracked.fullbody_waypoints}};
+    result->path = tracked.path;
+    result->modes = result->path.Modes();
+  } else {
+    result->status = PlanStatus::kTrackingFailed;
+    result->message = std::string("tracking ") + ToString(tracked.status) + ": " + tracked.message;
+  }
+  tracked.path = {};
+  result->tracking = std::move(tracked);
 }
 
 PlanResult Plan(const WorldModel& world, const RobotModel* robot, const PlanQuery& query,

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/adaptive/tracking.h"
 #include "planner/heuristics/heuristic_lists.h"
 #include "planner/path/hybrid_path.h"
 #include "planner/reps/multi_rep_graph.h"
@@ -37,6 +38,7 @@ enum class PlanStatus {
   kInvalidGoal,
   kInvalidWorld,
   kInvalidOptions,  // a budget or weight that is negative, not a number, or out of range
+  kTrackingFailed,  // phase 1 found a path, phase 2 could not make it executable
 };
 const char* ToString(PlanStatus status);  // "success", "no_path_exists", ...
 // CLI exit code convention: 0 success, 1 no plan (no path, time limit), 2 bad input.
@@ -50,7 +52,14 @@ struct PlanQuery {
   Eigen::Vector3d goal_position = Eigen::Vector3d::Zero();
 };
 
+// kLow: phase 1 only (the adaptively-dimensional path); kFull: phase 1, then tracking (phase 2)
+// into a path whose every segment is executable.
+enum class PlanPhase { kLow, kFull };
+const char* ToString(PlanPhase phase);  // "low", "full"
+
 struct PlannerOptions {
+  PlanPhase phase = PlanPhase::kLow;
+  TrackingOptions tracking;  // phase 2 (needs the robot model)
   double w1 = 5.0;
   double w2 = 10.0;
   double time_limit = 80.0;                 // s, wall clock of the search
@@ -77,6 +86,8 @@ struct PlanResult {
   // machine's load (wall time on a shared machine includes waiting for a core).
   double cpu_time = 0.0;
   double suboptimality_bound = 0.0;
+  // Phase 2, when asked for (PlanPhase::kFull): its outcome; `path` is then the tracked path.
+  std::optional<TrackingResult> tracking;
   bool ok() const { return status == PlanStatus::kSuccess; }
 };
 
@@ -97,7 +108,11 @@ class AdaptivePlanner {
   const CostModel& costs() const { return costs_; }
 
  private:
+  // Phase 2 on a phase-1 result: replaces its path by the tracked one, or fails it.
+  void Track(const TrackingOptions& options, PlanResult* result) const;
+
   const WorldModel& world_;
+  const RobotModel* robot_;
   Terrain terrain_;
   RobotGeometry geometry_;
   CostModel costs_;

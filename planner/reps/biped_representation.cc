@@ -49,22 +49,22 @@ const BipedRepresentation::CachedFoothold& BipedRepresentation::Foothold(int cx,
   CachedFoothold& f = footholds_.FindOrInsert(key, &inserted);
   if (inserted) {
     const double x = FromCell(cx), y = FromCell(cy), yaw = FromYawBin(yaw_bin);
-    if (auto z = terrain_.FlatPatchHeight(x, y, yaw, geometry_.sole_half)) {
+    if (auto check = terrain_.Foothold(x, y, yaw, geometry_.sole_half, geometry_.hook_ahead,
+                                       geometry_.heel_overhang)) {
+      f.ok = true;
+      f.z = check->z;
+      f.on_stair = check->on_stair;
+    } else if (auto z = terrain_.FlatPatchHeight(x, y, yaw, geometry_.sole_half)) {
       f.z = *z;
-      if (auto check = terrain_.Foothold(x, y, yaw, geometry_.sole_half)) {
-        f.ok = true;
-        f.on_stair = check->on_stair;
-      } else {
-        // Distinguish "in a crawl zone but otherwise fine" (allowed for the start only).
-        const double c = std::cos(yaw), s = std::sin(yaw);
-        for (int i = 0; i < 5 && !f.in_zone; ++i) {
-          double lx = 0.0, ly = 0.0;
-          if (i > 0) {
-            lx = (i & 1) ? geometry_.sole_half.x() : -geometry_.sole_half.x();
-            ly = (i & 2) ? geometry_.sole_half.y() : -geometry_.sole_half.y();
-          }
-          f.in_zone = terrain_.InCrawlZone(x + c * lx - s * ly, y + s * lx + c * ly);
+      // Distinguish "in a crawl zone but otherwise fine" (allowed for the start only).
+      const double c = std::cos(yaw), s = std::sin(yaw);
+      for (int i = 0; i < 5 && !f.in_zone; ++i) {
+        double lx = 0.0, ly = 0.0;
+        if (i > 0) {
+          lx = (i & 1) ? geometry_.sole_half.x() : -geometry_.sole_half.x();
+          ly = (i & 2) ? geometry_.sole_half.y() : -geometry_.sole_half.y();
         }
+        f.in_zone = terrain_.InCrawlZone(x + c * lx - s * ly, y + s * lx + c * ly);
       }
     }
   }

@@ -93,6 +93,18 @@ bool MultiRepGraph::NearCrawlZone(const Eigen::Vector3d& p) const {
   return terrain_.world().InCrawlZone(p.x(), p.y(), options_.kneel_zone_distance);
 }
 
+bool MultiRepGraph::MayKneelAt(const BipedState& s) const {
+  const Eigen::Vector3d ref = s.Reference();
+  if (NearCrawlZone(ref)) return true;
+  if (!terrain_.world().InCrawlZone(ref.x(), ref.y(), options_.blocked_kneel_zone_distance)) {
+    return false;
+  }
+  const double yaw = FromYawBin(s.yaw[kLeft]);
+  const Eigen::Vector2d ahead =
+      ref.head<2>() + options_.kneel_zone_distance * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+  return !transitions_.KneelSweepFree(ahead, yaw, ref.z());
+}
+
 void MultiRepGraph::GetSuccessors(StateId id, std::vector<Successor>* successors) {
   if (cache_begin_[id] < 0) {
     const std::size_t begin = cache_.size();
@@ -139,7 +151,7 @@ void MultiRepGraph::BipedSuccessors(const BipedState& s, std::vector<Successor>*
   }
   // Down to crawling near crawl-only zones (or when standing in one, e.g. the start).
   const Eigen::Vector3d ref = s.Reference();
-  if (s.z[0] == s.z[1] && NearCrawlZone(ref)) {
+  if (s.z[0] == s.z[1] && MayKneelAt(s)) {
     if (biped_.IsSquared(s)) {
       BipedState squared = s;
       squared.special = BipedSpecial::kSquared;

@@ -35,6 +35,11 @@ struct MultiRepGraphOptions {
   // elsewhere crawling is never cheaper than walking, and offering it everywhere doubles the
   // states. +inf offers it everywhere.
   double kneel_zone_distance = 0.45;
+  // A kneel sweeps the head up to ~0.9 m ahead of the feet (RobotGeometry::kneel_sweep), so under
+  // a ceiling that starts where the zone does the robot must kneel farther back: up to this
+  // distance, kneeling is offered where a kneel half a metre further ahead would be blocked (and
+  // only there, so that nobody crawls across open floor).
+  double blocked_kneel_zone_distance = 1.0;
 };
 
 class MultiRepGraph final : public Graph {
@@ -87,6 +92,8 @@ class MultiRepGraph final : public Graph {
   void CrawlSuccessors(const CrawlState& s, std::vector<Successor>* out);
   void LadderSuccessors(const LadderState& s, std::vector<Successor>* out);
   bool NearCrawlZone(const Eigen::Vector3d& p) const;
+  // Where kneeling down is offered (options_'s two distances above).
+  bool MayKneelAt(const BipedState& s) const;
 
   const Terrain& terrain_;
   CostModel costs_;

@@ -1,7 +1,10 @@
 #include "planner/reps/rep_types.h"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
+#include "planner/fullbody/kneeling.h"
 #include "planner/kinematics/forward_kinematics.h"
 #include "planner/kinematics/robot_model.h"
 
@@ -29,6 +32,79 @@ const char* ToString(ActionKind kind) {
   }
   return "unknown";
 }
+
+namespace {
+
+// Radius of a sphere about the geometry's centre that holds it.
+double BoundingRadius(const CollisionGeometry& g) {
+  switch (g.type) {
+    case GeometryType::kBox:
+      return 0.5 * g.size.norm();
+    case GeometryType::kSphere:
+      return g.size.x();
+    case GeometryType::kCylinder:
+      return std::hypot(g.size.x(), 0.5 * g.size.y());
+    case GeometryType::kCapsule:
+      return g.size.x() + 0.5 * g.size.y();
+  }
+  return 0.0;
+}
+
+// The nominal kneel at the origin facing +x, floor z = 0: per 0.25 m height band, the horizontal
+// bounds of every collision geometry's bounding sphere over the motion's waypoints and the
+// midpoints between them.
+std::vector<RobotGeometry::SweepBand> KneelSweep(const RobotModel& robot, double separation) {
+  WholeBody body(robot);
+  const Eigen::Vector2d side(0.0, 0.5 * separation);
+  const Eigen::Isometry3d left = PoseFromRpy(Eigen::Vector3d(0.0, side.y(), 0.0), 0, 0, 0);
+  const Eigen::Isometry3d right = PoseFromRpy(Eigen::Vector3d(0.0, -side.y(), 0.0), 0, 0, 0);
+  const std::optional<BodyMotion> kneel = KneelDown(body, left, right, KneelParameters{});
+  if (!kneel) return {};
+  constexpr double kBand = 0.25;
+  std::vector<RobotGeometry::SweepBand> bands;
+  KinematicsData fk(robot);
+  auto add = [&](const Eigen::Isometry3d& root, const JointVector& q) {
+    ForwardKinematics(robot, root, q, &fk);
+    for (const CollisionGeometry& g : robot.geometries()) {
+      const Eigen::Vector3d c = (fk.link_pose[g.link] * g.pose).translation();
+      const double r = BoundingRadius(g);
+      for (int b = std::max(0, static_cast<int>((c.z() - r) / kBand));
+           b <= static_cast<int>((c.z() + r) / kBand); ++b) {
+        while (static_cast<int>(bands.size()) <= b) {
+          RobotGeometry::SweepBand band;
+          band.z_lo = kBand * bands.size();
+          band.z_hi = band.z_lo + kBand;
+          band.lo = Eigen::Vector2d::Constant(1e9);
+          band.hi = -band.lo;
+          bands.push_back(band);
+        }
+        bands[b].lo = bands[b].lo.cwiseMin(c.head<2>() - Eigen::Vector2d::Constant(r));
+        bands[b].hi = bands[b].hi.cwiseMax(c.head<2>() + Eigen::Vector2d::Constant(r));
+      }
+    }
+  };
+  std::optional<BodyPose> stand = StandPostureAt(body, left, right);
+  BodyPose before = stand ? *stand : kneel->poses.front();
+  for (const BodyPose& p : kneel->poses) {
+    Eigen::Isometry3d mid = p.root;
+    mid.translation() = 0.5 * (p.root.translation() + before.root.translation());
+    mid.linear() = Eigen::Quaterniond(before.root.linear())
+                       .slerp(0.5, Eigen::Quaterniond(p.root.linear()))
+                       .toRotationMatrix();
+    add(mid, 0.5 * (p.q + before.q));
+    add(p.root, p.q);
+    before = p;
+  }
+  // The lowest band starts above the soles and hands on the floor: they stand there on purpose.
+  if (!bands.empty()) bands.front().z_lo = 0.1;
+  std::vector<RobotGeometry::SweepBand> used;
+  for (const auto& b : bands) {
+    if (b.lo.x() < b.hi.x()) used.push_back(b);
+  }
+  return used;
+}
+
+}  // namespace
 
 RobotGeometry RobotGeometry::FromRobot(const RobotModel& robot) {
   RobotGeometry g;
@@ -60,6 +136,7 @@ RobotGeometry RobotGeometry::FromRobot(const RobotModel& robot) {
   g.crawl_box_min = lo - behind_and_right;
   g.crawl_box_max = hi + ahead_and_left;
   g.crawl_box_top = std::max(top + 0.15, 0.8);
+  g.kneel_sweep = KneelSweep(robot, g.foot_separation);
   return g;
 }
 

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <vector>
 #include <cmath>
 #include <cstdint>
 
@@ -80,6 +81,14 @@ struct RobotGeometry {
   // Standing.
   double foot_separation = 0.22;                  // lateral distance of the sole centres
   Eigen::Vector2d sole_half{0.12, 0.065};          // sole plate half extents (x, y)
+  // The foot's hook sticks out ahead of the plate, low over the face (models/mhi_humanoid.urdf:
+  // its tip reaches 0.193 m ahead of the sole centre, 7 to 73 mm above the face): a foothold must
+  // keep it out of the riser ahead (tracking found phase-1 footsteps whose hooks were 5 cm inside
+  // the first stair riser).
+  double hook_ahead = 0.195;  // m, ahead of the sole centre
+  // With the hook, a foot is 0.315 m long, more than a 0.30 m tread: the heel may overhang the
+  // face's back edge by this much (the stairs_up fixture executes 20/20 with 3 cm).
+  double heel_overhang = 0.03;  // m
   // Upright boxes above the legs, in the stance's heading frame. The body box holds the standing
   // upper body (torso, head, hanging arms with their hooks and plates) and how the walking
   // controller moves it, as sim/clearance_monitor measured it (`clearance.sweep.walking`, walking
@@ -106,6 +115,17 @@ struct RobotGeometry {
   Eigen::Vector2d crawl_box_max{0.56, 0.38};
   double crawl_box_bottom = 0.12;                 // above the support (clear of the floor)
   double crawl_box_top = 0.82;
+  // Kneeling down (and standing up, the same motion backwards) sweeps the upper body forward over
+  // the feet: per height band above the floor, the box (stance frame: x ahead of the feet
+  // midpoint, y to the left) the nominal kneel's geometry fills, grown by `kneel_margin`, must be
+  // free of every solid, bars included. Measured by FK of planner/fullbody/kneeling.h's motion in
+  // FromRobot(); empty (unchecked) without a robot model.
+  struct SweepBand {
+    double z_lo = 0.0, z_hi = 0.0;
+    Eigen::Vector2d lo = Eigen::Vector2d::Zero(), hi = Eigen::Vector2d::Zero();
+  };
+  std::vector<SweepBand> kneel_sweep;
+  double kneel_margin = 0.05;  // m: the robot lags its plan (tracking keeps 0.03 m itself)
   // Ladder: hands this many rungs above the feet; hook offsets along the rung from its middle.
   int hand_rung_offset = 3;
   double ladder_foot_spread = 0.11;

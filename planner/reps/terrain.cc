@@ -139,7 +139,8 @@ std::optional<double> Terrain::FlatPatchHeight(double x, double y, double yaw,
 }
 
 std::optional<FootholdCheck> Terrain::Foothold(double x, double y, double yaw,
-                                               const Eigen::Vector2d& sole_half) const {
+                                               const Eigen::Vector2d& sole_half,
+                                               double hook_ahead, double heel_overhang) const {
   const double c = std::cos(yaw), s = std::sin(yaw);
   for (int i = 0; i < 5; ++i) {
     double lx = 0.0, ly = 0.0;
@@ -149,9 +150,18 @@ std::optional<FootholdCheck> Terrain::Foothold(double x, double y, double yaw,
     }
     if (world_.InCrawlZone(x + c * lx - s * ly, y + s * lx + c * ly)) return std::nullopt;
   }
-  const auto z = FlatPatchHeight(x, y, yaw, sole_half);
+  // The supported part of the sole: all of it but the heel's overhang.
+  const double shift = 0.5 * heel_overhang;
+  const auto z = FlatPatchHeight(x + c * shift, y + s * shift, yaw,
+                                 {sole_half.x() - shift, sole_half.y()});
   if (!z) return std::nullopt;
   if (!BoxFree({x, y}, yaw, -sole_half, sole_half, *z + 0.005, *z + 0.15, true)) {
+    return std::nullopt;
+  }
+  constexpr double kHookHalfWidth = 0.01;
+  if (hook_ahead > sole_half.x() &&
+      !BoxFree({x, y}, yaw, {sole_half.x(), -kHookHalfWidth}, {hook_ahead, kHookHalfWidth},
+               *z + 0.005, *z + 0.08, true)) {
     return std::nullopt;
   }
   FootholdCheck check;

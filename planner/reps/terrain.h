@@ -30,9 +30,14 @@ class Terrain {
 
   // The sole (half extents `sole_half`, centre (x, y), heading yaw) lies on one walkable face:
   // its centre and corners all see the same highest face, none is in a crawl-only zone, and
-  // the sole's volume (5 mm to 15 cm above the face) is free of solids. nullopt otherwise.
+  // the sole's volume (5 mm to 15 cm above the face), and the hook's ahead of it up to
+  // `hook_ahead` from the centre (5 to 80 mm above the face), are free of solids. The heel may
+  // overhang the face by `heel_overhang` (the support test then covers the rest of the sole).
+  // nullopt otherwise.
   std::optional<FootholdCheck> Foothold(double x, double y, double yaw,
-                                        const Eigen::Vector2d& sole_half) const;
+                                        const Eigen::Vector2d& sole_half,
+                                        double hook_ahead = 0.0,
+                                        double heel_overhang = 0.0) const;
 
   // Height of the face under (x, y) if a sole-sized patch there is flat (used for crawl limbs,
   // which may stand in crawl zones). nullopt if off support or not flat.

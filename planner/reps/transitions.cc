@@ -9,6 +9,18 @@ Transitions::Transitions(BipedRepresentation* biped, CrawlRepresentation* crawl,
                          LadderRepresentation* ladder, const CostModel& costs)
     : biped_(biped), crawl_(crawl), ladder_(ladder), costs_(costs) {}
 
+bool Transitions::KneelSweepFree(const Eigen::Vector2d& mid, double yaw, double floor_z) const {
+  const RobotGeometry& g = biped_->geometry();
+  const Eigen::Vector2d grow = Eigen::Vector2d::Constant(g.kneel_margin);
+  for (const RobotGeometry::SweepBand& band : g.kneel_sweep) {
+    if (!biped_->terrain().BoxFree(mid, yaw, band.lo - grow, band.hi + grow, floor_z + band.z_lo,
+                                   floor_z + band.z_hi, /*include_bars=*/true)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 std::optional<CrawlState> Transitions::Kneel(const BipedState& squared, double* cost) {
   const RobotGeometry& g = crawl_->geometry();
   const double yaw = FromYawBin(squared.yaw[kLeft]);
@@ -19,6 +31,7 @@ std::optional<CrawlState> Transitions::Kneel(const BipedState& squared, double* 
   if (!crawl || crawl->yaw != squared.yaw[kLeft]) return std::nullopt;
   // Kneeling happens on the face the feet stand on.
   if (std::abs(crawl_->SupportZ(*crawl) - FromCell(squared.z[kLeft])) > 0.015) return std::nullopt;
+  if (!KneelSweepFree(mid, yaw, FromCell(squared.z[kLeft]))) return std::nullopt;
   *cost = std::max(costs_.kneel_time,
                    biped_->LowerBoundTime(squared.Reference(), crawl_->Reference(*crawl)));
   return crawl;
@@ -44,6 +57,7 @@ std::optional<BipedState> Transitions::StandUp(const CrawlState& crawl, double* 
   auto s = StanceAt(mid, yaw, /*allow_zone=*/false);
   if (!s) return std::nullopt;
   if (std::abs(FromCell(s->z[kLeft]) - crawl_->SupportZ(crawl)) > 0.015) return std::nullopt;
+  if (!KneelSweepFree(mid, yaw, FromCell(s->z[kLeft]))) return std::nullopt;
   *cost =
       std::max(costs_.stand_time, biped_->LowerBoundTime(crawl_->Reference(crawl), s->Reference()));
   return s;

@@ -43,6 +43,10 @@ class Transitions {
 
   static constexpr double kStanceReach = 0.6;  // m, how far a stance may be from the state
 
+  // The kneel's (or stand-up's) sweep over a stance with feet midpoint `mid`, heading yaw, on a
+  // floor at floor_z, is free of solids (RobotGeometry::kneel_sweep).
+  bool KneelSweepFree(const Eigen::Vector2d& mid, double yaw, double floor_z) const;
+
  private:
   BipedRepresentation* biped_;
   CrawlRepresentation* crawl_;

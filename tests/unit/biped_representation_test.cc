@@ -84,22 +84,25 @@ TEST(BipedRepresentation, StairStepsAreNotExecutable) {
   w.collision_geometry.push_back({"step_1", SemanticClass::kStair, tread.shape});
   Terrain terrain(w);
   BipedRepresentation biped(terrain, RobotGeometry{}, CostModel{});
-  // Left foot with its toe touching the riser (x = 0.35): a 24 cm step lands at 0.47 on the tread.
-  auto s = biped.MakeState({0.23, 0.11, 0, 0}, {0.23, -0.11, 0, 0}, Foot::kLeft, true);
+  // Feet with their hook tips 5 mm before the riser (x = 0.35; the hook reaches 0.195 m ahead of
+  // the sole centre). A foot on the tread keeps its hook out of the next riser (none here) and
+  // overhangs the tread's back edge by at most 3 cm: its centre lies in [0.44, 0.455].
+  auto s = biped.MakeState({0.15, 0.11, 0, 0}, {0.15, -0.11, 0, 0}, Foot::kLeft, true);
   ASSERT_TRUE(s);
   ActionKind kind;
   double cost;
-  auto up = biped.Apply(*s, kRight, {0.24, 0.0, false}, &kind, &cost);
+  auto up = biped.Apply(*s, kRight, {0.30, 0.0, false}, &kind, &cost);
   ASSERT_TRUE(up);
   EXPECT_EQ(kind, ActionKind::kBipedStairStep);
   EXPECT_FALSE(IsExecutable(kind));
   EXPECT_EQ(up->z[kRight], ToCell(1.0 / 6.0));
-  // Half a sole on the tread: the step slides onto it (the shortest slide, at most 8 cm).
-  auto slid = biped.Apply(*s, kRight, {0.16, 0.0, false}, &kind, &cost);
+  EXPECT_EQ(up->x[kRight], ToCell(0.45));
+  // The heel 8 cm over the edge: the step slides onto the tread (the shortest slide, at most 8 cm).
+  auto slid = biped.Apply(*s, kRight, {0.24, 0.0, false}, &kind, &cost);
   ASSERT_TRUE(slid);
-  EXPECT_EQ(slid->x[kRight], ToCell(0.47));
+  EXPECT_EQ(slid->x[kRight], ToCell(0.44));
   EXPECT_EQ(kind, ActionKind::kBipedStairStep);
-  // The toe over the tread, the centre on the floor: no level change, rejected.
+  // The hook over the tread, the centre on the floor: no level change, rejected.
   EXPECT_FALSE(biped.Apply(*s, kRight, {0.06, 0.0, false}, &kind, &cost));
   // Too far from the tread's face to slide onto it.
   EXPECT_FALSE(biped.Apply(*s, kRight, {0.12, 0.0, false}, &kind, &cost));

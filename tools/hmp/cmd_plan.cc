@@ -1,4 +1,5 @@
-// hmp plan: phase 1 of the planner (MR-MHA* over biped / crawl / ladder) for one query.
+// hmp plan: one query through phase 1 (MR-MHA* over biped / crawl / ladder) and, unless
+// `--phase low`, phase 2 (tracking into an executable path).
 
 #include <cstdio>
 #include <iostream>
@@ -25,6 +26,9 @@ struct PlanArgs {
   std::string out;
   bool json = false;
   std::string source_dir = ".";
+  std::string phase = "full";
+  double track_time_limit = 180.0;
+  bool pass_ladders = false;
 };
 
 bool ParseNumbers(const std::string& text, int count, std::vector<double>* values) {
@@ -60,6 +64,10 @@ int Report(const PlanArgs& a, const nlohmann::json& j, int code) {
     if (j.contains("planning_time")) {
       std::cout << "planning_time: " << j["planning_time"].get<double>() << " s\n";
     }
+    if (j.contains("tracking")) {
+      std::cout << "track_time: " << j["track_time"].get<double>() << " s ("
+                << j["tracking"]["motions"] << " full-body motions)\n";
+    }
     if (j.contains("segments")) std::cout << "segments: " << j["segments"].dump() << "\n";
     if (j.contains("out")) std::cout << "out: " << j["out"].get<std::string>() << "\n";
   }
@@ -73,7 +81,8 @@ int Report(const PlanArgs& a, const nlohmann::json& j, int code) {
 
 Command AddPlanCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "plan", "Phase 1: adaptively-dimensional path (biped / crawl / ladder) by MR-MHA*");
+      "plan",
+      "Plans a query: phase 1 (adaptively-dimensional path by MR-MHA*), then tracking (phase 2)");
   auto a = std::make_shared<PlanArgs>();
   cmd->add_option("WORLD", a->world, "world MJCF, e.g. worlds/facility.xml")->required();
   cmd->add_option("--start", a->start, "X,Y,YAW: standing start (m, m, rad)")->required();
@@ -86,6 +95,16 @@ Command AddPlanCommand(CLI::App& app) {
   cmd->add_option("--w2", a->w2, "MR-MHA* anchor factor (>= 1)")
       ->check(CLI::Range(1.0, 1e6))
       ->capture_default_str();
+  cmd->add_option("--phase", a->phase,
+                  "low: phase 1 only; full: also track it into an executable path")
+      ->check(CLI::IsMember({"low", "full"}))
+      ->capture_default_str();
+  cmd->add_option("--track-time-limit", a->track_time_limit, "tracking time limit (s)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  cmd->add_flag("--pass-ladders", a->pass_ladders,
+                "keep ladder segments as phase 1 made them (their mount and dismount are not "
+                "tracked yet)");
   cmd->add_option("--out", a->out, "write the hybrid path (JSON) here");
   cmd->add_flag("--json", a->json, "print the result as JSON");
   cmd->add_option("--source-dir", a->source_dir, "project root (models/)")->capture_default_str();
@@ -121,6 +140,9 @@ Command AddPlanCommand(CLI::App& app) {
     options.time_limit = a->time_limit;
     options.w1 = a->w1;
     options.w2 = a->w2;
+    options.phase = a->phase == "low" ? planner::PlanPhase::kLow : planner::PlanPhase::kFull;
+    options.tracking.time_limit = a->track_time_limit;
+    options.tracking.pass_ladders = a->pass_ladders;
     const planner::PlanResult result = planner::Plan(world.world, world.robot.get(), query, options);
     j = PlanResultJson(result);
     if (result.ok() && !a->out.empty()) {

@@ -1,5 +1,5 @@
 #pragma once
-// JSON form of a phase-1 plan result, shared by `hmp plan` and `hmp bench plan`.
+// JSON form of a plan result (phase 1, and phase 2 when it ran), shared by `hmp plan` and `hmp bench plan`.
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +25,15 @@ inline nlohmann::json PlanResultJson(const planner::PlanResult& r) {
   }
   j["expansions_per_queue"] = queues;
   j["generated"] = r.generated;
+  if (r.tracking) {
+    j["track_time"] = r.tracking->time;
+    j["tracking"] = {{"status", planner::ToString(r.tracking->status)},
+                     {"message", r.tracking->message},
+                     {"time", r.tracking->time},
+                     {"motions", r.tracking->motions},
+                     {"candidates_tried", r.tracking->candidates_tried},
+                     {"fullbody_waypoints", r.tracking->fullbody_waypoints}};
+  }
   if (r.ok()) {
     j["suboptimality_bound"] = r.suboptimality_bound;
     nlohmann::json segments = nlohmann::json::array();

@@ -1,0 +1,54 @@
+#pragma once
+// Tracking, the paper's second phase (Section "Planning with Adaptive Dimensionality"): turns the
+// adaptively-dimensional phase-1 path into one in which every segment is executable. The
+// controllers' own low-dimensional actions (footsteps on level ground, crawl moves, rung moves)
+// are kept as they are; full-body motion is generated only where it must be:
+//   - biped footsteps that the walking controller cannot take (stairs) become quasi-static
+//     full-body steps (planner/fullbody/quasi_static_stepping.h);
+//   - biped -> crawl and crawl -> biped become kneeling down and standing up
+//     (planner/fullbody/kneeling.h).
+// Each generated motion is checked in the full-body space (joint limits, FCL collision of the real
+// link geometry with the world and itself, static stability; planner/fullbody/fullbody_validity.h)
+// pose by pose and along every move between poses. When the nominal motion is not valid, the
+// tracker searches the motion's parameters (torso pitch and height at touch-down, swing clearance,
+// lean) for one that is, cheapest first; when none is, tracking fails there and says why.
+//
+// Not yet here (docs/planner.md "Phase 2"): the full 34-dimensional search in a tunnel around the
+// phase-1 path, high-dimensional regions and re-planning iterations; and full-body ladder mount and
+// dismount motions: ladder segments pass through as phase 1 made them, and a path that mounts or
+// dismounts a ladder fails tracking with `ladder_not_tracked` unless `pass_ladders` is set.
+
+#include <string>
+#include <vector>
+
+#include "planner/path/hybrid_path.h"
+#include "planner/world/world_model.h"
+
+namespace hmp::planner {
+
+class RobotModel;
+
+struct TrackingOptions {
+  double time_limit = 180.0;  // s (the paper's tracking budget)
+  // Keep ladder segments and their mount/dismount as phase 1 made them instead of failing.
+  bool pass_ladders = false;
+};
+
+enum class TrackingStatus { kSuccess, kFailed, kTimeLimit, kLadderNotTracked };
+const char* ToString(TrackingStatus status);  // "success", "failed", "time_limit", ...
+
+struct TrackingResult {
+  TrackingStatus status = TrackingStatus::kFailed;
+  std::string message;  // where and why tracking failed
+  HybridPath path;      // executable segments (on success)
+  double time = 0.0;    // s, wall clock
+  int motions = 0;      // full-body motions generated (kneel, stand up, stair flights)
+  int candidates_tried = 0;  // parameter sets tried over all motions
+  int fullbody_waypoints = 0;
+  bool ok() const { return status == TrackingStatus::kSuccess; }
+};
+
+TrackingResult TrackPath(const HybridPath& phase1, const WorldModel& world, const RobotModel& robot,
+                         const TrackingOptions& options = {});
+
+}  // namespace hmp::planner

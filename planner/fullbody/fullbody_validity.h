@@ -1,0 +1,81 @@
+#pragma once
+// Validity of full-body states and of the straight motions between them (paper, full-body
+// representation): joint limits, collision of the real link geometry with the world and with
+// itself (FCL), and static stability: the COM's ground projection inside the support polygon of
+// the limbs in contact (soles on a face; hooks on a bar count as support points).
+//
+// Not thread-safe (owns FK and collision scratch); give each thread its own.
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner/fullbody/whole_body_motion.h"
+#include "planner/kinematics/collision_checker.h"
+#include "planner/world/world_model.h"
+
+namespace hmp::planner {
+
+// Which limbs bear load on the world: sole flat on a face, or hook on a bar.
+struct LimbContacts {
+  std::array<bool, kNumLimbs> sole{};
+  std::array<bool, kNumLimbs> hook{};
+  static LimbContacts Feet() { return {{true, true, false, false}, {}}; }
+  static LimbContacts AllFours() { return {{true, true, true, true}, {}}; }
+  static LimbContacts SingleSupport(int stance_leg) {
+    LimbContacts c;
+    c.sole[stance_leg] = true;
+    return c;
+  }
+};
+
+struct ValidityOptions {
+  // Contacts no deeper than this are not collisions (soles resting on their face).
+  double penetration_tolerance = 0.004;  // m
+  // The COM must lie this far inside the support polygon (quasi-static margin).
+  double stability_margin = 0.02;  // m
+  // Every link but the four end links (feet and hands, which touch the world on purpose) keeps
+  // this far from the world: the executing robot lags and sways around its plan (measured: a
+  // kneel's head went 4 cm further forward than planned).
+  double body_clearance = 0.03;  // m
+  // Straight motions are checked at this spacing of root travel / joint change.
+  double motion_step = 0.03;  // m (root) and rad (largest joint change)
+};
+
+struct ValidityReport {
+  bool ok = true;
+  std::string message;  // what is wrong, naming the joint, the colliding pair or the COM margin
+};
+
+// The world's collision geometry as the collision checker sees it (planes as halfspaces).
+std::vector<CollisionShape> CollisionShapesOf(const WorldModel& world);
+
+class FullBodyValidity {
+ public:
+  FullBodyValidity(const RobotModel& model, const WorldModel& world, ValidityOptions options = {});
+  ~FullBodyValidity();
+
+  ValidityReport Check(const BodyPose& pose, const LimbContacts& contacts) const;
+  // Samples the straight motion (joints and root position linear, root orientation slerp) from
+  // `from` to `to`, both ends excluded, with the given contacts held throughout.
+  ValidityReport CheckMotion(const BodyPose& from, const BodyPose& to,
+                             const LimbContacts& contacts) const;
+  // Smallest distance (m) of a link other than the end links to the world; `closest` names it.
+  double BodyClearance(const BodyPose& pose, std::string* closest = nullptr) const;
+  // Signed distance (m) of the COM projection inside the support polygon (negative: outside).
+  double StabilityMargin(const BodyPose& pose, const LimbContacts& contacts) const;
+
+  const ValidityOptions& options() const { return options_; }
+
+ private:
+  const RobotModel& model_;
+  ValidityOptions options_;
+  CollisionChecker checker_;
+  std::array<int, kNumLimbs> sole_plate_{};
+  std::array<std::vector<int>, kNumLimbs> hook_geometries_{};
+  mutable KinematicsData fk_;
+  mutable std::unique_ptr<CollisionData> collision_data_;
+};
+
+}  // namespace hmp::planner

@@ -1,0 +1,59 @@
+#pragma once
+// Quasi-static full-body stepping (the stair steps of a multi-modal path, and any footstep the
+// walking controller cannot take): per step, shift the COM over the stance sole, lift the swing
+// foot, carry it over, set it down, so that the COM is over the stance sole whenever a foot is in
+// the air. The arms hold their standing posture; the torso faces the feet's mean heading, leaning
+// forward by `lean`. Root height follows the feet: `height` above the stance sole, but never more
+// than `max_height` above the lower sole (the lower leg's reach). Any heading, any face height.
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "planner/fullbody/kneeling.h"
+
+namespace hmp::planner {
+
+struct SteppingParameters {
+  double height = 0.84;      // m, torso frame above the stance sole
+  double max_height = 0.90;  // m, torso frame above the lower sole at most
+  double clearance = 0.06;   // m, swing sole above the higher of its two faces
+  double lean = 0.25;        // rad, torso pitch
+  double inward = 0.02;      // m, single-support COM target: from the stance sole towards the other
+  double shift_time = 4.0, lift_time = 1.0, carry_time = 1.4, lower_time = 1.0;
+  double settle_time = 1.5;
+  // Arm posture while stepping, from the standing one: shoulder pitch backwards and roll outwards
+  // (rad), so that a thigh lifted onto a high tread clears the hanging hand.
+  double arm_back = 0.0;
+  double arm_out = 0.0;
+};
+
+class QuasiStaticStepper {
+ public:
+  // Starts from `start` (the robot standing with its soles at `left` / `right`).
+  QuasiStaticStepper(WholeBody& body, const BodyPose& start, const Eigen::Isometry3d& left,
+                     const Eigen::Isometry3d& right, SteppingParameters p);
+
+  // Moves leg 0 (left) or 1 (right) so that its sole lands at `target` (flat). False, with the
+  // reason, when a pose has no whole-body IK solution.
+  bool Step(int leg, const Eigen::Isometry3d& target);
+  // Both feet down: the COM to the middle of the feet, then the stand posture.
+  bool Settle();
+
+  const BodyMotion& motion() const { return motion_; }
+  const std::string& failure() const { return failure_; }
+
+ private:
+  // One waypoint holding `contacts` once reached (the swing foot has landed after "lower").
+  bool Pose(int stance, const Eigen::Isometry3d& swing, const LimbContacts& contacts,
+            double duration, const char* what);
+
+  WholeBody& body_;
+  SteppingParameters p_;
+  std::array<Eigen::Isometry3d, 2> feet_;
+  BodyPose pose_;
+  BodyMotion motion_;
+  std::string failure_;
+};
+
+}  // namespace hmp::planner

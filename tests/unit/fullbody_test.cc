@@ -1,0 +1,232 @@
+// The full-body representation's machinery: validity (limits, collision, stability), kneeling
+// down and standing up at any stance, quasi-static stepping, and tracking phase-1 paths into
+// executable ones (planner/fullbody/, planner/adaptive/tracking.h).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "controllers/joint_trajectory_controller.h"
+#include "planner/adaptive/adaptive_planner.h"
+#include "planner/adaptive/tracking.h"
+#include "planner/fullbody/fullbody_validity.h"
+#include "planner/fullbody/kneeling.h"
+#include "planner/fullbody/quasi_static_stepping.h"
+#include "planner/reps/rep_types.h"
+#include "tests/unit/planner_test_worlds.h"
+
+namespace hmp::planner {
+namespace {
+
+using Eigen::Isometry3d;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+const RobotModel& Robot() {
+  static const RobotModel model =
+      RobotModel::LoadUrdf(std::string(HMP_SOURCE_DIR) + "/models/mhi_humanoid.urdf");
+  return model;
+}
+
+std::pair<Isometry3d, Isometry3d> Stance(const Vector2d& mid, double yaw, double z = 0.0) {
+  return StanceSoles(mid, yaw, z, RobotGeometry{}.foot_separation);
+}
+
+TEST(FullBodyValidity, StandingOnTheFloorIsValidAndAWallThroughTheTorsoIsNot) {
+  WorldModel world = testing::FlatWorld(-5, 5, -5, 5);
+  WholeBody body(Robot());
+  const auto [left, right] = Stance({0, 0}, 0.0);
+  const auto stand = StandPostureAt(body, left, right);
+  ASSERT_TRUE(stand);
+  {
+    FullBodyValidity validity(Robot(), world);
+    const ValidityReport r = validity.Check(*stand, LimbContacts::Feet());
+    EXPECT_TRUE(r.ok) << r.message;
+    // The closest link that is not a foot is a shin, above the ankle.
+    EXPECT_GT(validity.BodyClearance(*stand), 0.05);
+  }
+  testing::AddObstacle(&world, "pillar", 0.0, 0.0, 1.2, 0.05, 0.05, 0.2);
+  FullBodyValidity validity(Robot(), world);
+  const ValidityReport r = validity.Check(*stand, LimbContacts::Feet());
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("pillar"), std::string::npos) << r.message;
+}
+
+TEST(FullBodyValidity, StaticStabilityNeedsTheComOverTheSupport) {
+  const WorldModel world = testing::FlatWorld(-5, 5, -5, 5);
+  WholeBody body(Robot());
+  const auto [left, right] = Stance({0, 0}, 0.0);
+  const auto stand = StandPostureAt(body, left, right);
+  ASSERT_TRUE(stand);
+  FullBodyValidity validity(Robot(), world);
+  // The COM is between the feet: inside both feet's polygon, outside one foot alone.
+  EXPECT_GT(validity.StabilityMargin(*stand, LimbContacts::Feet()), 0.05);
+  EXPECT_LT(validity.StabilityMargin(*stand, LimbContacts::SingleSupport(0)), 0.0);
+  const ValidityReport r = validity.Check(*stand, LimbContacts::SingleSupport(0));
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("unstable"), std::string::npos) << r.message;
+}
+
+// The same kneel anywhere: the motion at a moved and turned stance is the canonical one moved
+// rigidly (joints equal), the feet never move, and the hands end flat on the floor.
+TEST(Kneeling, KneelsAtAnyStanceAndHeadingTheSameWay) {
+  WholeBody body(Robot());
+  const auto [l0, r0] = Stance({0, 0}, 0.0);
+  const auto [l1, r1] = Stance({3.2, -1.7}, 2.3, 0.25);
+  const auto canonical = KneelDown(body, l0, r0, KneelParameters{});
+  std::string why;
+  const auto moved = KneelDown(body, l1, r1, KneelParameters{}, &why);
+  ASSERT_TRUE(canonical);
+  ASSERT_TRUE(moved) << why;
+  ASSERT_EQ(canonical->poses.size(), moved->poses.size());
+  for (std::size_t k = 0; k < moved->poses.size(); ++k) {
+    EXPECT_LT((canonical->poses[k].q - moved->poses[k].q).cwiseAbs().maxCoeff(), 1e-6) << k;
+    const auto soles = body.Soles(moved->poses[k].root, moved->poses[k].q);
+    EXPECT_LT((soles[0].translation() - l1.translation()).norm(), 1e-6) << k;
+    EXPECT_LT((soles[1].translation() - r1.translation()).norm(), 1e-6) << k;
+  }
+  EXPECT_TRUE(moved->contacts.back().sole[LimbIndex(Limb::kLeftArm)]);
+  const auto last = body.Soles(moved->poses.back().root, moved->poses.back().q);
+  for (Limb arm : {Limb::kLeftArm, Limb::kRightArm}) {
+    EXPECT_NEAR(last[LimbIndex(arm)].translation().z(), 0.25, 1e-6);
+    EXPECT_NEAR(last[LimbIndex(arm)].linear()(2, 2), 1.0, 1e-6);  // flat
+  }
+  // On a free floor every pose and every move is valid.
+  WorldModel world = testing::FlatWorld(-10, 10, -10, 10);
+  for (auto& s : world.supports) s.top_z = 0.25;
+  for (auto& c : world.collision_geometry) c.shape.position.z() = 0.25;
+  FullBodyValidity validity(Robot(), world);
+  for (std::size_t k = 0; k < moved->poses.size(); ++k) {
+    const ValidityReport r = validity.Check(moved->poses[k], moved->contacts[k]);
+    EXPECT_TRUE(r.ok) << k << ": " << r.message;
+  }
+}
+
+TEST(Kneeling, StandingUpIsTheKneelBackwardsEndingInTheStandPosture) {
+  WholeBody body(Robot());
+  const auto [l, r] = Stance({1.0, 0.5}, -0.7);
+  const auto down = KneelDown(body, l, r, KneelParameters{});
+  const auto up = StandUp(body, l, r, KneelParameters{});
+  const auto stand = StandPostureAt(body, l, r);
+  ASSERT_TRUE(down && up && stand);
+  ASSERT_EQ(up->poses.size(), down->poses.size());
+  EXPECT_LT((up->poses.front().q - down->poses[down->poses.size() - 2].q).norm(), 1e-9);
+  EXPECT_LT((up->poses.back().q - stand->q).norm(), 1e-9);
+  EXPECT_FALSE(up->contacts.back().sole[LimbIndex(Limb::kLeftArm)]);
+}
+
+TEST(QuasiStaticStepping, StepsUpOntoAFaceAtAnyHeading) {
+  WholeBody body(Robot());
+  const double yaw = 1.0;
+  const auto [l, r] = Stance({0.0, 0.0}, yaw);
+  const auto stand = StandPostureAt(body, l, r);
+  ASSERT_TRUE(stand);
+  QuasiStaticStepper stepper(body, *stand, l, r, SteppingParameters{});
+  const Vector2d ahead(std::cos(yaw), std::sin(yaw));
+  Isometry3d target_l = l, target_r = r;
+  target_l.translation() += Vector3d(0.3 * ahead.x(), 0.3 * ahead.y(), 0.15);
+  target_r.translation() += Vector3d(0.3 * ahead.x(), 0.3 * ahead.y(), 0.15);
+  ASSERT_TRUE(stepper.Step(0, target_l)) << stepper.failure();
+  ASSERT_TRUE(stepper.Step(1, target_r)) << stepper.failure();
+  ASSERT_TRUE(stepper.Settle()) << stepper.failure();
+  const BodyPose& end = stepper.motion().poses.back();
+  const auto soles = body.Soles(end.root, end.q);
+  EXPECT_LT((soles[0].translation() - target_l.translation()).norm(), 1e-6);
+  EXPECT_LT((soles[1].translation() - target_r.translation()).norm(), 1e-6);
+  EXPECT_NEAR(HeadingOf(end.root.linear()), yaw, 1e-6);
+  // Whenever a foot is in the air the COM is over the stance sole.
+  const WorldModel world = testing::FlatWorld(-5, 5, -5, 5);
+  FullBodyValidity validity(Robot(), world);
+  for (std::size_t k = 0; k < stepper.motion().poses.size(); ++k) {
+    EXPECT_GT(validity.StabilityMargin(stepper.motion().poses[k], stepper.motion().contacts[k]),
+              0.02)
+        << k;
+  }
+}
+
+// A phase-1 path that kneels at the origin and crawls 10 cm.
+HybridPath KneelAndCrawl(const RobotGeometry& g) {
+  FootstepWaypoint w;
+  w.left = {0.0, 0.5 * g.foot_separation, 0.0, 0.0};
+  w.right = {0.0, -0.5 * g.foot_separation, 0.0, 0.0};
+  const Vector2d hind = 0.5 * (g.crawl_sole[0] + g.crawl_sole[1]);
+  HybridPath path;
+  path.AppendWaypoints(std::vector<FootstepWaypoint>{w}, true);
+  path.AppendWaypoints(std::vector<CrawlPose>{{-hind.x(), 0.0, g.crawl_com_height, 0.0},
+                                              {-hind.x() + 0.1, 0.0, g.crawl_com_height, 0.0}},
+                       true);
+  return path;
+}
+
+TEST(Tracking, AKneelBetweenBipedAndCrawlBecomesFullBodyMotionTheControllerAccepts) {
+  const WorldModel world = testing::FlatWorld(-5, 5, -5, 5);
+  const TrackingResult t = TrackPath(KneelAndCrawl(RobotGeometry::FromRobot(Robot())), world, Robot());
+  ASSERT_TRUE(t.ok()) << t.message;
+  ASSERT_EQ(t.path.Modes(), (std::vector<std::string>{"biped", "fullbody", "crawl"}));
+  EXPECT_TRUE(t.path.AllExecutable());
+  EXPECT_EQ(t.candidates_tried, 1);  // nothing in the way: the nominal kneel
+  controllers::JointLimits limits;
+  for (int i = 0; i < kNumActuatedJoints; ++i) {
+    limits.lower[i] = Robot().lower(i);
+    limits.upper[i] = Robot().upper(i);
+    limits.velocity[i] = Robot().links()[Robot().ActuatedLink(i)].velocity;
+  }
+  controllers::JointTrajectoryController jt({}, limits, &Robot());
+  const controllers::ControllerResult v = jt.Validate(t.path.segments[1]);
+  EXPECT_NE(v.status, controllers::ControllerStatus::kFailed) << v.message;
+}
+
+// Tracking is a search, not a recipe: footsteps over a sill a little higher than the nominal
+// swing clearance are stepped with a higher one; over a wall nothing fits and tracking says why.
+HybridPath StepOver(const RobotGeometry& g, double to_x) {
+  const double half = 0.5 * g.foot_separation;
+  FootstepWaypoint start{{0.0, half, 0.0, 0.0}, {0.0, -half, 0.0, 0.0}, Foot::kLeft};
+  FootstepWaypoint left_over{{to_x, half, 0.0, 0.0}, {0.0, -half, 0.0, 0.0}, Foot::kRight};
+  FootstepWaypoint right_over{{to_x, half, 0.0, 0.0}, {to_x, -half, 0.0, 0.0}, Foot::kLeft};
+  HybridPath path;
+  path.AppendWaypoints(std::vector<FootstepWaypoint>{start}, true);
+  path.AppendWaypoints(std::vector<FootstepWaypoint>{left_over, right_over}, false);
+  return path;
+}
+
+TEST(Tracking, SearchesAroundABlockedNominalMotionAndFailsWithAReasonWhenNothingFits) {
+  const RobotGeometry g;
+  WorldModel world = testing::FlatWorld(-5, 5, -5, 5);
+  const double sill_top = SteppingParameters{}.clearance + 0.01;
+  testing::AddObstacle(&world, "sill", 0.25, 0.0, 0.5 * sill_top, 0.01, 1.0, 0.5 * sill_top);
+  const TrackingResult over = TrackPath(StepOver(g, 0.5), world, Robot());
+  ASSERT_TRUE(over.ok()) << over.message;
+  EXPECT_GT(over.candidates_tried, 1);
+  EXPECT_EQ(over.path.Modes(), (std::vector<std::string>{"biped", "fullbody"}));
+
+  testing::AddObstacle(&world, "wall", 0.25, 0.0, 1.0, 0.01, 1.0, 1.0);
+  const TrackingResult blocked = TrackPath(StepOver(g, 0.5), world, Robot());
+  EXPECT_EQ(blocked.status, TrackingStatus::kFailed);
+  EXPECT_NE(blocked.message.find("full-body steps"), std::string::npos) << blocked.message;
+  EXPECT_NE(blocked.message.find("wall"), std::string::npos) << blocked.message;
+}
+
+TEST(Tracking, PlansThroughACeilingPassageAndBackUpInEveryHeading) {
+  for (double yaw : {0.0, 2.1}) {
+    const testing::Frame2 frame{1.5, -0.5, yaw};
+    const WorldModel world = testing::CeilingPassageWorld(frame);
+    AdaptivePlanner planner(world, &Robot());
+    PlannerOptions options;
+    options.phase = PlanPhase::kFull;
+    options.time_limit = 60.0;
+    const Vector2d start = frame.Point(-1.5, 0.0), goal = frame.Point(4.0, 0.0);
+    PlanQuery query;
+    query.x = start.x();
+    query.y = start.y();
+    query.yaw = yaw;
+    query.goal_position = Vector3d(goal.x(), goal.y(), 0.0);
+    const PlanResult result = planner.Plan(query, options);
+    ASSERT_TRUE(result.ok()) << "yaw " << yaw << ": " << result.message;
+    EXPECT_TRUE(result.path.AllExecutable());
+    EXPECT_EQ(result.tracking->motions, 2);  // kneel down and stand up
+  }
+}
+
+}  // namespace
+}  // namespace hmp::planner
