@@ -109,10 +109,16 @@ ControllerResult MetaController::Start(const planner::HybridPath& path) {
     return Fail(ControllerResult::Failed(reason::kInvalidSegment, valid.message()));
   }
   for (size_t i = 0; i < path.segments.size(); ++i) {
-    ControllerResult r = CheckSegment(path.segments[i], "segments[" + std::to_string(i) + "]");
+    const std::string where = "segments[" + std::to_string(i) + "]";
+    ControllerResult r = CheckSegment(path.segments[i], where);
+    if (r.status != ControllerStatus::kFailed && i > 0 && hand_over_) {
+      r = hand_over_(path.segments[i - 1], path.segments[i]);
+      if (r.status == ControllerStatus::kFailed) r.message = where + ": " + r.message;
+    }
     if (r.status == ControllerStatus::kFailed) return Fail(std::move(r));
   }
   for (const Segment& s : path.segments) Enqueue(s);
+  last_queued_ = path.segments.back();
   status_ = MetaStatus::kRunning;
   return ControllerResult::Running();
 }
@@ -130,7 +136,12 @@ ControllerResult MetaController::Append(const Segment& segment) {
     return ControllerResult::Failed(reason::kInvalidSegment, where + ": " + valid.message());
   }
   ControllerResult check = CheckSegment(segment, where);
+  if (check.status != ControllerStatus::kFailed && last_queued_ && hand_over_) {
+    check = hand_over_(*last_queued_, segment);
+    if (check.status == ControllerStatus::kFailed) check.message = where + ": " + check.message;
+  }
   if (check.status == ControllerStatus::kFailed) return check;
+  last_queued_ = segment;
   ++appended_segments_;
   if (queue_.empty() && running_ && running_representation_ == segment.representation()) {
     // Extends the segment that is being executed: its controller must take the waypoints.

@@ -14,6 +14,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,9 @@ const char* ToString(ControllerStatus status);
 // Static (state-independent) check of a segment before anything moves; returns Succeeded() or
 // Failed(reason, message).
 using SegmentValidator = std::function<ControllerResult(const planner::Segment&)>;
+// Check that `after` may follow `before` (controllers/segment_contract.h).
+using HandOverCheck =
+    std::function<ControllerResult(const planner::Segment& before, const planner::Segment& after)>;
 
 class MetaController {
  public:
@@ -49,6 +53,9 @@ class MetaController {
   void Register(std::shared_ptr<SegmentController> controller);
   void RegisterValidator(planner::Representation representation, SegmentValidator validator);
   bool Handles(planner::Representation representation) const;
+  // Checked between consecutive segments in Start() and against the last queued segment in
+  // Append(); none by default.
+  void SetHandOverCheck(HandOverCheck check) { hand_over_ = std::move(check); }
 
   // Validates the whole path and queues its segments (adjacent segments of the same
   // representation merge, as HybridPath::AppendSegment does). On a refusal nothing is queued,
@@ -83,6 +90,8 @@ class MetaController {
 
   std::map<planner::Representation, std::shared_ptr<SegmentController>> controllers_;
   std::map<planner::Representation, SegmentValidator> validators_;
+  HandOverCheck hand_over_;
+  std::optional<planner::Segment> last_queued_;  // the last segment Start/Append took
   std::deque<planner::Segment> queue_;  // not yet dispatched
   bool running_ = false;                // reports_.back() is the running segment
   planner::Representation running_representation_ = planner::Representation::kFullBody;

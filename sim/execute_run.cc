@@ -16,6 +16,7 @@
 #include "controllers/crawl_controller.h"
 #include "controllers/joint_trajectory_controller.h"
 #include "controllers/ladder_controller.h"
+#include "controllers/segment_contract.h"
 #include "controllers/walking_controller.h"
 #include "planner/kinematics/robot_model.h"
 #include "planner/path/path_json.h"
@@ -311,6 +312,9 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
       [jt = joint_trajectory.get()](const planner::Segment& s) { return jt->Validate(s); });
   meta.RegisterValidator(Representation::kLadder,
                          [l = ladder.get()](const planner::Segment& s) { return l->Validate(s); });
+  meta.SetHandOverCheck([&robot_model](const planner::Segment& a, const planner::Segment& b) {
+    return controllers::CheckHandOver(a, b, robot_model);
+  });
 
   const ControllerResult started = meta.Start(path);
   if (started.status == ControllerStatus::kFailed) {

@@ -32,6 +32,8 @@ expect_exit2 "plan NaN start" "must be finite" "$HMP" plan "$W" --start nan,0,0 
 expect_exit2 "plan huge start" "inside the world" "$HMP" plan "$W" --start 1e300,0,0 --goal goal_top
 expect_exit2 "plan infinite yaw" "must be finite" "$HMP" plan "$W" --start 0,0,inf --goal goal_top
 expect_exit2 "plan far goal" "inside the world" "$HMP" plan "$W" --start 0,0,0 --goal 1e9,0,0
+expect_exit2 "plan unknown phase" "phase" "$HMP" plan "$W" --start 0,0,0 --goal goal_top --phase half
+expect_exit2 "plan negative tracking limit" "track-time-limit" "$HMP" plan "$W" --start 0,0,0 --goal goal_top --track-time-limit -1
 expect_exit2 "plan negative time limit" "time limit" "$HMP" plan "$W" --start 0,0,0 --goal goal_top --time-limit -5
 expect_exit2 "plan NaN time limit" "time limit" "$HMP" plan "$W" --start 0,0,0 --goal goal_top --time-limit nan
 

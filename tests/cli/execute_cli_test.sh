@@ -25,6 +25,9 @@ expect_exit2 "execute non-executable segment" "not executable" "$HMP" execute wo
 expect_exit2 "execute bad controller config" "no_such_key" "$HMP" execute worlds/flat.xml "$FIX" --controller-config "$TMP/bad_key.yaml"
 expect_exit2 "execute negative seed" "seed" "$HMP" execute worlds/flat.xml "$FIX" --seed -3
 expect_exit2 "execute malformed push" "T:FX,FY,FZ:D" "$HMP" execute worlds/flat.xml "$FIX" --push 1:2:3
+# A phase-1 path (biped straight into crawl) is refused before anything moves: nothing kneels.
+"$HMP" plan worlds/crawl.xml --start 0,0,0 --goal goal_exit --phase low --out "$TMP/phase1.json" >/dev/null
+expect_exit2 "execute phase-1 path" "kneel down or stand up" "$HMP" execute worlds/crawl.xml "$TMP/phase1.json"
 expect_exit1 "execute pushed over" '"fallen": true' "$HMP" execute worlds/flat.xml tests/data/paths/walk_3m.json --push 10:0,1000,0:0.3
 expect_exit2 "bench missing fixtures" "does not exist" "$HMP" bench-controllers --fixtures-dir "$TMP/none"
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "controllers/joint_trajectory_controller.h"
+#include "controllers/segment_contract.h"
 #include "planner/adaptive/adaptive_planner.h"
 #include "planner/adaptive/tracking.h"
 #include "planner/fullbody/fullbody_validity.h"
@@ -205,6 +206,42 @@ TEST(Tracking, SearchesAroundABlockedNominalMotionAndFailsWithAReasonWhenNothing
   EXPECT_EQ(blocked.status, TrackingStatus::kFailed);
   EXPECT_NE(blocked.message.find("full-body steps"), std::string::npos) << blocked.message;
   EXPECT_NE(blocked.message.find("wall"), std::string::npos) << blocked.message;
+}
+
+// The meta-controller's hand-over contract (controllers/segment_contract.h) on tracked output:
+// the kneel meets both its neighbours; a phase-1 biped -> crawl, a crawl pose away from where the
+// kneel ends, a mount straight from the floor and a biped segment after a foot still hooked on a
+// rung do not.
+TEST(SegmentContract, TrackedSegmentsMeetAndPhaseOneJumpsAreRefused) {
+  using controllers::CheckHandOver;
+  using controllers::ControllerStatus;
+  const WorldModel world = testing::FlatWorld(-5, 5, -5, 5);
+  const HybridPath phase1 = KneelAndCrawl(RobotGeometry::FromRobot(Robot()));
+  const TrackingResult t = TrackPath(phase1, world, Robot());
+  ASSERT_TRUE(t.ok()) << t.message;
+  for (std::size_t i = 1; i < t.path.segments.size(); ++i) {
+    const auto r = CheckHandOver(t.path.segments[i - 1], t.path.segments[i], Robot());
+    EXPECT_NE(r.status, ControllerStatus::kFailed) << i << ": " << r.message;
+  }
+  const auto jump = CheckHandOver(phase1.segments[0], phase1.segments[1], Robot());
+  EXPECT_EQ(jump.status, ControllerStatus::kFailed);
+  EXPECT_NE(jump.message.find("kneel"), std::string::npos) << jump.message;
+
+  Segment far = t.path.segments[2];
+  for (CrawlPose& p : far.As<CrawlPose>()) p.x += 0.3;
+  const auto away = CheckHandOver(t.path.segments[1], far, Robot());
+  EXPECT_EQ(away.status, ControllerStatus::kFailed);
+  EXPECT_NE(away.message.find("COM"), std::string::npos) << away.message;
+
+  LadderGrasp on_rungs;
+  on_rungs.hooked = {true, true, true, true};
+  const Segment ladder(std::vector<LadderGrasp>{on_rungs}, true);
+  EXPECT_EQ(CheckHandOver(phase1.segments[0], ladder, Robot()).status, ControllerStatus::kFailed);
+  EXPECT_EQ(CheckHandOver(ladder, phase1.segments[0], Robot()).status, ControllerStatus::kFailed);
+  LadderGrasp standing = on_rungs;
+  standing.hooked = {false, false, true, true};
+  const Segment off(std::vector<LadderGrasp>{standing}, true);
+  EXPECT_NE(CheckHandOver(off, phase1.segments[0], Robot()).status, ControllerStatus::kFailed);
 }
 
 TEST(Tracking, PlansThroughACeilingPassageAndBackUpInEveryHeading) {
