@@ -35,11 +35,9 @@ bool QuasiStaticStepper::Step(int leg, const Isometry3d& target) {
       !Pose(stance, lifted, single, p_.lift_time, "lift")) {
     return false;
   }
-  // Joint-space interpolation between far-apart waypoints lets the swing foot sag below the
-  // straight line (the knee straightens half way): carry it in pieces of at most kCarryPiece.
-  constexpr double kCarryPiece = 0.12;  // m
-  const int pieces = std::max(
-      1, static_cast<int>(std::ceil((over.translation() - lifted.translation()).norm() / kCarryPiece)));
+  const double carry = (over.translation() - lifted.translation()).norm();
+  const int pieces =
+      p_.carry_piece > 0.0 ? std::max(1, static_cast<int>(std::ceil(carry / p_.carry_piece))) : 1;
   for (int k = 1; k <= pieces; ++k) {
     Isometry3d via = k == pieces ? over : lifted;
     const double s = static_cast<double>(k) / pieces;
@@ -51,6 +49,7 @@ bool QuasiStaticStepper::Step(int leg, const Isometry3d& target) {
 
 bool QuasiStaticStepper::Settle() {
   if (!Pose(-1, feet_[0], LimbContacts::Feet(), p_.settle_time, "settle")) return false;
+  if (!p_.end_standing) return true;
   std::optional<BodyPose> stand = StandPostureAt(body_, feet_[0], feet_[1], &failure_);
   if (!stand) {
     failure_ = "stand posture: " + failure_;

@@ -26,6 +26,16 @@ struct SteppingParameters {
   // (rad), so that a thigh lifted onto a high tread clears the hanging hand.
   double arm_back = 0.0;
   double arm_out = 0.0;
+  // Settle() ends in the stand posture (what the walking controller starts from best: walking
+  // on from the leaned settle pose, an arm touched the stairs' handrail). Off, it ends leaned with
+  // the COM between the feet (the stairs_up fixture: the joint-trajectory controller alone holds
+  // that pose still sooner; in the stand posture 3 of 6 seeds still moved 5 s after the end).
+  bool end_standing = true;
+  // The swing foot is carried in straight pieces of at most this length (m; 0: one piece): the
+  // joint-space interpolation between far-apart waypoints lets the foot sag below the straight
+  // line (the knee straightens half way), which the validity check sees. Every piece is its own
+  // minimum-jerk move, so the foot pauses between them.
+  double carry_piece = 0.12;
 };
 
 class QuasiStaticStepper {
@@ -37,7 +47,7 @@ class QuasiStaticStepper {
   // Moves leg 0 (left) or 1 (right) so that its sole lands at `target` (flat). False, with the
   // reason, when a pose has no whole-body IK solution.
   bool Step(int leg, const Eigen::Isometry3d& target);
-  // Both feet down: the COM to the middle of the feet, then the stand posture.
+  // Both feet down: the COM to the middle of the feet, then (end_standing) the stand posture.
   bool Settle();
 
   const BodyMotion& motion() const { return motion_; }
