@@ -8,6 +8,7 @@
 
 #include "planner/fullbody/fullbody_validity.h"
 #include "planner/fullbody/kneeling.h"
+#include "planner/fullbody/ladder_mounting.h"
 #include "planner/fullbody/quasi_static_stepping.h"
 #include "planner/fullbody/whole_body_motion.h"
 
@@ -79,7 +80,7 @@ std::vector<SteppingParameters> SteppingCandidates() {
 class Tracker {
  public:
   Tracker(const WorldModel& world, const RobotModel& robot, const TrackingOptions& options)
-      : body_(robot), validity_(robot, world), options_(options),
+      : body_(robot), validity_(robot, world), ladder_(robot, world), options_(options),
         start_(std::chrono::steady_clock::now()) {}
 
   TrackingResult Run(const HybridPath& in) {
@@ -110,8 +111,7 @@ class Tracker {
             if (!up) return result;
             Emit(*up, &result);
           } else if (i > 0 && previous == Representation::kLadder && !options_.pass_ladders) {
-            return Fail(&result, TrackingStatus::kLadderNotTracked,
-                        where + ": the ladder dismount has no full-body motion yet");
+            if (!Dismount(steps.front(), where, &result)) return result;
           }
           if (s.executable) {
             result.path.AppendSegment(s);
@@ -155,11 +155,12 @@ class Tracker {
           break;
         }
         case Representation::kLadder:
-          if (!options_.pass_ladders) {
-            return Fail(&result, TrackingStatus::kLadderNotTracked,
-                        where + ": ladder mount, climb and dismount have no full-body tracking yet");
+          if (options_.pass_ladders) {
+            result.path.AppendSegment(s);
+          } else if (!Ladder(s.As<LadderGrasp>(), i > 0 ? std::optional(previous) : std::nullopt,
+                             stance, where, &result)) {
+            return result;
           }
-          result.path.AppendSegment(s);
           stance.reset();
           break;
         case Representation::kFullBody:
@@ -294,8 +295,78 @@ class Tracker {
     return true;
   }
 
+  // A ladder segment: the mount when it follows standing (full-body reach, then the grasp that
+  // seats the hands), then the phase-1 grasps made executable
+  // (planner/fullbody/ladder_mounting.h). Remembers the last grasp for the dismount.
+  bool Ladder(const std::vector<LadderGrasp>& grasps, std::optional<Representation> previous,
+              const std::optional<FootstepWaypoint>& stance, const std::string& where,
+              TrackingResult* result) {
+    std::string why;
+    std::optional<LadderGrasp> holding;
+    std::vector<LadderGrasp> out;
+    if (previous == Representation::kLadder && ladder_holding_) {
+      holding = ladder_holding_;
+    } else if (previous == Representation::kBiped && stance) {
+      std::optional<LadderMotion> mount =
+          ladder_.Mount(SolePose(stance->left), SolePose(stance->right), grasps.front(), &why);
+      ++result->candidates_tried;
+      if (!mount) {
+        Fail(result, TrackingStatus::kFailed, where + ": " + why);
+        return false;
+      }
+      Emit(mount->reach, result);
+      out = mount->grasps;
+      holding = out.back();
+    } else {
+      Fail(result, TrackingStatus::kLadderNotTracked,
+           where + ": a ladder is mounted only from standing at its foot (not from " +
+               (previous ? ToString(*previous) : "the start") + ")");
+      return false;
+    }
+    if (OutOfTime()) {
+      Fail(result, TrackingStatus::kTimeLimit, where + ": out of time");
+      return false;
+    }
+    std::optional<LadderMotion> climb = ladder_.Climb(*holding, grasps, &why);
+    if (!climb) {
+      Fail(result, TrackingStatus::kFailed, where + ": " + why);
+      return false;
+    }
+    out.insert(out.end(), climb->grasps.begin(), climb->grasps.end());
+    ladder_holding_ = out.back();
+    result->path.AppendWaypoints(out, true);
+    ++result->motions;
+    return true;
+  }
+
+  // Ladder -> standing at `first`'s stance on the platform behind it: the dismount's grasps.
+  bool Dismount(const FootstepWaypoint& first, const std::string& where, TrackingResult* result) {
+    if (!ladder_holding_) {
+      Fail(result, TrackingStatus::kFailed, where + ": no ladder grasp to dismount from");
+      return false;
+    }
+    if (OutOfTime()) {
+      Fail(result, TrackingStatus::kTimeLimit, where + ": out of time");
+      return false;
+    }
+    std::string why;
+    ++result->candidates_tried;
+    std::optional<LadderMotion> off =
+        ladder_.Dismount(*ladder_holding_, SolePose(first.left), SolePose(first.right), &why);
+    if (!off) {
+      Fail(result, TrackingStatus::kFailed, where + ": " + why);
+      return false;
+    }
+    result->path.AppendWaypoints(off->grasps, true);
+    ++result->motions;
+    ladder_holding_.reset();
+    return true;
+  }
+
   WholeBody body_;
   FullBodyValidity validity_;
+  LadderMounting ladder_;
+  std::optional<LadderGrasp> ladder_holding_;
   TrackingOptions options_;
   std::chrono::steady_clock::time_point start_;
 };
