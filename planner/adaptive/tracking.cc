@@ -80,7 +80,8 @@ std::vector<SteppingParameters> SteppingCandidates() {
 class Tracker {
  public:
   Tracker(const WorldModel& world, const RobotModel& robot, const TrackingOptions& options)
-      : body_(robot), validity_(robot, world), ladder_(robot, world), options_(options),
+      : world_(world), body_(robot), validity_(robot, world), ladder_(robot, world),
+        options_(options),
         start_(std::chrono::steady_clock::now()) {}
 
   TrackingResult Run(const HybridPath& in) {
@@ -114,7 +115,9 @@ class Tracker {
             if (!Dismount(steps.front(), where, &result)) return result;
           }
           if (s.executable) {
-            result.path.AppendSegment(s);
+            std::vector<FootstepWaypoint> walk;
+            if (!WalkableSteps(steps, where, &walk, &result)) return result;
+            result.path.AppendWaypoints(walk, true);
           } else {
             if (!stance) {
               return Fail(&result, TrackingStatus::kFailed,
@@ -295,6 +298,138 @@ class Tracker {
     return true;
   }
 
+  // Phase 1's snap onto a stance (the feet side by side at a ladder's foot, facing it:
+  // Transitions::LadderStance) moves both feet at once, up to 0.6 m and any turn; the walking
+  // controller moves one foot per waypoint. Each such waypoint becomes a shuffle: the stance
+  // (feet midpoint and heading) in equal parts of at most `kShuffleTurn` and `kShuffleShift`,
+  // each part one step of each foot (the one that opens the stance first), every step within
+  // the walking controller's reach from its pivot foot, every stance on a face and valid as a
+  // full-body standing posture. Other waypoints are kept.
+  bool WalkableSteps(const std::vector<FootstepWaypoint>& steps, const std::string& where,
+                     std::vector<FootstepWaypoint>* out, TrackingResult* result) {
+    out->clear();
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+      if (k == 0 || !IsSnap(steps[k - 1], steps[k])) {
+        out->push_back(steps[k]);
+        continue;
+      }
+      std::string why;
+      if (!Shuffle(steps[k - 1], steps[k], out, &why)) {
+        Fail(result, TrackingStatus::kFailed,
+             where + ": waypoint " + std::to_string(k) + " moves both feet; no shuffle onto it: " +
+                 why);
+        return false;
+      }
+    }
+    return true;
+  }
+
+  static double Wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+  static bool IsSnap(const FootstepWaypoint& a, const FootstepWaypoint& b) {
+    const FootPose& pa = b.pivot == Foot::kLeft ? a.left : a.right;
+    const FootPose& pb = b.pivot == Foot::kLeft ? b.left : b.right;
+    return std::hypot(pa.x - pb.x, pa.y - pb.y) > 0.015 || std::abs(Wrap(pa.yaw - pb.yaw)) > 0.05;
+  }
+
+  // Whether the walking controller reaches `active` from `pivot` (its limits in
+  // controllers/walking_controller.h, WalkingConfig, with a margin; the planner may not include
+  // controllers/). `left`: the active foot is the left one.
+  static bool StepReaches(const FootPose& pivot, const FootPose& active, const FootPose& before,
+                          bool left) {
+    const double c = std::cos(pivot.yaw), s = std::sin(pivot.yaw);
+    const double dx = active.x - pivot.x, dy = active.y - pivot.y;
+    const double fwd = c * dx + s * dy, lat = (left ? 1.0 : -1.0) * (-s * dx + c * dy);
+    const double nominal = 0.22;
+    return lat >= 0.16 && lat <= 0.36 && std::hypot(fwd, lat - nominal) <= 0.25 &&
+           std::abs(Wrap(active.yaw - pivot.yaw)) <= 0.45 &&
+           std::abs(Wrap(active.yaw - before.yaw)) <= 0.9 && std::abs(active.z - pivot.z) <= 0.02;
+  }
+
+  bool Shuffle(const FootstepWaypoint& from, const FootstepWaypoint& to,
+               std::vector<FootstepWaypoint>* out, std::string* why) {
+    constexpr double kShuffleTurn = 0.35, kShuffleShift = 0.12;
+    if (std::abs(from.left.z - to.left.z) > 0.02 || std::abs(from.right.z - to.right.z) > 0.02) {
+      *why = "the stance changes height";
+      return false;
+    }
+    const auto mid = [](const FootstepWaypoint& w) {
+      return Eigen::Vector2d(0.5 * (w.left.x + w.right.x), 0.5 * (w.left.y + w.right.y));
+    };
+    const auto heading = [](const FootstepWaypoint& w) {
+      return std::atan2(std::sin(w.left.yaw) + std::sin(w.right.yaw),
+                        std::cos(w.left.yaw) + std::cos(w.right.yaw));
+    };
+    const Eigen::Vector2d m0 = mid(from), m1 = mid(to);
+    const double h0 = heading(from), turn = Wrap(heading(to) - h0);
+    const double width = std::hypot(to.left.x - to.right.x, to.left.y - to.right.y);
+    const int n = std::max({1, static_cast<int>(std::ceil(std::abs(turn) / kShuffleTurn)),
+                            static_cast<int>(std::ceil((m1 - m0).norm() / kShuffleShift))});
+    FootstepWaypoint now = from;
+    for (int k = 1; k <= n; ++k) {
+      FootstepWaypoint goal = to;
+      if (k < n) {
+        const double t = static_cast<double>(k) / n;
+        const Eigen::Vector2d m = m0 + t * (m1 - m0);
+        const double h = h0 + t * turn;
+        const Eigen::Vector2d side(-std::sin(h), std::cos(h));
+        goal.left = {m.x() + 0.5 * width * side.x(), m.y() + 0.5 * width * side.y(), to.left.z, h};
+        goal.right = {m.x() - 0.5 * width * side.x(), m.y() - 0.5 * width * side.y(), to.right.z,
+                      h};
+      }
+      // The foot that opens the stance first: the right one turning right, else the one on the
+      // side the stance moves to; the other order if that one does not reach.
+      const Eigen::Vector2d d = mid(goal) - mid(now);
+      const Eigen::Vector2d left_dir(-std::sin(h0), std::cos(h0));
+      bool left_first = std::abs(turn) > 1e-3 ? turn > 0 : d.dot(left_dir) >= 0;
+      bool placed = false;
+      for (int order = 0; order < 2 && !placed; ++order, left_first = !left_first) {
+        FootstepWaypoint a = now, b;
+        (left_first ? a.left : a.right) = left_first ? goal.left : goal.right;
+        a.pivot = left_first ? Foot::kRight : Foot::kLeft;
+        b = a;
+        (left_first ? b.right : b.left) = left_first ? goal.right : goal.left;
+        b.pivot = left_first ? Foot::kLeft : Foot::kRight;
+        const bool reach =
+            StepReaches(left_first ? now.right : now.left, left_first ? a.left : a.right,
+                        left_first ? now.left : now.right, left_first) &&
+            StepReaches(left_first ? a.left : a.right, left_first ? b.right : b.left,
+                        left_first ? a.right : a.left, !left_first);
+        if (!reach || !StanceValid(a, why) || !StanceValid(b, why)) continue;
+        out->push_back(a);
+        out->push_back(b);
+        now = b;
+        placed = true;
+      }
+      if (!placed) {
+        if (why->empty()) *why = "part " + std::to_string(k) + " of " + std::to_string(n) +
+                                 ": no step order within the walking controller's reach";
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // Both soles on a face at their height, and the standing posture there valid.
+  bool StanceValid(const FootstepWaypoint& w, std::string* why) {
+    for (const FootPose* f : {&w.left, &w.right}) {
+      const auto z = world_.SupportHeightAt(f->x, f->y, 0.0, f->z + 0.05);
+      if (!z || std::abs(*z - f->z) > 0.02) {
+        *why = "a sole off its face";
+        return false;
+      }
+    }
+    const std::optional<BodyPose> pose =
+        StandPostureAt(body_, SolePose(w.left), SolePose(w.right), why);
+    if (!pose) return false;
+    const ValidityReport v = validity_.Check(*pose, LimbContacts::Feet());
+    if (!v.ok) {
+      *why = v.message;
+      return false;
+    }
+    return true;
+  }
+
   // A ladder segment: the mount when it follows standing (full-body reach, then the grasp that
   // seats the hands), then the phase-1 grasps made executable
   // (planner/fullbody/ladder_mounting.h). Remembers the last grasp for the dismount.
@@ -363,6 +498,7 @@ class Tracker {
     return true;
   }
 
+  const WorldModel& world_;
   WholeBody body_;
   FullBodyValidity validity_;
   LadderMounting ladder_;

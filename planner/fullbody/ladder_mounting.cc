@@ -141,6 +141,24 @@ class LadderMounting::Builder {
   // Adds a grasp from the current targets. False (and `failure()`) if no torso pose and hook
   // orientations make it reachable and valid.
   bool Add(const std::string& label, const TorsoSearch& search = {}) {
+    // Hooks level, tilted or turned first; rolled about their own axis only where that fails
+    // (a side rail along the climb, reached forward).
+    std::string first;
+    for (bool roll : {false, true}) {
+      if (AddWith(label, search, roll)) return true;
+      if (first.empty()) first = failure_;
+    }
+    failure_ = first;
+    return false;
+  }
+
+  const std::vector<LadderGrasp>& grasps() const { return grasps_; }
+  const std::vector<std::string>& labels() const { return labels_; }
+  const LadderGrasp& last() const { return last_; }
+  const std::string& failure() const { return failure_; }
+
+ private:
+  bool AddWith(const std::string& label, const TorsoSearch& search, bool roll) {
     LadderGrasp g;
     for (int l = 0; l < kNumLimbs; ++l) g.targets[l].position = pos[l];
     g.hooked = hooked;
@@ -155,6 +173,7 @@ class LadderMounting::Builder {
       torso = PoseOf(Upright(mean - o.torso_back * frame_.forward + o.torso_up * Vector3d::UnitZ(),
                              frame_.forward));
     }
+    bool moved = false;
     for (int l = 0; l < kNumLimbs; ++l) {
       if (fixed[l]) {
         g.targets[l].orientation = *fixed[l];
@@ -165,7 +184,8 @@ class LadderMounting::Builder {
         g.targets[l].orientation = last_.targets[l].orientation;
         continue;
       }
-      const auto orientation = HookOrientation(l, pos[l], base[l], torso);
+      moved = true;
+      const auto orientation = HookOrientation(l, pos[l], base[l], torso, roll);
       if (!orientation) {
         failure_ = label + ": no hook orientation of " + kLimbNames[l] + " at (" +
                    Vec(pos[l]) + ") that the limb reaches from the torso at (" +
@@ -174,6 +194,7 @@ class LadderMounting::Builder {
       }
       g.targets[l].orientation = *orientation;
     }
+    if (roll && !moved) return false;  // nothing to roll: the first try said it all
     // The torso: the controller's rule if it reaches with margin and is valid, else the search.
     std::optional<RootPose> nominal = search.nominal;
     if (!nominal) {
@@ -200,12 +221,6 @@ class LadderMounting::Builder {
     return true;
   }
 
-  const std::vector<LadderGrasp>& grasps() const { return grasps_; }
-  const std::vector<std::string>& labels() const { return labels_; }
-  const LadderGrasp& last() const { return last_; }
-  const std::string& failure() const { return failure_; }
-
- private:
   static std::string Vec(const Vector3d& v) {
     std::ostringstream s;
     s.precision(3);
@@ -230,25 +245,37 @@ class LadderMounting::Builder {
   }
 
   // The fixture's search: level on the bar (or on its side), tilted about the bar by the smallest
-  // angle that works, turned about the vertical only if no tilt does.
+  // angle that works, turned about the vertical only if no tilt does; rolled about the hook's
+  // own axis (the toe, across the bar) only if no turn does. Tilt and roll keep the bar inside
+  // the hook's mouth, clear of its plate; a turn brings the plate's edge across the bar.
   std::optional<Quaterniond> HookOrientation(int l, const Vector3d& p, const Matrix3d& b,
-                                             const Isometry3d& torso) const {
-    // The first that reaches and is clear; else the first that reaches (the torso search may
-    // still find a pose from which it is clear).
+                                             const Isometry3d& torso, bool allow_roll) const {
+    // The first that reaches and is clear; else the reaching one with the smallest turn, then
+    // roll (the torso search may still find a pose from which it is clear: what collides there
+    // may be another limb).
     std::optional<Quaterniond> reachable;
-    for (double turn : {0.0, 0.4, -0.4, 0.8, -0.8}) {
-      for (double tilt : {0.0, 0.2, -0.2, 0.4, -0.4, 0.6, -0.6, 0.8, -0.8, 1.0, -1.0}) {
-        const Matrix3d r = Eigen::AngleAxisd(turn, Vector3d::UnitZ()).toRotationMatrix() * b *
-                           Eigen::AngleAxisd(tilt, Vector3d::UnitY()).toRotationMatrix();
-        if (!LimbReaches(l, torso, MakePose(p, Quaterniond(r)))) continue;
-        // And clear of the world there (the hook's plate against its bar): the other limbs as
-        // they were.
-        LadderGrasp probe = last_;
-        probe.targets[l].position = p;
-        probe.targets[l].orientation = Quaterniond(r);
-        probe.hooked[l] = true;
-        if (m_.Check(probe, torso).ok) return Quaterniond(r);
-        if (!reachable) reachable = Quaterniond(r);
+    double reachable_rank = std::numeric_limits<double>::infinity();
+    for (double roll : {0.0, 0.3, -0.3, 0.6, -0.6}) {
+      if (roll != 0.0 && !allow_roll) break;
+      for (double turn : {0.0, 0.4, -0.4, 0.8, -0.8}) {
+        for (double tilt : {0.0, 0.2, -0.2, 0.4, -0.4, 0.6, -0.6, 0.8, -0.8, 1.0, -1.0}) {
+          const Matrix3d r = Eigen::AngleAxisd(turn, Vector3d::UnitZ()).toRotationMatrix() * b *
+                             Eigen::AngleAxisd(tilt, Vector3d::UnitY()).toRotationMatrix() *
+                             Eigen::AngleAxisd(roll, Vector3d::UnitX()).toRotationMatrix();
+          if (!LimbReaches(l, torso, MakePose(p, Quaterniond(r)))) continue;
+          // And clear of the world there (the hook's plate against its bar): the other limbs as
+          // they were.
+          LadderGrasp probe = last_;
+          probe.targets[l].position = p;
+          probe.targets[l].orientation = Quaterniond(r);
+          probe.hooked[l] = true;
+          if (m_.Check(probe, torso).ok) return Quaterniond(r);
+          const double rank = 100.0 * std::abs(turn) + 10.0 * std::abs(roll) + std::abs(tilt);
+          if (rank < reachable_rank - 1e-9) {
+            reachable_rank = rank;
+            reachable = Quaterniond(r);
+          }
+        }
       }
     }
     return reachable;

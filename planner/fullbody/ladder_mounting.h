@@ -13,8 +13,10 @@
 //   Climb: the phase-1 grasps with hook targets the controller reaches: the rung each limb hooks
 //     is kept, its place along the rung is the controller's (hands near the middle, where the
 //     body does not swing about one hand), the hook's orientation is searched (tilt about the bar,
-//     then a turn) so that the analytic limb IK reaches it from the torso pose the controller
-//     keeps, and a torso pose is stated where that rule does not reach.
+//     then a turn, then a roll about the hook's own axis) so that the analytic limb IK reaches it
+//     from the torso pose the controller keeps, and a torso pose is stated where that rule does
+//     not reach. Rolls are tried only where no unrolled orientation gives a valid grasp (a side
+//     rail along the climb, reached forward: a turn there brings the plate across the bar).
 //   Dismount (top of the phase-1 climb -> standing on the platform): up to the rung level with
 //     the platform (hands up the stiles, feet wide), hands onto holds over the platform found on
 //     the world's handrails, torso up and forward over the top rung, the feet flat onto the
