@@ -158,6 +158,16 @@ std::optional<FootholdCheck> Terrain::Foothold(double x, double y, double yaw,
   if (!BoxFree({x, y}, yaw, -sole_half, sole_half, *z + 0.005, *z + 0.15, true)) {
     return std::nullopt;
   }
+  // The lower leg beside the sole, up to where the body box begins (RobotGeometry's
+  // stand_body_bottom): a knee swings a few centimetres outside its sole (measured: a right knee
+  // touched a 0.2 m curb that its sole passed 5 mm from). Sideways only: ahead and behind, the
+  // treads' risers stand closer than this on purpose.
+  constexpr double kLegSideMargin = 0.04, kLegBandTop = 0.35;
+  if (!BoxFree({x, y}, yaw, {-sole_half.x(), -sole_half.y() - kLegSideMargin},
+               {sole_half.x(), sole_half.y() + kLegSideMargin}, *z + 0.02, *z + kLegBandTop,
+               false)) {
+    return std::nullopt;
+  }
   constexpr double kHookHalfWidth = 0.01;
   if (hook_ahead > sole_half.x() &&
       !BoxFree({x, y}, yaw, {sole_half.x(), -kHookHalfWidth}, {hook_ahead, kHookHalfWidth},
