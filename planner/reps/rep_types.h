@@ -130,10 +130,7 @@ struct RobotGeometry {
   int hand_rung_offset = 3;
   double ladder_foot_spread = 0.11;
   double ladder_hand_spread = 0.27;
-  // Feet midpoint in front of the rung line at the base: where the mount reaches from (the
-  // fixture's 0.55 m, tools/fixtures/make_ladder_climb_fixture.cc; from 0.40 m the elbows met
-  // the torso or the stiles while the hands reached up to the rung).
-  double ladder_stance_distance = 0.40;
+  double ladder_stance_distance = 0.40;  // feet midpoint in front of the rung line at the base
   double ladder_top_distance = 0.45;     // feet midpoint behind the rung line after dismount
 
   static RobotGeometry FromRobot(const RobotModel& robot);
