@@ -10,3 +10,9 @@ foreach(src IN LISTS HMP_FIXTURE_TOOLS)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE hmp_sim CLI11::CLI11)
 endforeach()
+
+# Micro-benchmarks (Google Benchmark, Debian's libbenchmark-dev): build/bin/hmp_benchmarks.
+find_package(benchmark REQUIRED)
+add_executable(hmp_benchmarks ${PROJECT_SOURCE_DIR}/tools/bench/micro/hmp_benchmarks.cc)
+target_link_libraries(hmp_benchmarks PRIVATE hmp_sim benchmark::benchmark)
+target_compile_definitions(hmp_benchmarks PRIVATE HMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
