@@ -257,7 +257,6 @@ class Tracker {
     }
     auto make = [&](const SteppingParameters& p, std::string* why) -> std::optional<BodyMotion> {
       QuasiStaticStepper stepper(body_, *standing, SolePose(from.left), SolePose(from.right), p);
-      FootstepWaypoint before = from;
       for (const FootstepWaypoint& w : steps) {
         // The foot that is not the pivot is the one that moved to reach w.
         const int leg = w.pivot == Foot::kLeft ? 1 : 0;
@@ -266,7 +265,6 @@ class Tracker {
           *why = stepper.failure();
           return std::nullopt;
         }
-        before = w;
       }
       if (!stepper.Settle()) {
         *why = stepper.failure();

@@ -56,8 +56,8 @@ std::optional<BodyMotion> StandUp(WholeBody& body, const Eigen::Isometry3d& left
                                   const Eigen::Isometry3d& right, const KneelParameters& p,
                                   std::string* why = nullptr);
 
-// The hind sole poses of a crawl posture with COM (x, y) at heading yaw on a floor at z: where the
-// planner's kneel transition puts them (RobotGeometry::crawl_sole about the COM).
+// The flat sole poses (left, right) of a squared stance: feet midpoint `feet_mid`, heading yaw,
+// on a face at floor_z, sole centres `separation` apart.
 std::pair<Eigen::Isometry3d, Eigen::Isometry3d> StanceSoles(const Eigen::Vector2d& feet_mid,
                                                             double yaw, double floor_z,
                                                             double separation);
