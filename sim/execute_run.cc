@@ -23,6 +23,7 @@
 #include "sim/execution_judge.h"
 #include "sim/fall_detector.h"
 #include "sim/sim_robot_interface.h"
+#include "sim/trajectory_hash.h"
 #include "sim/world_loader.h"
 
 namespace hmp::sim {
@@ -173,7 +174,9 @@ nlohmann::json ExecuteResult::ToJson() const {
         {"body", clearance_body.ToJson()},
         {"sweep", sweep.ToJson()}}},
       {"segments", segs},
-      {"latch_events", latches}};
+      {"latch_events", latches},
+      {"trajectory_hash", trajectory_hash},
+      {"trajectory_ticks", trajectory_ticks}};
   j["seed"] = seed ? nlohmann::json(*seed) : nlohmann::json(nullptr);
   j["goal_distance"] = goal_distance ? nlohmann::json(*goal_distance) : nlohmann::json(nullptr);
   return j;
@@ -343,6 +346,8 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   Representation mode = path.segments.front().representation();
   Eigen::Quaterniond reference = sim.TorsoOrientation();
   int ticks = 0;
+  TrajectoryHash trajectory;
+  trajectory.Add(sim.data()->qpos, sim.model()->nq);
   while (true) {
     robot.Refresh();
     if (!finished) {
@@ -374,6 +379,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
     ++ticks;
     ApplyPushes(options.pushes, &sim);
     const StepReport report = sim.Step(robot.StepsPerTick());
+    trajectory.Add(sim.data()->qpos, sim.model()->nq);
     if (!report.ok()) {
       result.reason = controllers::reason::kDiverged;
       result.message = report.message;
@@ -439,6 +445,8 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
     render_wall += std::chrono::duration<double>(Clock::now() - t0).count();
     result.frames = recorder->stats().frames_recorded;
   }
+  result.trajectory_hash = trajectory.Hex();
+  result.trajectory_ticks = trajectory.samples() - 1;
   result.sim_time = sim.time();
   result.wall_time = std::chrono::duration<double>(Clock::now() - start).count();
   result.realtime_factor = result.sim_time / std::max(1e-9, result.wall_time - render_wall);
@@ -482,6 +490,13 @@ nlohmann::json BenchFixtureResult::ToJson() const {
           {"failure_reasons", reasons}};
 }
 
+nlohmann::json BenchRecord(const std::string& fixture, const std::string& world,
+                           const ExecuteResult& run) {
+  nlohmann::json j = {{"fixture", fixture}, {"world", world}};
+  j.update(run.ToJson());
+  return j;
+}
+
 std::vector<BenchFixtureResult> RunBenchControllers(const BenchOptions& options,
                                                     const BenchProgress& progress) {
   namespace fs = std::filesystem;
@@ -491,7 +506,7 @@ std::vector<BenchFixtureResult> RunBenchControllers(const BenchOptions& options,
   };
   std::vector<BenchFixtureResult> results(options.fixtures.size());
   std::vector<planner::HybridPath> paths;
-  std::vector<Job> jobs;
+  std::vector<Job> all_jobs;
   for (size_t f = 0; f < options.fixtures.size(); ++f) {
     planner::HybridPath path;
     try {
@@ -508,54 +523,90 @@ std::vector<BenchFixtureResult> RunBenchControllers(const BenchOptions& options,
     results[f].world = path.metadata.world_file;
     paths.push_back(std::move(path));
     for (int s = 1; s <= options.seeds; ++s)
-      jobs.push_back({static_cast<int>(f), static_cast<std::uint64_t>(s)});
+      all_jobs.push_back({static_cast<int>(f), static_cast<std::uint64_t>(s)});
   }
-  std::vector<ExecuteResult> runs(jobs.size());
-  std::vector<std::string> errors(jobs.size());
+  // Every run's record, in job order (fixture, then seed): resumed ones first, the rest as they
+  // finish. The results are summed in this order, whatever order the workers finished in.
+  std::vector<nlohmann::json> records(all_jobs.size());
+  auto job_index = [&](const nlohmann::json& r) -> int {
+    if (!r.is_object() || !r.contains("fixture") || !r["fixture"].is_string() ||
+        !r.contains("seed") || !r["seed"].is_number_integer() || r["seed"].get<std::int64_t>() < 0) {
+      throw InputError("resumed record lacks a \"fixture\" name and a \"seed\": " +
+                       r.dump().substr(0, 200));
+    }
+    const std::string name = r["fixture"].get<std::string>();
+    const std::uint64_t seed = r["seed"].get<std::uint64_t>();
+    for (size_t i = 0; i < all_jobs.size(); ++i) {
+      if (results[all_jobs[i].fixture].name == name && all_jobs[i].seed == seed) {
+        return static_cast<int>(i);
+      }
+    }
+    throw InputError("resumed record for fixture " + name + " seed " + std::to_string(seed) +
+                     " is not a run of this batch (same --only, --seeds and fixtures?)");
+  };
+  for (const nlohmann::json& r : options.done) {
+    const int i = job_index(r);
+    if (!records[i].is_null()) {
+      throw InputError("resumed records hold fixture " + results[all_jobs[i].fixture].name +
+                       " seed " + std::to_string(all_jobs[i].seed) + " twice");
+    }
+    records[i] = r;
+  }
+  std::vector<int> jobs;  // indices into all_jobs still to run
+  for (size_t i = 0; i < all_jobs.size(); ++i) {
+    if (records[i].is_null()) jobs.push_back(static_cast<int>(i));
+  }
   std::atomic<int> next{0};
   std::atomic<int> done{0};
   std::mutex mutex;
   auto worker = [&]() {
     while (true) {
-      const int i = next.fetch_add(1);
-      if (i >= static_cast<int>(jobs.size())) return;
-      const Job& job = jobs[i];
+      const int k = next.fetch_add(1);
+      if (k >= static_cast<int>(jobs.size())) return;
+      const int i = jobs[k];
+      const Job& job = all_jobs[i];
       ExecuteOptions o;
       o.world = (fs::path(options.source_dir) / results[job.fixture].world).string();
       o.path = paths[job.fixture];
       o.seed = job.seed;
       o.source_dir = options.source_dir;
       o.controller_config = options.controller_config;
+      ExecuteResult run;
       try {
-        runs[i] = RunExecute(o);
+        run = RunExecute(o);
       } catch (const std::exception& e) {
-        errors[i] = e.what();
-        runs[i].reason = "error";
-        runs[i].message = e.what();
+        run = ExecuteResult{};
+        run.seed = job.seed;
+        run.reason = "error";
+        run.message = e.what();
       }
+      nlohmann::json record =
+          BenchRecord(results[job.fixture].name, results[job.fixture].world, run);
       const int n = done.fetch_add(1) + 1;
-      if (progress) {
-        std::lock_guard<std::mutex> lock(mutex);
-        progress(n, static_cast<int>(jobs.size()), results[job.fixture].name);
-      }
+      std::lock_guard<std::mutex> lock(mutex);
+      if (options.on_record) options.on_record(record);
+      records[i] = std::move(record);
+      if (progress) progress(n, static_cast<int>(jobs.size()), results[job.fixture].name);
     }
   };
   std::vector<std::thread> threads;
-  for (int t = 0; t < std::max(1, options.jobs); ++t) threads.emplace_back(worker);
+  const int workers = std::min<int>(std::max(1, options.jobs), std::max<int>(1, jobs.size()));
+  for (int t = 0; t < workers; ++t) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
-  for (size_t i = 0; i < jobs.size(); ++i) {
-    BenchFixtureResult& r = results[jobs[i].fixture];
-    const ExecuteResult& run = runs[i];
+  for (size_t i = 0; i < all_jobs.size(); ++i) {
+    BenchFixtureResult& r = results[all_jobs[i].fixture];
+    const nlohmann::json& run = records[i];
     ++r.runs;
-    if (run.success) {
+    if (run.value("success", false)) {
       ++r.successes;
     } else {
-      ++r.reasons[run.reason.empty() ? "unknown" : run.reason];
+      const std::string reason = run.value("reason", std::string());
+      ++r.reasons[reason.empty() ? "unknown" : reason];
     }
-    r.realtime_factor += run.realtime_factor;
-    r.sim_time += run.sim_time;
-    r.wall_time += run.wall_time;
-    r.error_to_last_waypoint += std::max(0.0, run.error_to_last_waypoint);
+    r.realtime_factor += run.value("realtime_factor", 0.0);
+    r.sim_time += run.value("sim_time", 0.0);
+    r.wall_time += run.value("wall_time", 0.0);
+    r.error_to_last_waypoint += std::max(0.0, run.value("error_to_last_waypoint", -1.0));
   }
   for (BenchFixtureResult& r : results) {
     if (r.runs == 0) continue;

@@ -84,6 +84,10 @@ struct ExecuteResult {
   int frames = 0;
   std::vector<controllers::SegmentReport> segments;
   std::vector<LatchEvent> latch_events;
+  // qpos at the start and after every control tick, hashed (sim/trajectory_hash.h): equal for
+  // the same world, path, seed and options, in any process or bench worker.
+  std::string trajectory_hash;
+  int trajectory_ticks = 0;
 
   nlohmann::json ToJson() const;
 };
@@ -112,7 +116,18 @@ struct BenchOptions {
   int jobs = 2;
   std::string source_dir = ".";
   std::string controller_config;
+  // Records of runs already done (a resumed batch; each has "fixture" and "seed", see
+  // BenchRecord): not run again, counted in the results as recorded. A record for a run this
+  // batch does not ask for, or a run recorded twice, is an InputError.
+  std::vector<nlohmann::json> done;
+  // Called with each run's record as soon as it finishes (serialised; in completion order).
+  std::function<void(const nlohmann::json&)> on_record;
 };
+
+// One bench run's record (a JSON Lines row): "fixture" (name), "world", then the run's
+// ExecuteResult::ToJson() (with "seed" and "trajectory_hash").
+nlohmann::json BenchRecord(const std::string& fixture, const std::string& world,
+                           const ExecuteResult& run);
 
 struct BenchFixtureResult {
   std::string name;

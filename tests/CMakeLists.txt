@@ -39,3 +39,7 @@ set_tests_properties(cli_bad_input PROPERTIES LABELS sim)
 add_test(NAME execute_cli_bad_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/execute_cli_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
 set_tests_properties(execute_cli_bad_input PROPERTIES LABELS sim)
+# Determinism (trajectory_hash across processes and --jobs) and --resume of killed batches.
+add_test(NAME cli_determinism_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_resume_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_determinism_resume PROPERTIES LABELS sim)

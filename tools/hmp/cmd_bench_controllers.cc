@@ -1,21 +1,25 @@
 // `hmp bench-controllers`: every fixture in tests/data/paths over N seeds (sim/execute_run.h).
+// --output: one JSON line per run as it finishes (fixture, seed, the run's result with its
+// trajectory_hash); --resume: keep that file's records and run only the missing runs.
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "sim/execute_run.h"
 #include "sim/mujoco_model.h"
 #include "tools/hmp/commands.h"
+#include "tools/hmp/jsonl_output.h"
 
 namespace hmp::cli {
 
 Command AddBenchControllersCommand(CLI::App& app) {
   struct Args {
     int seeds = 20, jobs = 2;
-    bool json = false;
-    std::string fixtures_dir = "tests/data/paths", source_dir = ".", controller_config;
+    bool json = false, resume = false;
+    std::string fixtures_dir = "tests/data/paths", source_dir = ".", controller_config, output;
     std::vector<std::string> only;
   };
   auto a = std::make_shared<Args>();
@@ -35,6 +39,11 @@ Command AddBenchControllersCommand(CLI::App& app) {
   cmd->add_option("--source-dir", a->source_dir, "project root (models/, worlds/)")
       ->capture_default_str();
   cmd->add_option("--controller-config", a->controller_config, "YAML overrides");
+  cmd->add_option("--output", a->output,
+                  "JSON Lines, one record per run (fixture, seed, result, trajectory_hash), "
+                  "written as each run finishes");
+  cmd->add_flag("--resume", a->resume,
+                "keep the records already in --output (a killed batch) and run only the rest");
   return [a]() {
     namespace fs = std::filesystem;
     sim::BenchOptions options;
@@ -56,6 +65,19 @@ Command AddBenchControllersCommand(CLI::App& app) {
     std::sort(options.fixtures.begin(), options.fixtures.end());
     if (options.fixtures.empty()) {
       throw sim::InputError("no fixtures (*.json) in " + a->fixtures_dir);
+    }
+    if (a->resume && a->output.empty()) {
+      throw sim::InputError("--resume needs --output (the JSON Lines file of the batch to resume)");
+    }
+    std::unique_ptr<JsonlWriter> writer;
+    if (!a->output.empty()) {
+      if (a->resume) {
+        options.done = ReadResumableJsonl(a->output, "--output");
+        std::fprintf(stderr, "[bench] resuming: %zu runs already in %s\n", options.done.size(),
+                     a->output.c_str());
+      }
+      writer = std::make_unique<JsonlWriter>(a->output, a->resume, "--output");
+      options.on_record = [&writer](const nlohmann::json& record) { writer->Append(record); };
     }
     const auto start = std::chrono::steady_clock::now();
     auto progress = [start](int done, int total, const std::string& name) {
