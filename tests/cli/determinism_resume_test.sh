@@ -3,8 +3,8 @@
 # - `hmp execute` twice in two processes gives the same trajectory_hash (qpos at every control
 #   tick), and `hmp bench-controllers` gives that same hash for that fixture and seed with
 #   --jobs 1 and --jobs 2;
-# - `hmp bench-controllers` killed (SIGKILL) mid-batch and resumed with --resume ends with every
-#   record exactly once, equal to an uninterrupted batch's;
+# - `hmp bench-controllers` and `hmp bench plan` killed (SIGKILL) mid-batch and resumed with
+#   --resume end with every record exactly once, equal to an uninterrupted batch's;
 # - a torn last line is dropped and rerun, a record of another batch is refused (exit 2).
 # Usage: determinism_resume_test.sh HMP_BINARY SOURCE_DIR
 set -u
@@ -95,5 +95,40 @@ printf 'not json\n' >"$TMP/garbage.jsonl"
 expect_exit2 "resume with a broken line" "garbage.jsonl:1" \
   "$HMP" "${BENCH[@]}" --output "$TMP/garbage.jsonl" --resume
 expect_exit2 "resume without --output" "--output" "$HMP" "${BENCH[@]}" --resume
+
+# --- bench plan: kill mid-batch, resume ---------------------------------------------------------
+python3 -c '
+print("starts:")
+for i in range(120):
+    print("  - {id: %d, x: %.2f, y: %.2f, yaw: %.3f}" % (i, -1.0 + 0.1 * (i % 20), -0.9 + 0.3 * (i // 20), 0.5 * i))
+' >"$TMP/starts.yaml"
+PLAN=(bench plan --world worlds/flat.xml --starts "$TMP/starts.yaml" --goals goal_ahead --jobs 1)
+plan_keys() {  # goal, start id, status, expansions: what a rerun must reproduce
+  python3 -c '
+import json, sys
+rows = [json.loads(l) for l in open(sys.argv[1])]
+for r in sorted(rows, key=lambda r: (r["goal"], r["start"]["id"])):
+    print(r["goal"], r["start"]["id"], r["status"], r["expansions"])
+' "$1"
+}
+"$HMP" "${PLAN[@]}" --output "$TMP/plan_ref.jsonl" >/dev/null 2>&1
+plan_keys "$TMP/plan_ref.jsonl" >"$TMP/plan_ref.txt"
+check "bench plan: 120 records" test "$(wc -l <"$TMP/plan_ref.txt")" -eq 120
+"$HMP" "${PLAN[@]}" --output "$TMP/plan_killed.jsonl" >/dev/null 2>&1 &
+pid=$!
+wait_lines "$TMP/plan_killed.jsonl" 10 $pid
+kill -9 $pid 2>/dev/null
+wait $pid 2>/dev/null
+before=$(wc -l <"$TMP/plan_killed.jsonl")
+check "bench plan killed mid-batch ($before of 120 records)" test "$before" -ge 10 -a "$before" -lt 120
+"$HMP" "${PLAN[@]}" --output "$TMP/plan_killed.jsonl" --resume --json >"$TMP/plan_resume.json" 2>"$TMP/plan_resume.err"
+check "bench plan --resume exits 0" test $? -eq 0
+plan_keys "$TMP/plan_killed.jsonl" >"$TMP/plan_resumed.txt"
+check "bench plan resumed: every query once, as uninterrupted" cmp -s "$TMP/plan_ref.txt" "$TMP/plan_resumed.txt"
+check "bench plan resumed summary counts 120 queries" \
+  python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(not (d["queries"] == 120 and d["per_goal"]["goal_ahead"]["queries"] == 120))' "$TMP/plan_resume.json"
+expect_exit2 "bench plan resume with another batch's records" "not a query of this batch" \
+  "$HMP" bench plan --world worlds/flat.xml --starts "$TMP/starts.yaml" --goals goal_ahead \
+  --sample 5 --output "$TMP/plan_ref.jsonl" --resume
 
 finish

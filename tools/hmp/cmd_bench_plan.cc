@@ -1,5 +1,6 @@
 // hmp bench plan: phase 1 over many starts x goals (the paper's Table I protocol), one JSON line
-// per query as it finishes, a summary at the end, progress on stderr.
+// per query as it finishes, a summary at the end, progress on stderr. --resume keeps the records
+// already in --output (a killed batch) and plans only the missing queries.
 
 #include <yaml-cpp/yaml.h>
 
@@ -14,6 +15,7 @@
 #include <mutex>
 #include <numeric>
 #include <random>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -21,6 +23,7 @@
 #include "sim/mujoco_model.h"
 #include "sim/plan_query.h"
 #include "tools/hmp/commands.h"
+#include "tools/hmp/jsonl_output.h"
 #include "tools/hmp/plan_output.h"
 
 namespace hmp::cli {
@@ -37,6 +40,7 @@ struct BenchArgs {
   int jobs = 1;
   std::string output;
   bool json = false;
+  bool resume = false;
   std::string source_dir = ".";
 };
 
@@ -91,6 +95,8 @@ Command AddBenchPlanCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--output", a->output, "JSON Lines, one per query")->required();
   cmd->add_flag("--json", a->json, "print the summary as JSON");
+  cmd->add_flag("--resume", a->resume,
+                "keep the records already in --output (a killed batch) and plan only the rest");
   cmd->add_option("--source-dir", a->source_dir, "project root (models/)")->capture_default_str();
   return [a]() -> int {
     std::vector<Start> starts;
@@ -143,14 +149,49 @@ Command AddBenchPlanCommand(CLI::App& app) {
     }
     const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
 
-    std::vector<Job> jobs;
-    for (const auto& g : goals) for (const auto& s : starts) jobs.push_back({s, g});
-    std::ofstream out(a->output);
-    if (!out) throw sim::InputError("--output " + a->output + ": cannot open for writing");
+    std::vector<Job> all_jobs;
+    for (const auto& g : goals) for (const auto& s : starts) all_jobs.push_back({s, g});
+    std::map<std::string, std::vector<nlohmann::json>> records;
+    std::vector<Job> jobs;  // the queries still to plan
+    {
+      std::set<std::pair<std::string, int>> wanted, resumed;
+      for (const Job& j : all_jobs) wanted.insert({j.goal, j.start.id});
+      if (a->resume) {
+        for (nlohmann::json& r : ReadResumableJsonl(a->output, "--output")) {
+          const bool keyed = r.contains("goal") && r["goal"].is_string() && r.contains("start") &&
+                             r["start"].is_object() && r["start"].contains("id") &&
+                             r["start"]["id"].is_number_integer();
+          if (!keyed) {
+            throw sim::InputError("--output " + a->output +
+                                  ": a record without \"goal\" and \"start\".\"id\": " +
+                                  r.dump().substr(0, 200));
+          }
+          const std::pair<std::string, int> key{r["goal"].get<std::string>(),
+                                                r["start"]["id"].get<int>()};
+          if (!wanted.count(key)) {
+            throw sim::InputError("--output " + a->output + ": the record for start " +
+                                  std::to_string(key.second) + " goal " + key.first +
+                                  " is not a query of this batch (same --starts, --goals, "
+                                  "--sample and --seed?)");
+          }
+          if (!resumed.insert(key).second) {
+            throw sim::InputError("--output " + a->output + ": start " +
+                                  std::to_string(key.second) + " goal " + key.first +
+                                  " is recorded twice");
+          }
+          records[key.first].push_back(std::move(r));
+        }
+        std::fprintf(stderr, "resuming: %zu of %zu queries already in %s\n", resumed.size(),
+                     all_jobs.size(), a->output.c_str());
+      }
+      for (const Job& j : all_jobs) {
+        if (!resumed.count({j.goal, j.start.id})) jobs.push_back(j);
+      }
+    }
+    JsonlWriter out(a->output, a->resume, "--output");
     std::mutex mutex;
     std::atomic<size_t> next{0};
     size_t done = 0;
-    std::map<std::string, std::vector<nlohmann::json>> records;
     const auto t0 = std::chrono::steady_clock::now();
     auto worker = [&]() {
       for (;;) {
@@ -174,8 +215,7 @@ Command AddBenchPlanCommand(CLI::App& app) {
                                                                  : nlohmann::json(job.start.crawl_zone)}};
         j["goal"] = job.goal;
         std::lock_guard<std::mutex> lock(mutex);
-        out << j.dump() << "\n";
-        out.flush();
+        out.Append(j);
         records[job.goal].push_back(j);
         ++done;
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -194,7 +234,8 @@ Command AddBenchPlanCommand(CLI::App& app) {
     char date[64];
     const std::time_t now = std::time(nullptr);
     std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-    nlohmann::json summary = {{"world", a->world}, {"starts", a->starts}, {"queries", jobs.size()},
+    nlohmann::json summary = {{"world", a->world}, {"starts", a->starts}, {"queries", all_jobs.size()},
+                              {"resumed", all_jobs.size() - jobs.size()},
                               {"time_limit", a->time_limit}, {"w1", a->w1}, {"w2", a->w2},
                               {"jobs", a->jobs}, {"wall_time", wall}, {"setup_time", setup},
                               {"heuristic_grid_seconds", grid_seconds}, {"date", date},
