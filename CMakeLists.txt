@@ -17,6 +17,27 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
 
+# Reliability builds, each in its own build folder (README, "Reliability"):
+#   HMP_SANITIZE: AddressSanitizer + UndefinedBehaviorSanitizer on everything we compile (MuJoCo,
+#                 yaml-cpp and the other system libraries stay uninstrumented); a UB report aborts.
+#   HMP_FUZZ:     libFuzzer targets in tests/fuzz (needs clang); implies the sanitizers and adds
+#                 coverage instrumentation. tools/fuzz builds and runs them.
+option(HMP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(HMP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(HMP_SANITIZE OR HMP_FUZZ)
+  set(HMP_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+                          -fno-omit-frame-pointer)
+  add_compile_options(${HMP_SANITIZER_FLAGS})
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(HMP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HMP_FUZZ needs clang (libFuzzer): -DCMAKE_C_COMPILER=clang "
+                        "-DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -46,4 +67,7 @@ include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(HMP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

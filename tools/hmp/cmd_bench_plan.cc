@@ -2,8 +2,6 @@
 // per query as it finishes, a summary at the end, progress on stderr. --resume keeps the records
 // already in --output (a killed batch) and plans only the missing queries.
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -22,6 +20,7 @@
 #include "planner/adaptive/adaptive_planner.h"
 #include "sim/mujoco_model.h"
 #include "sim/plan_query.h"
+#include "sim/plan_starts.h"
 #include "tools/hmp/commands.h"
 #include "tools/hmp/jsonl_output.h"
 #include "tools/hmp/plan_output.h"
@@ -44,11 +43,7 @@ struct BenchArgs {
   std::string source_dir = ".";
 };
 
-struct Start {
-  int id = 0, cell = 0;
-  double x = 0, y = 0, yaw = 0;
-  std::string crawl_zone;
-};
+using Start = sim::PlanStart;
 
 struct Job {
   Start start;
@@ -101,21 +96,10 @@ Command AddBenchPlanCommand(CLI::App& app) {
   return [a]() -> int {
     std::vector<Start> starts;
     try {
-      const YAML::Node root = YAML::LoadFile(a->starts);
-      for (const auto& n : root["starts"]) {
-        Start s;
-        s.id = n["id"].as<int>();
-        s.cell = n["cell"] ? n["cell"].as<int>() : s.id;
-        s.x = n["x"].as<double>();
-        s.y = n["y"].as<double>();
-        s.yaw = n["yaw"].as<double>();
-        if (n["crawl_zone"] && !n["crawl_zone"].IsNull()) s.crawl_zone = n["crawl_zone"].as<std::string>();
-        starts.push_back(s);
-      }
+      starts = sim::LoadStartsFile(a->starts);
     } catch (const std::exception& e) {
-      throw sim::InputError("--starts " + a->starts + ": " + e.what());
+      throw sim::InputError(std::string("--starts ") + e.what());
     }
-    if (starts.empty()) throw sim::InputError("--starts " + a->starts + ": no starts");
     if (a->sample > 0 && a->sample < static_cast<int>(starts.size())) {
       std::mt19937 rng(a->seed);
       std::shuffle(starts.begin(), starts.end(), rng);

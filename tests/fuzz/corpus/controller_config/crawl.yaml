@@ -1,0 +1,22 @@
+# Crawling (controllers/crawl_controller.h): statically stable creep on all fours. Missing keys
+# keep the defaults of CrawlConfig.
+crawl:
+  lift_height: 0.06           # m, swing clearance
+  shift_time: 0.9             # s, COM to the centroid of the next support triangle
+  swing_time: 1.0             # s
+  land_time: 0.15             # s
+  body_time: 1.2              # s, body onto the last pose
+  final_hold_time: 1.0        # s
+  max_cycle_translation: 0.10 # m per creep cycle
+  max_cycle_yaw: 0.3927       # rad per creep cycle (22.5 deg)
+  com_kp: 0.3
+  com_ki: 1.0                 # 1/s
+  max_com_correction: 0.05    # m
+  tilt_kp: 0.8
+  max_tilt_correction: 0.15   # rad
+  sag_feedforward: true
+  servo_kp: [2000, 2500, 2500, 2500, 1500, 1500, 600]  # the model's position-servo gains
+  max_feedforward: 0.25
+  max_translation: 0.15       # m between poses
+  max_yaw: 0.87               # rad between poses (45 deg + margin)
+  goal_tolerance: 0.05        # m

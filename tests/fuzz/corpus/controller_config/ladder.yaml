@@ -1,0 +1,28 @@
+# Ladder controller (controllers/ladder_controller.h): the defaults. Units: s, m, rad.
+ladder:
+  release_time: 0.3
+  lift_time: 0.8
+  move_time: 1.5
+  seat_time: 0.8
+  settle_time: 0.5
+  latch_timeout: 1.5
+  torso_time: 1.5
+  torso_speed: 0.15      # m/s, longer torso shifts take longer than torso_time
+  arm_shift: 0.0         # m, torso sideways before an arm lets go; off (measured no better)
+  handover_time: 0.5     # s, an arrived limb goes over from the measured to the commanded torso
+  across_rise: 0.06      # m, long sideways hook moves go this much higher (over bar ends)
+  clearance: 0.06        # hook above the bar while it moves
+  standoff: 0.08         # hook away from the ladder while it moves
+  torso_back: 0.6        # torso frame behind the mean hook target (knees clear of the rungs)
+  torso_up: -0.15        # torso frame above the mean hook target
+  reach_tolerance: 0.03
+  max_limb_step: 0.75
+  integral_gain: 0.0     # off: integrators in the closed chains of latched limbs wind up
+  max_correction: 0.15
+  hook_gain: 0.0         # 1/s, moving hook error into its target while seating; off (3/6 vs 2/6 climbs)
+  max_hook_correction: 0.06  # m
+  torso_gain: 1.0            # torso pose error into the holding limbs' torso command
+  torso_integral_gain: 1.0   # 1/s
+  torso_damping: 0.2         # s, torso velocity out of it
+  max_torso_correction: 0.1  # m / rad, on the integral
+  latch_retries: 2           # re-seats of a hook that did not latch
