@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "controllers/crawl_controller.h"
@@ -22,8 +23,10 @@ namespace {
 const std::string& ScratchFile() {
   static const std::string path = [] {
     const char* dir = std::getenv("TMPDIR");
-    return std::string(dir ? dir : "/tmp") + "/hmp_fuzz_controller_config_" +
-           std::to_string(::getpid()) + ".yaml";
+    static std::string p = std::string(dir ? dir : "/tmp") + "/hmp_fuzz_controller_config_" +
+                           std::to_string(::getpid()) + ".yaml";
+    std::atexit([] { std::remove(p.c_str()); });  // libFuzzer ends with exit()
+    return p;
   }();
   return path;
 }
