@@ -70,6 +70,9 @@ WalkingConfig WalkingConfig::FromYamlFile(const std::string& path) {
     if (n["reanchor_fade_waypoints"]) {
       c.reanchor_fade_waypoints = n["reanchor_fade_waypoints"].as<int>();
     }
+    ReadIfPresent(n, "final_correction_distance", &c.final_correction_distance);
+    ReadIfPresent(n, "final_correction_yaw", &c.final_correction_yaw);
+    if (n["max_final_corrections"]) c.max_final_corrections = n["max_final_corrections"].as<int>();
     ReadIfPresent(n, "goal_tolerance", &c.goal_tolerance);
     ReadIfPresent(n, "timeout_factor", &c.timeout_factor);
     ReadIfPresent(n, "timeout_margin", &c.timeout_margin);
@@ -219,6 +222,8 @@ ControllerResult WalkingController::Accept(const planner::Segment& segment,
   last_left_ = left;
   last_right_ = right;
   has_waypoints_ = true;
+  final_corrections_ = 0;
+  landing_error_ = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   feet_ = feet;
   nominal_ = state.q;
   swing_ = -1;
@@ -255,11 +260,47 @@ ControllerResult WalkingController::Append(const planner::Segment& more) {
   last_ = list.back();
   last_left_ = left;
   last_right_ = right;
+  final_corrections_ = 0;
   allowed_time_ +=
       config_.timeout_factor * static_cast<double>(list.size()) *
       (config_.shift_time + config_.hold_time + config_.swing_time + config_.land_time);
   if (phase_ == Phase::kDone) phase_ = Phase::kFinalHold;  // resumes stepping on the next tick
   return ControllerResult::Running();
+}
+
+bool WalkingController::QueueFinalCorrection() {
+  if (!has_waypoints_ || final_corrections_ >= config_.max_final_corrections) return false;
+  // Measured: landing errors and a stance sole that turned with the body during turns in place
+  // left both feet 4 cm and 4 degrees off the last stance (facility goal_top, at a ladder's foot).
+  std::array<double, 2> off = {0.0, 0.0};
+  for (int f = 0; f < 2; ++f) {
+    const FootPose& plan = f == 0 ? last_.left : last_.right;
+    const Eigen::Vector3d p = sole_measured_[f].translation();
+    const double distance = std::hypot(p.x() - plan.x, p.y() - plan.y);
+    const double yaw = std::abs(WrapAngle(HeadingOf(sole_measured_[f].linear()) - plan.yaw));
+    if (distance > config_.final_correction_distance || yaw > config_.final_correction_yaw) {
+      off[f] = distance / config_.final_correction_distance + yaw / config_.final_correction_yaw;
+    }
+  }
+  if (off[0] == 0.0 && off[1] == 0.0) return false;
+  ++final_corrections_;
+  const int first = off[0] >= off[1] ? 0 : 1;
+  for (int f : {first, 1 - first}) {
+    if (off[f] == 0.0) continue;
+    FootstepWaypoint w = last_;
+    w.pivot = f == 0 ? planner::Foot::kRight : planner::Foot::kLeft;  // the other foot stays
+    FootPose& aim = f == 0 ? w.left : w.right;
+    const Eigen::Vector3d lead = gait::ClampAbs(
+        Eigen::Vector3d(landing_error_[f]), 2.0 * config_.final_correction_distance);
+    aim.x -= lead.x();
+    aim.y -= lead.y();
+    aim.yaw -= std::clamp(landing_error_[f].z(), -2.0 * config_.final_correction_yaw,
+                          2.0 * config_.final_correction_yaw);
+    queue_.push_back(w);
+    allowed_time_ +=
+        config_.shift_time + config_.hold_time + config_.swing_time + config_.land_time;
+  }
+  return true;
 }
 
 double WalkingController::PlannedTime() const {
@@ -340,12 +381,16 @@ void WalkingController::AdvancePhases(double now) {
       default: {  // kLower, kLand, or waiting with new waypoints: plan the next weight shift
         if (landed_ >= 0) {
           // Re-anchor the landed foot where it really is, so both stance feet are consistent.
+          const Foot sent = feet_[landed_];
           feet_[landed_].p = sole_measured_[landed_].translation();
           feet_[landed_].yaw = HeadingOf(sole_measured_[landed_].linear());
+          landing_error_[landed_] << (feet_[landed_].p - sent.p).head<2>(),
+              WrapAngle(feet_[landed_].yaw - sent.yaw);
           landed_ = -1;
         }
         com_from_ = com_desired_;
         com_integral_ *= 0.5;  // what held the last stance is only partly right for the next
+        if (queue_.empty()) QueueFinalCorrection();
         if (!queue_.empty()) {
           const FootstepWaypoint& w = queue_.front();
           const int pivot = w.pivot == planner::Foot::kLeft ? 0 : 1;

@@ -107,6 +107,14 @@ struct WalkingConfig {
   double max_reanchor_shift = 0.10;  // m
   double max_reanchor_yaw = 0.1745;  // rad (10 deg)
   int reanchor_fade_waypoints = 6;   // three steps of each foot
+  // Final stance: the walk ends on its last planned stance in the world, not only relative to
+  // the feet, because what follows (a full-body reach to a ladder's rungs) is planned from there.
+  // Once the last waypoint has landed, each foot further than these from its planned final pose
+  // steps onto it (worst first), in up to max_final_corrections rounds, aimed off by that foot's
+  // last landing error (measured: steps landed 1.8 cm long, every time, on the same stance).
+  double final_correction_distance = 0.015;  // m
+  double final_correction_yaw = 0.035;       // rad (2 deg)
+  int max_final_corrections = 2;
   // Judging.
   double goal_tolerance = 0.05;  // m, COM xy to the mid-point of the last waypoint's feet
   double timeout_factor = 1.5;   // allowed time = factor * planned time + timeout_margin
@@ -159,6 +167,9 @@ class WalkingController : public SegmentController {
   void Measure(const RobotState& s);
   JointVector ComputeCommand(const RobotState& s, double dt);
   double PlannedTime() const;
+  // Queues steps that put feet that ended off the last waypoint's stance back onto it (see
+  // WalkingConfig::final_correction_distance); false if none is needed or allowed.
+  bool QueueFinalCorrection();
 
   WalkingConfig config_;
   const planner::RobotModel& model_;
@@ -168,6 +179,9 @@ class WalkingController : public SegmentController {
   planner::FootstepWaypoint last_;               // last waypoint accepted (for Append/goal)
   Foot last_left_, last_right_;                  // feet after the last accepted waypoint
   bool has_waypoints_ = false;
+  int final_corrections_ = 0;  // correction rounds queued since the last Accept/Append
+  // Each foot's last landing: where it measurably landed minus where it was sent (x, y, yaw).
+  std::array<Eigen::Vector3d, 2> landing_error_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
 
   Phase phase_ = Phase::kIdle;
   double phase_start_ = 0.0;

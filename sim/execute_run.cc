@@ -75,6 +75,7 @@ std::string StartKeyframe(const ExecuteOptions& o, const planner::HybridPath& pa
 struct GroundPose {
   Eigen::Vector2d point = Eigen::Vector2d::Zero();
   double yaw = 0.0;
+  double z = 0.0;  // the sole's height: a path may start on a platform or a stair's landing
 };
 
 // nullopt unless the path starts walking: a crawl, ladder or full-body path's first waypoint is
@@ -86,7 +87,7 @@ std::optional<GroundPose> PathStartPose(const planner::HybridPath& path) {
   if (!first.Holds<planner::FootstepWaypoint>()) return std::nullopt;
   const planner::FootstepWaypoint& w = first.As<planner::FootstepWaypoint>().front();
   const planner::FootPose& pivot = w.pivot == planner::Foot::kLeft ? w.left : w.right;
-  return GroundPose{{pivot.x, pivot.y}, pivot.yaw};
+  return GroundPose{{pivot.x, pivot.y}, pivot.yaw, pivot.z};
 }
 
 // The same measure of the robot as it stands in the simulation.
@@ -96,15 +97,16 @@ GroundPose MeasuredPose(const Simulation& sim, const planner::HybridPath& path) 
   const bool left = first.As<planner::FootstepWaypoint>().front().pivot == planner::Foot::kLeft;
   const int site = sim.robot().sole_site[LimbIndex(left ? Limb::kLeftLeg : Limb::kRightLeg)];
   return {{d->site_xpos[3 * site], d->site_xpos[3 * site + 1]},
-          std::atan2(d->site_xmat[9 * site + 3], d->site_xmat[9 * site])};
+          std::atan2(d->site_xmat[9 * site + 3], d->site_xmat[9 * site]),
+          d->site_xpos[3 * site + 2]};
 }
 
 // Starts the run where the path starts: the keyframe's posture moved over the floor (a rigid
 // move about the vertical, before the first step) so that it stands as the path's first waypoint
 // says. A plan from (3, 2, heading 1.2) executes from there, not from the keyframe's origin; a
 // path that starts where the keyframe stands (the fixtures) is left exactly as it is.
-void PlaceAtPathStart(const planner::HybridPath& path, Simulation* sim, Eigen::Vector3d* moved) {
-  *moved = Eigen::Vector3d::Zero();
+void PlaceAtPathStart(const planner::HybridPath& path, Simulation* sim, Eigen::Vector4d* moved) {
+  *moved = Eigen::Vector4d::Zero();
   const std::optional<GroundPose> target = PathStartPose(path);
   if (!target) return;
   const GroundPose now = MeasuredPose(*sim, path);
@@ -112,9 +114,10 @@ void PlaceAtPathStart(const planner::HybridPath& path, Simulation* sim, Eigen::V
   const Eigen::Vector2d root = sim->TorsoPosition().head<2>();
   const Eigen::Vector2d turned = root + Eigen::Rotation2Dd(dyaw) * (now.point - root);
   const Eigen::Vector2d shift = target->point - turned;
-  if (shift.norm() < 2e-3 && std::abs(dyaw) < 2e-3) return;
-  sim->OffsetRootAtStart(shift.x(), shift.y(), dyaw);
-  *moved = {shift.x(), shift.y(), dyaw};
+  const double rise = target->z - now.z;
+  if (shift.norm() < 2e-3 && std::abs(dyaw) < 2e-3 && std::abs(rise) < 2e-3) return;
+  sim->OffsetRootAtStart(shift.x(), shift.y(), dyaw, rise);
+  *moved = {shift.x(), shift.y(), dyaw, rise};
 }
 
 }  // namespace
@@ -156,6 +159,10 @@ nlohmann::json ExecuteResult::ToJson() const {
        {{"position",
          {final_torso_position.x(), final_torso_position.y(), final_torso_position.z()}},
         {"rpy", {final_torso_rpy.x(), final_torso_rpy.y(), final_torso_rpy.z()}}}},
+      {"final_soles",
+       {{"left", {final_soles[0].x(), final_soles[0].y(), final_soles[0].z(), final_soles[0].w()}},
+        {"right",
+         {final_soles[1].x(), final_soles[1].y(), final_soles[1].z(), final_soles[1].w()}}}},
       {"error_to_last_waypoint", error_to_last_waypoint},
       {"error_measure", error_measure},
       {"fallen", fallen},
@@ -169,7 +176,10 @@ nlohmann::json ExecuteResult::ToJson() const {
       {"hold_duration", hold_duration},
       {"pushes", pushes_json},
       {"start_placement",
-       {{"dx", start_placement.x()}, {"dy", start_placement.y()}, {"dyaw", start_placement.z()}}},
+       {{"dx", start_placement.x()},
+        {"dy", start_placement.y()},
+        {"dyaw", start_placement.z()},
+        {"dz", start_placement.w()}}},
       {"clearance",
        {{"obstacle", clearance_obstacle.ToJson()},
         {"body", clearance_body.ToJson()},
@@ -464,6 +474,12 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   result.max_latch_force = latch.max_force();
   result.final_torso_position = sim.TorsoPosition();
   result.final_torso_rpy = RollPitchYaw(sim.TorsoOrientation());
+  for (int side = 0; side < 2; ++side) {
+    const int site = sim.robot().sole_site[LimbIndex(side == 0 ? Limb::kLeftLeg : Limb::kRightLeg)];
+    const double* p = sim.data()->site_xpos + 3 * site;
+    const double* r = sim.data()->site_xmat + 9 * site;
+    result.final_soles[side] = {p[0], p[1], p[2], std::atan2(r[3], r[0])};
+  }
   const Verdict verdict = judge.Judge(latch.available() ? &latch : nullptr);
   result.error_to_last_waypoint = verdict.error_to_last_waypoint;
   result.error_measure = verdict.error_measure;

@@ -13,6 +13,7 @@
 // the initial pose (x, y +-2 cm, yaw +-3 degrees, at reset), friction of every geom (one factor in
 // +-20%) and every actuator's gain (independent factors in +-10%, kp and the matching bias term).
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -65,12 +66,15 @@ struct ExecuteResult {
   Perturbation perturbation;
   Eigen::Vector3d final_torso_position = Eigen::Vector3d::Zero();
   Eigen::Vector3d final_torso_rpy = Eigen::Vector3d::Zero();  // roll, pitch, yaw (RootPose's)
+  // Where each sole ended (x, y, z, yaw of its site), left then right: how far the feet are from
+  // the stance the path ends with.
+  std::array<Eigen::Vector4d, 2> final_soles{};
   double error_to_last_waypoint = -1.0;                       // m
   std::string error_measure;                                  // what was compared, e.g. "com_xy"
   std::optional<double> goal_distance;  // m, COM xy to the path's goal; none without a goal
   double hold_duration = 0.0;           // s from the path's end to the verdict
   std::vector<Push> pushes;             // the declared disturbances of this run
-  Eigen::Vector3d start_placement = Eigen::Vector3d::Zero();  // dx, dy, dyaw moved to the start
+  Eigen::Vector4d start_placement = Eigen::Vector4d::Zero();  // dx, dy, dyaw, dz moved to the start
   Approach clearance_obstacle;          // closest approach to class obstacle (clearance_monitor.h)
   Approach clearance_body;              // closest approach of a non-effector body to the world
   SweepExtent sweep;                    // the robot's extent in its stance frame

@@ -39,7 +39,7 @@ void Simulation::ResetToKeyframe(const std::string& name) {
   mj_forward(model_.get(), data_.get());
 }
 
-void Simulation::OffsetRootAtStart(double dx, double dy, double dyaw) {
+void Simulation::OffsetRootAtStart(double dx, double dy, double dyaw, double dz) {
   if (data_->time != 0.0) {
     throw SimError("OffsetRootAtStart at t=" + std::to_string(data_->time) +
                    " s: the start pose may only change before the first step");
@@ -47,6 +47,7 @@ void Simulation::OffsetRootAtStart(double dx, double dy, double dyaw) {
   double* q = data_->qpos + index_.root_qpos_adr;
   q[0] += dx;
   q[1] += dy;
+  q[2] += dz;
   Eigen::Quaterniond turned =
       Eigen::AngleAxisd(dyaw, Eigen::Vector3d::UnitZ()) * Eigen::Quaterniond(q[3], q[4], q[5], q[6]);
   turned.normalize();

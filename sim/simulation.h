@@ -51,10 +51,11 @@ class Simulation {
   void ResetToKeyframe(const std::string& name);
   std::vector<std::string> KeyframeNames() const;
 
-  // A declared start perturbation (benchmark and test seeds): shifts the root by (dx, dy) m and
-  // turns it by dyaw rad about the vertical, after a reset and before the first step. Throws
-  // SimError once the simulation has started: the robot never moves but through physics.
-  void OffsetRootAtStart(double dx, double dy, double dyaw);
+  // A declared start placement or perturbation (benchmark and test seeds): shifts the root by
+  // (dx, dy, dz) m and turns it by dyaw rad about the vertical, after a reset and before the first
+  // step. Throws SimError once the simulation has started: the robot never moves but through
+  // physics.
+  void OffsetRootAtStart(double dx, double dy, double dyaw, double dz = 0.0);
 
   // Advances `steps` physics steps; stops early and reports on NaN/inf or a MuJoCo instability
   // warning (MuJoCo 2.2 silently resets the data on bad qacc; we refuse to continue instead).

@@ -397,6 +397,9 @@ LadderMounting::LadderMounting(const RobotModel& robot, const WorldModel& world,
                                LadderMountingOptions options)
     : robot_(robot), world_(world), options_(options), body_(robot) {
   standing_ = std::make_unique<FullBodyValidity>(robot, world);
+  ValidityOptions reaching;
+  reaching.body_clearance = options.reach_clearance;
+  reaching_ = std::make_unique<FullBodyValidity>(robot, world, reaching);
   ValidityOptions hanging;
   hanging.body_clearance = options.body_clearance;
   hanging.stability_margin = -std::numeric_limits<double>::infinity();
@@ -579,8 +582,8 @@ std::optional<LadderMotion> LadderMounting::MountOnto(const Isometry3d& left,
                     Eigen::AngleAxisd(-lean * s, Vector3d::UnitY()).toRotationMatrix();
     const auto next = body_.Balance(root, com, solve);
     if (!next) return fail("reach " + std::to_string(k) + " to " + hand_rung.name + " at " + std::to_string(spread) + " lean " + std::to_string(lean) + ": " + problem);
-    ValidityReport v = standing_->Check(*next, LimbContacts::Feet());
-    if (v.ok) v = standing_->CheckMotion(pose, *next, LimbContacts::Feet());
+    ValidityReport v = reaching_->Check(*next, LimbContacts::Feet());
+    if (v.ok) v = reaching_->CheckMotion(pose, *next, LimbContacts::Feet());
     if (!v.ok) return fail("reach " + std::to_string(k) + " to " + hand_rung.name + " at " + std::to_string(spread) + " lean " + std::to_string(lean) + ": " + v.message);
     motion.reach.Add(*next, LimbContacts::Feet(), options_.reach_time);
     pose = *next;

@@ -94,6 +94,12 @@ struct LadderMountingOptions {
   double carry_forward = 0.38, carry_side = 0.17, carry_up = 0.30;
   // Validity of hanging poses (no static stability: the ladder holds the body).
   double body_clearance = 0.03;  // m
+  // Body clearance of the mount's reach, which the joint-trajectory controller executes from
+  // wherever the walk left the robot: measured on facility goal_top, the walk ended 1-3.5 cm off
+  // its last stance and turned 3 degrees (4 cm at an elbow 0.8 m out), and the torso leaned 2 cm
+  // further than planned under the reaching arms. With 3 cm an elbow touched the rung below the
+  // hand rung.
+  double reach_clearance = 0.03;  // m
 };
 
 // A ladder motion: full-body waypoints before the grasps (the mount's reach; empty otherwise),
@@ -155,7 +161,7 @@ class LadderMounting {
   const WorldModel& world_;
   LadderMountingOptions options_;
   mutable WholeBody body_;
-  std::unique_ptr<FullBodyValidity> standing_, hanging_;
+  std::unique_ptr<FullBodyValidity> standing_, reaching_, hanging_;
 };
 
 }  // namespace hmp::planner
