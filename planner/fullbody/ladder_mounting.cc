@@ -1,5 +1,7 @@
 #include "planner/fullbody/ladder_mounting.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -263,13 +265,15 @@ class LadderMounting::Builder {
                              Eigen::AngleAxisd(tilt, Vector3d::UnitY()).toRotationMatrix() *
                              Eigen::AngleAxisd(roll, Vector3d::UnitX()).toRotationMatrix();
           if (!LimbReaches(l, torso, MakePose(p, Quaterniond(r)))) continue;
-          // And clear of the world there (the hook's plate against its bar): the other limbs as
-          // they were.
+          // And clear of the world there (the hook's plate against its bar) and on the seat's
+          // approach: the other limbs as they were.
           LadderGrasp probe = last_;
           probe.targets[l].position = p;
           probe.targets[l].orientation = Quaterniond(r);
           probe.hooked[l] = true;
-          if (m_.Check(probe, torso).ok) return Quaterniond(r);
+          const ValidityReport end = m_.Check(probe, torso);
+          const ValidityReport way = end.ok ? SeatApproachValid(probe, torso) : end;
+          if (end.ok && way.ok) return Quaterniond(r);
           const double rank = 100.0 * std::abs(turn) + 10.0 * std::abs(roll) + std::abs(tilt);
           if (rank < reachable_rank - 1e-9) {
             reachable_rank = rank;
@@ -287,11 +291,22 @@ class LadderMounting::Builder {
   // sag).
   bool ReachesAll(const Isometry3d& torso, const LadderGrasp& g, double margin) const {
     const Vector3d f = frame_.forward, z = Vector3d::UnitZ();
-    for (const Vector3d& d : {Vector3d(Vector3d::Zero()), Vector3d(margin * f),
-                              Vector3d(-margin * f), Vector3d(2 * margin * z),
-                              Vector3d(-margin * z)}) {
+    // The torso turns about the vertical as well when a hand lets go (the body swings about the
+    // other hooks): that turn grows with the margin, to torso_yaw_margin at torso_margin.
+    const double yaw = m_.options().torso_margin > 0.0
+                           ? m_.options().torso_yaw_margin * margin / m_.options().torso_margin
+                           : 0.0;
+    const std::array<std::pair<Vector3d, double>, 7> moves = {{{Vector3d::Zero(), 0.0},
+                                                               {margin * f, 0.0},
+                                                               {-margin * f, 0.0},
+                                                               {2 * margin * z, 0.0},
+                                                               {-margin * z, 0.0},
+                                                               {Vector3d::Zero(), yaw},
+                                                               {Vector3d::Zero(), -yaw}}};
+    for (const auto& [d, turn] : moves) {
       Isometry3d t = torso;
       t.translation() += d;
+      t.linear() = Eigen::AngleAxisd(turn, z).toRotationMatrix() * t.linear();
       for (const LadderGrasp* k : {&last_, &g}) {
         for (int l = 0; l < kNumLimbs; ++l) {
           if (!LimbReaches(l, t, Target(k->targets[l]))) return false;
@@ -301,12 +316,48 @@ class LadderMounting::Builder {
     return true;
   }
 
+  // The ladder controller seats a moving hook from before-above its target: `standoff` back
+  // against the way the hook faces and `clearance` towards its top bar (up, or sideways for a
+  // hook on its side), then above the target, then onto it (controllers/ladder_controller.h).
+  // Each limb that moves must reach those two points from the torso with the body clear: seen
+  // in physics, a hand reaching for a rail over the platform with a valid end pose had its
+  // forearm along the rail and the elbow on it on the way there.
+  ValidityReport SeatApproachValid(const LadderGrasp& g, const Isometry3d& torso) const {
+    const LadderMountingOptions& o = m_.options_;
+    for (int l = 0; l < kNumLimbs; ++l) {
+      if ((last_.targets[l].position - g.targets[l].position).norm() < 1e-9) continue;
+      const Quaterniond hook = g.targets[l].orientation.normalized();
+      Vector3d facing = hook * Vector3d::UnitX();
+      facing.z() = 0.0;
+      if (facing.norm() < 1e-6) facing = frame_.forward;
+      const Vector3d back = -o.standoff * facing.normalized();
+      const Vector3d bar_side = hook * Vector3d::UnitZ();
+      const Vector3d up = std::abs(bar_side.z()) >= 0.5
+                              ? Vector3d(o.clearance * Vector3d::UnitZ())
+                              : Vector3d(o.clearance *
+                                         Vector3d(bar_side.x(), bar_side.y(), 0.0).normalized());
+      for (const Vector3d& via : {Vector3d(up + back), up}) {
+        LadderGrasp approach = g;
+        approach.targets[l].position += via;
+        approach.hooked[l] = false;
+        ValidityReport r = m_.Check(approach, torso);
+        if (!r.ok) {
+          r.message = std::string("seating ") + kLimbNames[l] + ": " + r.message;
+          return r;
+        }
+      }
+    }
+    return {};
+  }
+
   ValidityReport Valid(const LadderGrasp& g, const Isometry3d& torso) const {
     ValidityReport r = m_.Check(g, torso);
     if (!r.ok) {
       r.message = "the new targets: " + r.message;
       return r;
     }
+    r = SeatApproachValid(g, torso);
+    if (!r.ok) return r;
     // The limbs that have not moved yet, from the new torso (hooked as they were). The
     // controller moves the torso first only once two hooks hold it.
     int holding = 0;
@@ -928,6 +979,9 @@ std::optional<LadderMotion> LadderMounting::Dismount(const LadderGrasp& from, co
       m.labels = c.labels();
       return m;
     }
+    spdlog::debug("dismount: hold pair ({:.3f} {:.3f} {:.3f}) ({:.3f} {:.3f} {:.3f}): {}",
+                  holds[0][i].p.x(), holds[0][i].p.y(), holds[0][i].p.z(), holds[1][j].p.x(),
+                  holds[1][j].p.y(), holds[1][j].p.z(), c.failure());
     if (first_problem.empty()) first_problem = c.failure();
   }
   return fail("no hold pair over the platform works (" + std::to_string(pairs.size()) +

@@ -73,6 +73,9 @@ struct LadderMountingOptions {
   // upwards must still reach), torso frame at least this far above the lower foot (the fall
   // detector's ladder clearance is 0.30 m), and the search grid.
   double torso_margin = 0.04;
+  // rad, the torso also turned this much about the vertical must still reach (measured on the
+  // facility dismount: 4.5 degrees about the holding hand while the other reached for a rail)
+  double torso_yaw_margin = 0.08;
   double torso_over_feet = 0.35;
   double torso_search = 0.2;  // m, half range in the normal and vertical directions
   double torso_grid = 0.025;  // m
