@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <ostream>
@@ -62,6 +63,17 @@ TEST_P(PlannedWalkTest, PlansAndExecutes) {
   EXPECT_TRUE(r.success) << r.reason << ": " << r.message << " (t=" << r.sim_time << " s)";
   EXPECT_FALSE(r.fallen) << r.fall_reason;
   EXPECT_LE(r.error_to_last_waypoint, o.judge.goal_tolerance);
+  // The feet end on the planned last stance in the world (what a full-body motion after the walk
+  // is planned from), not only the COM between them: the walking controller's final correction
+  // steps (1.5 cm / 2 deg), with room for one landing's error.
+  const planner::FootstepWaypoint& last =
+      plan.path.segments.back().As<planner::FootstepWaypoint>().back();
+  for (int side = 0; side < 2; ++side) {
+    const planner::FootPose& planned = side == 0 ? last.left : last.right;
+    const Eigen::Vector4d& got = r.final_soles[side];
+    EXPECT_LT(std::hypot(got.x() - planned.x, got.y() - planned.y), 0.025) << "sole " << side;
+    EXPECT_LT(std::abs(std::remainder(got.w() - planned.yaw, 2 * M_PI)), 0.06) << "sole " << side;
+  }
   ::testing::Test::RecordProperty("sim_time_s", std::to_string(r.sim_time));
   ::testing::Test::RecordProperty("error_m", std::to_string(r.error_to_last_waypoint));
 }
