@@ -13,6 +13,7 @@
 #include "planner/adaptive/tracking.h"
 #include "planner/fullbody/fullbody_validity.h"
 #include "planner/fullbody/kneeling.h"
+#include "planner/fullbody/ladder_mounting.h"
 #include "planner/fullbody/quasi_static_stepping.h"
 #include "planner/reps/rep_types.h"
 #include "tests/unit/planner_test_worlds.h"
@@ -212,6 +213,53 @@ TEST(Tracking, SearchesAroundABlockedNominalMotionAndFailsWithAReasonWhenNothing
 // the kneel meets both its neighbours; a phase-1 biped -> crawl, a crawl pose away from where the
 // kneel ends, a mount straight from the floor and a biped segment after a foot still hooked on a
 // rung do not.
+// A ladder (rungs every 0.3 m from 0.3 m, plane y = 1, climbed facing +y) and the first grasp a
+// phase-1 ladder segment starts with: feet on the lowest rung, hands three rungs up.
+WorldModel LadderWorld() {
+  WorldModel world = testing::FlatWorld(-5, 5, -5, 5);
+  testing::AddLadder(&world, -0.3, 0.3, 1.0, 0.3, 0.3, 7);
+  return world;
+}
+LadderGrasp FirstLadderGrasp(int hand_rung) {
+  LadderGrasp g;
+  const double xs[kNumLimbs] = {-0.11, 0.11, -0.12, 0.12};
+  for (int l = 0; l < kNumLimbs; ++l) {
+    g.targets[l].position = {xs[l], 1.0, l < 2 ? 0.3 : 0.3 + 0.3 * hand_rung};
+    g.hooked[l] = true;
+  }
+  return g;
+}
+double DistanceToNearestRung(const WorldModel& world, const Vector3d& p, std::string* name) {
+  double best = 1e9;
+  for (const Bar& r : world.rungs) {
+    const double d = (r.ClosestPointOnAxis(p) - p).norm();
+    if (d < best) best = d, *name = r.name;
+  }
+  return best;
+}
+
+// The mount from a stance 0.4 m before the ladder: a full-body reach with the feet standing, then
+// a first ladder grasp that hooks both hands on the hand rung while the feet still stand.
+TEST(LadderMounting, MountReachesBothHooksOntoTheHandRungWithTheFeetStanding) {
+  const WorldModel world = LadderWorld();
+  LadderMounting mounting(Robot(), world);
+  const auto [left, right] = Stance({0.0, 0.6}, M_PI / 2);
+  std::string why;
+  const auto motion = mounting.Mount(left, right, FirstLadderGrasp(3), &why);
+  ASSERT_TRUE(motion) << why;
+  EXPECT_EQ(motion->reach.waypoints.size(),
+            static_cast<size_t>(mounting.options().reach_steps));
+  ASSERT_FALSE(motion->grasps.empty());
+  const LadderGrasp& seated = motion->grasps.back();
+  for (Limb arm : {Limb::kLeftArm, Limb::kRightArm}) {
+    EXPECT_TRUE(seated.is_hooked(arm));
+    std::string rung;
+    EXPECT_LT(DistanceToNearestRung(world, seated.target(arm).position, &rung), 0.03);
+    EXPECT_EQ(rung, "rung_3");
+  }
+  for (Limb leg : {Limb::kLeftLeg, Limb::kRightLeg}) EXPECT_FALSE(seated.is_hooked(leg));
+}
+
 TEST(SegmentContract, TrackedSegmentsMeetAndPhaseOneJumpsAreRefused) {
   using controllers::CheckHandOver;
   using controllers::ControllerStatus;
