@@ -1,10 +1,14 @@
 #include "sim/path_overlay.h"
 
+#include <memory>
+
 #include <Eigen/Geometry>
 #include <array>
 #include <cmath>
 #include <optional>
 #include <vector>
+
+#include "sim/robot_index.h"
 
 namespace hmp::sim {
 namespace {
@@ -112,6 +116,59 @@ int AddPathMarkers(const planner::HybridPath& path, mjvScene* scene) {
         segment.waypoints);
   }
   return sink.added();
+}
+
+int AddRobotGhosts(const mjModel* m, const planner::HybridPath& path, mjvScene* scene,
+                   int max_ghosts) {
+  // The waypoints worth seeing: each full-body segment's first, middle and last.
+  std::vector<const planner::FullBodyWaypoint*> poses;
+  for (const planner::Segment& segment : path.segments) {
+    if (!segment.Holds<planner::FullBodyWaypoint>()) continue;
+    const auto& w = segment.As<planner::FullBodyWaypoint>();
+    if (w.empty()) continue;
+    for (std::size_t i : {std::size_t{0}, w.size() / 2, w.size() - 1}) {
+      if (poses.empty() || poses.back() != &w[i]) poses.push_back(&w[i]);
+    }
+  }
+  if (poses.empty() || max_ghosts <= 0) return 0;
+  // Spread over the path when there are more than asked for.
+  std::vector<const planner::FullBodyWaypoint*> shown;
+  const std::size_t n = std::min<std::size_t>(poses.size(), max_ghosts);
+  for (std::size_t k = 0; k < n; ++k) {
+    shown.push_back(poses[n == 1 ? 0 : k * (poses.size() - 1) / (n - 1)]);
+  }
+  const RobotIndex index = BuildRobotIndex(m);
+  const std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m), mj_deleteData);
+  mjvOption option;
+  mjv_defaultOption(&option);
+  int ghosts = 0;
+  for (const planner::FullBodyWaypoint* w : shown) {
+    mju_copy(d->qpos, m->qpos0, m->nq);
+    mjtNum* root = d->qpos + index.root_qpos_adr;
+    const Eigen::Quaterniond q = w->root.Orientation();
+    const mjtNum pose[7] = {w->root.x, w->root.y, w->root.z, q.w(), q.x(), q.y(), q.z()};
+    mju_copy(root, pose, 7);
+    for (int j = 0; j < kNumLimbJoints; ++j) d->qpos[index.qpos_adr[j]] = w->joints[j];
+    mj_kinematics(m, d.get());
+    const int before = scene->ngeom;
+    mjv_addGeoms(m, d.get(), &option, nullptr, mjCAT_DYNAMIC, scene);
+    if (scene->ngeom == before) break;  // the scene is full
+    for (int g = before; g < scene->ngeom; ++g) {
+      mjvGeom& geom = scene->geoms[g];
+      if (geom.objtype != mjOBJ_GEOM || m->geom_bodyid[geom.objid] == 0 ||
+          !index.is_robot_body[m->geom_bodyid[geom.objid]]) {
+        continue;
+      }
+      // Cyan glass, so that the ghosts read as plans, not as robots.
+      geom.rgba[0] = 0.3f * geom.rgba[0] + 0.1f;
+      geom.rgba[1] = 0.3f * geom.rgba[1] + 0.6f;
+      geom.rgba[2] = 0.3f * geom.rgba[2] + 0.65f;
+      geom.rgba[3] = 0.35f;
+      geom.segid = -1;  // not the robot for segmentation renders
+    }
+    ++ghosts;
+  }
+  return ghosts;
 }
 
 }  // namespace hmp::sim

@@ -16,4 +16,11 @@ namespace hmp::sim {
 // Appends markers to `scene` (stops quietly when the scene is full). Returns how many were added.
 int AddPathMarkers(const planner::HybridPath& path, mjvScene* scene);
 
+// Robot ghosts: the robot's own geoms, translucent, posed at the first, middle and last waypoint
+// of every full-body segment (at most `max_ghosts` in all, spread over the path), so a reviewer
+// sees the kneel, the stair steps and the mount reach, not only their roots. `m` is the world
+// the path is drawn in (it must include the robot). Returns how many ghosts were added.
+int AddRobotGhosts(const mjModel* m, const planner::HybridPath& path, mjvScene* scene,
+                   int max_ghosts = 12);
+
 }  // namespace hmp::sim

@@ -27,7 +27,7 @@ Command AddRenderCommand(CLI::App& app) {
                   "'track' (follows the torso), 'track:BODY', 'free', or a camera name of the world")
       ->capture_default_str();
   cmd->add_option("--keyframe", a->keyframe, "robot posture")->capture_default_str();
-  cmd->add_option("--path", a->path, "hybrid path JSON to draw over the world (e.g. from hmp plan)");
+  cmd->add_option("--path", a->path, "hybrid path JSON to draw over the world (e.g. from hmp plan); full-body segments as robot ghosts");
   return [a]() {
     sim::Simulation simulation = sim::Simulation::FromFile(a->world);
     simulation.ResetToKeyframe(a->keyframe);
@@ -45,7 +45,12 @@ Command AddRenderCommand(CLI::App& app) {
       }
     }
     sim::Renderer renderer(simulation.model(), options);
-    if (path) renderer.SetOverlay([&](mjvScene* scene) { sim::AddPathMarkers(*path, scene); });
+    if (path) {
+      renderer.SetOverlay([&](mjvScene* scene) {
+        sim::AddRobotGhosts(simulation.model(), *path, scene);
+        sim::AddPathMarkers(*path, scene);
+      });
+    }
     sim::WritePng(renderer.Render(simulation.data(), camera), a->out);
     spdlog::info("wrote {} ({}x{})", a->out, a->width, a->height);
     return 0;
