@@ -12,17 +12,69 @@ namespace {
 // and the sole 0.24 m long: without this, a stair that is not aligned with a yaw bin reachable by
 // the primitives (every start heading + multiples of 15 degrees), or whose risers fall between
 // the 1 cm lattice's sums of primitive lengths, cannot be climbed (issue 8 item 5: the facility
-// turned by a non-multiple of 15 degrees solved none of 24 starts).
+// turned by a non-multiple of 15 degrees solved none of 24 starts). 10 cm: from the floor, the
+// toe (the foot's hook, RobotGeometry::toe_length) keeps the staying sole 0.2 m from the first
+// riser, so the longest primitive lands 0.04 m past it and must slide 0.08 m onto the tread;
+// 2 cm to spare.
 constexpr double kTreadSnapYaw = 20.0 * M_PI / 180.0;
-constexpr int kMaxSlideCells = 8;
+constexpr int kMaxSlideCells = 10;
+// Feet this much wider apart than nominal (in the staying foot's frame) are a step out's stance.
+constexpr double kWideTolerance = 0.02;
 
 double WrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+// The torso heading the walking controller gives a stance: the mean heading of the feet, in half
+// yaw bins (feet differ by at most 45 degrees, so no wrap ambiguity).
+int MeanHalfBin(const BipedState& s) {
+  int d = WrapYawBin(s.yaw[1] - s.yaw[0]);
+  if (d > kNumYawBins / 2) d -= kNumYawBins;
+  return (2 * s.yaw[0] + d + 2 * kNumYawBins) % (2 * kNumYawBins);
+}
+
+// Bounds, in the frame turned by the middle angle, of the area the box [lo, hi] sweeps turning
+// about the origin through -half...+half: per corner, the extremes of r cos and r sin over its
+// arc (exact per corner; the bounding box of the union is what is returned).
+void TurnedBounds(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double half,
+                  Eigen::Vector2d* out_lo, Eigen::Vector2d* out_hi) {
+  *out_lo = Eigen::Vector2d::Constant(1e9);
+  *out_hi = Eigen::Vector2d::Constant(-1e9);
+  // Whether the arc [a0, a1] (a1 - a0 < 2 pi) contains the angle t (mod 2 pi).
+  auto contains = [](double a0, double a1, double t) {
+    double u = std::fmod(t - a0, 2.0 * M_PI);
+    if (u < 0.0) u += 2.0 * M_PI;
+    return u <= a1 - a0;
+  };
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector2d p((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y());
+    const double r = p.norm(), a = std::atan2(p.y(), p.x());
+    const double a0 = a - half, a1 = a + half;
+    Eigen::Vector2d mn(std::min(std::cos(a0), std::cos(a1)), std::min(std::sin(a0), std::sin(a1)));
+    Eigen::Vector2d mx(std::max(std::cos(a0), std::cos(a1)), std::max(std::sin(a0), std::sin(a1)));
+    if (contains(a0, a1, 0.0)) mx.x() = 1.0;
+    if (contains(a0, a1, M_PI)) mn.x() = -1.0;
+    if (contains(a0, a1, 0.5 * M_PI)) mx.y() = 1.0;
+    if (contains(a0, a1, -0.5 * M_PI)) mn.y() = -1.0;
+    *out_lo = out_lo->cwiseMin(r * mn);
+    *out_hi = out_hi->cwiseMax(r * mx);
+  }
+}
 
 }  // namespace
 
 BipedRepresentation::BipedRepresentation(const Terrain& terrain, const RobotGeometry& geometry,
                                          const CostModel& costs)
-    : terrain_(terrain), geometry_(geometry), costs_(costs) {}
+    : terrain_(terrain), geometry_(geometry), costs_(costs) {
+  // The walking body turned through every heading change a footstep can make (in half bins).
+  for (int d = 0; d <= kNumYawBins; ++d) {
+    TurnedBounds(geometry_.walk_body_min, geometry_.walk_body_max, 0.25 * d * kYawStep,
+                 &turned_lo_[d], &turned_hi_[d]);
+  }
+  reach_ = std::max({geometry_.walk_body_min.norm(), geometry_.walk_body_max.norm(),
+                     Eigen::Vector2d(geometry_.walk_body_min.x(), geometry_.walk_body_max.y()).norm(),
+                     Eigen::Vector2d(geometry_.walk_body_max.x(), geometry_.walk_body_min.y()).norm(),
+                     geometry_.stand_body_half.norm(), geometry_.stand_torso_half.norm()}) +
+           0.01;
+}
 
 const std::vector<BipedPrimitive>& BipedRepresentation::Primitives() {
   static const std::vector<BipedPrimitive> kPrimitives = [] {
@@ -35,6 +87,10 @@ const std::vector<BipedPrimitive>& BipedRepresentation::Primitives() {
     const double turn = 15.0 * M_PI / 180.0;
     p.push_back({0.04, turn, true});
     p.push_back({0.04, -turn, true});
+    // Beyond the paper: back, side step out, side step in.
+    p.push_back({-0.10, 0.0, false, 0.0});
+    p.push_back({0.0, 0.0, false, 0.10});
+    p.push_back({0.0, 0.0, false, -0.06});
     return p;
   }();
   return kPrimitives;
@@ -52,8 +108,13 @@ const BipedRepresentation::CachedFoothold& BipedRepresentation::Foothold(int cx,
     if (auto z = terrain_.FlatPatchHeight(x, y, yaw, geometry_.sole_half)) {
       f.z = *z;
       if (auto check = terrain_.Foothold(x, y, yaw, geometry_.sole_half)) {
-        f.ok = true;
         f.on_stair = check->on_stair;
+        // The toe (the foot's hook) ahead of the sole, off the stairs (see RobotGeometry).
+        const Eigen::Vector2d toe_lo(geometry_.sole_half.x(), -geometry_.toe_half_width);
+        const Eigen::Vector2d toe_hi(geometry_.sole_half.x() + geometry_.toe_length,
+                                     geometry_.toe_half_width);
+        f.ok = f.on_stair || terrain_.BoxFree({x, y}, yaw, toe_lo, toe_hi, *z + 0.005,
+                                              *z + geometry_.toe_height, /*include_bars=*/true);
       } else {
         // Distinguish "in a crawl zone but otherwise fine" (allowed for the start only).
         const double c = std::cos(yaw), s = std::sin(yaw);
@@ -76,26 +137,70 @@ double BipedRepresentation::LowerBoundTime(const Eigen::Vector3d& a,
   return planner::LowerBoundTime(terrain_, costs_, a, b);
 }
 
-bool BipedRepresentation::BodyFree(const BipedState& s) const {
-  const Eigen::Vector3d mid = s.Reference();
-  // Mean heading in half bins (feet differ by at most 45 degrees, so no wrap ambiguity).
-  int d = WrapYawBin(s.yaw[1] - s.yaw[0]);
-  if (d > kNumYawBins / 2) d -= kNumYawBins;
-  const int half_bin = (2 * s.yaw[0] + d + 2 * kNumYawBins) % (2 * kNumYawBins);
+bool BipedRepresentation::BodyFree(const BipedState& s, const std::vector<int>* only) const {
+  const Eigen::Vector2d mid = s.Reference().head<2>();
+  const int half_bin = MeanHalfBin(s);
   const YawTrig& trig = HalfBinTrig();
   const double z_lo = FromCell(std::min(s.z[0], s.z[1])) + geometry_.stand_body_bottom;
   const double z_hi = FromCell(std::max(s.z[0], s.z[1])) + geometry_.stand_body_top;
   const double c = trig.cos[half_bin], sn = trig.sin[half_bin];
   const Eigen::Vector2d& body = geometry_.stand_body_half;
   const Eigen::Vector2d& torso = geometry_.stand_torso_half;
-  auto body_free_at = [&](const Eigen::Vector2d& centre) {
-    return terrain_.BoxFree(centre, c, sn, -body, body, z_lo, z_hi, /*include_bars=*/false);
-  };
-  // The swing into the state carried the body over the pivot sole; a start (or the stance after
-  // standing up or dismounting) was not reached by a swing.
-  if (!s.free_pivot && !body_free_at(s.Foot(s.pivot).head<2>())) return false;
-  return body_free_at(mid.head<2>()) &&
-         terrain_.BoxFree(mid.head<2>(), c, sn, -torso, torso, z_lo, z_hi, /*include_bars=*/true);
+  return terrain_.BoxFree(mid, c, sn, -body, body, z_lo, z_hi, /*include_bars=*/false, only) &&
+         terrain_.BoxFree(mid, c, sn, -torso, torso, z_lo, z_hi, /*include_bars=*/true, only);
+}
+
+bool BipedRepresentation::SweepFree(const BipedState& s, const BipedState& n, int stay,
+                                    bool include_bars, const std::vector<int>* only) const {
+  const YawTrig& trig = HalfBinTrig();
+  const int from = MeanHalfBin(s), to = MeanHalfBin(n);
+  int turn = (to - from) % (2 * kNumYawBins);  // half bins, the shortest way
+  if (turn > kNumYawBins) turn -= 2 * kNumYawBins;
+  if (turn < -kNumYawBins) turn += 2 * kNumYawBins;
+  const double z_lo = FromCell(std::min({s.z[0], s.z[1], n.z[0], n.z[1]})) +
+                      geometry_.stand_body_bottom;
+  const double z_hi = FromCell(std::max({s.z[0], s.z[1], n.z[0], n.z[1]})) +
+                      geometry_.stand_body_top;
+  const Eigen::Vector2d& lo = geometry_.walk_body_min;
+  const Eigen::Vector2d& hi = geometry_.walk_body_max;
+  const Eigen::Vector2d sole = s.Foot(stay).head<2>();
+  // The COM from the midpoint onto the staying sole, at the heading of s.
+  if (!terrain_.SweptBoxFree(s.Reference().head<2>(), sole, trig.cos[from], trig.sin[from], lo, hi,
+                             z_lo, z_hi, include_bars, only)) {
+    return false;
+  }
+  // Over the sole, the torso turns to the heading of n.
+  if (turn != 0) {
+    const double middle = 0.5 * (from + 0.5 * turn) * kYawStep;
+    const int k = std::abs(turn);
+    if (!terrain_.BoxFree(sole, std::cos(middle), std::sin(middle), turned_lo_[k], turned_hi_[k],
+                          z_lo, z_hi, include_bars, only)) {
+      return false;
+    }
+  }
+  // And back to the new midpoint (where a walk ends, and half of the next shift), heading of n.
+  return terrain_.SweptBoxFree(sole, n.Reference().head<2>(), trig.cos[to], trig.sin[to], lo, hi,
+                               z_lo, z_hi, include_bars, only);
+}
+
+bool BipedRepresentation::LevelOffStairs(const BipedState& s) {
+  if (s.z[0] != s.z[1]) return false;
+  for (int f = 0; f < 2; ++f) {
+    if (Foothold(s.x[f], s.y[f], s.yaw[f]).on_stair) return false;
+  }
+  return true;
+}
+
+bool BipedRepresentation::NearSolid(const BipedState& s, double reach) const {
+  const int h = MeanHalfBin(s);
+  const YawTrig& trig = HalfBinTrig();
+  const Eigen::Vector2d grow = Eigen::Vector2d::Constant(reach);
+  return !terrain_.SweptBoxFree(s.Foot(kLeft).head<2>(), s.Foot(kRight).head<2>(), trig.cos[h],
+                                trig.sin[h], geometry_.walk_body_min - grow,
+                                geometry_.walk_body_max + grow,
+                                FromCell(std::min(s.z[0], s.z[1])) + geometry_.stand_body_bottom,
+                                FromCell(std::max(s.z[0], s.z[1])) + geometry_.stand_body_top,
+                                /*include_bars=*/true);
 }
 
 bool BipedRepresentation::IsValid(const BipedState& s, bool allow_crawl_zone, const char** why) {
@@ -146,12 +251,19 @@ std::optional<BipedState> BipedRepresentation::MakeState(const FootPose& left,
 
 std::optional<BipedState> BipedRepresentation::Apply(const BipedState& s, int moving,
                                                      const BipedPrimitive& p, ActionKind* kind,
-                                                     double* cost) {
+                                                     double* cost, bool* body_contact) {
   const int stay = 1 - moving;
   const double side = moving == kLeft ? 1.0 : -1.0;
   const YawTrig& trig = HalfBinTrig();
   const double ct = trig.cos[2 * s.yaw[stay]], st = trig.sin[2 * s.yaw[stay]];
-  const double lx = p.forward, ly = side * geometry_.foot_separation;
+  if (p.forward != 0.0 || p.yaw != 0.0 || p.lateral > 0.0) {
+    // A stance wider than nominal (a step out) is closed by the step in before anything else.
+    const double dx = FromCell(s.x[moving] - s.x[stay]), dy = FromCell(s.y[moving] - s.y[stay]);
+    if (std::abs(-st * dx + ct * dy) > geometry_.foot_separation + kWideTolerance) {
+      return std::nullopt;
+    }
+  }
+  const double lx = p.forward, ly = side * (geometry_.foot_separation + p.lateral);
   const double x = FromCell(s.x[stay]) + ct * lx - st * ly;
   const double y = FromCell(s.y[stay]) + st * lx + ct * ly;
   BipedState n = s;
@@ -195,11 +307,40 @@ std::optional<BipedState> BipedRepresentation::Apply(const BipedState& s, int mo
   if (FromCell(std::abs(n.z[moving] - n.z[stay])) > kMaxStepHeight) return std::nullopt;
   const double separation = std::hypot(FromCell(n.x[0] - n.x[1]), FromCell(n.y[0] - n.y[1]));
   if (separation > kMaxFeetSeparation) return std::nullopt;
-  if (!BodyFree(n)) return std::nullopt;
+  auto contact = [body_contact]() {
+    if (body_contact != nullptr) *body_contact = true;
+  };
+  // Every body box of this step lies within reach_ of the two midpoints or the staying sole.
+  {
+    const Eigen::Vector2d a = s.Reference().head<2>(), b = s.Foot(stay).head<2>(),
+                          c = n.Reference().head<2>();
+    const Eigen::Vector2d r = Eigen::Vector2d::Constant(reach_);
+    terrain_.SolidsNear(a.cwiseMin(b).cwiseMin(c) - r, a.cwiseMax(b).cwiseMax(c) + r,
+                        FromCell(std::min({s.z[0], s.z[1], n.z[0], n.z[1]})) +
+                            geometry_.stand_body_bottom,
+                        FromCell(std::max({s.z[0], s.z[1], n.z[0], n.z[1]})) +
+                            geometry_.stand_body_top,
+                        &near_);
+  }
+  if (!BodyFree(n, &near_)) {
+    contact();
+    return std::nullopt;
+  }
   const bool flat = n.z[moving] == n.z[stay] && n.z[moving] == s.z[moving];
-  *kind = !flat ? ActionKind::kBipedStairStep
-                : (p.turning ? ActionKind::kBipedTurn : ActionKind::kBipedStep);
-  const double nominal = flat ? costs_.step_time : costs_.stair_step_time;
+  // The walking body's sweep: free of everything for a walk; free of all but bars is a step that
+  // phase 2 makes with the arms out of the way (flat: kBipedBarStep), or a stair step.
+  const bool walkable = flat && SweepFree(s, n, stay, /*include_bars=*/true, &near_);
+  if (!walkable) {
+    if (flat) contact();
+    if (!SweepFree(s, n, stay, /*include_bars=*/false, &near_)) {
+      contact();
+      return std::nullopt;
+    }
+  }
+  *kind = !flat       ? ActionKind::kBipedStairStep
+          : !walkable ? ActionKind::kBipedBarStep
+                      : (p.turning ? ActionKind::kBipedTurn : ActionKind::kBipedStep);
+  const double nominal = walkable ? costs_.step_time : costs_.stair_step_time;
   *cost = std::max(nominal, LowerBoundTime(s.Reference(), n.Reference()));
   return n;
 }

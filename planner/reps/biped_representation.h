@@ -1,9 +1,18 @@
 #pragma once
 // The bipedal representation (paper, Section "Low-Dimensional Representations for Humanoid
 // Mobility"): state (x_l, y_l, z_l, yaw_l, x_r, y_r, z_r, yaw_r, pivot) at 1 cm / 5 degrees,
-// 15 primitives that place the active foot relative to the pivot foot (13 forward from 2 to
-// 24 cm, 2 turning), left-right alternation. A step that lands on a stair tread is aligned with
-// the tread (its heading and depth), so stairs are climbable at any heading and position.
+// the paper's 15 primitives that place the active foot relative to the pivot foot (13 forward
+// from 2 to 24 cm, 2 turning) and 3 short ones that move the body without turning it (10 cm
+// back, 10 cm out to the side, 6 cm in; after a step out only a step in), left-right
+// alternation. A step that lands on a stair
+// tread is aligned with the tread (its heading and depth), so stairs are climbable at any heading
+// and position.
+//
+// Clearance (RobotGeometry): every state's standing box and torso box over the feet midpoint,
+// every foothold's sole and toe, and for every footstep the area the walking body sweeps as the
+// walking controller moves it: the COM from the feet midpoint onto the staying sole at the
+// state's heading, the turn to the new mean heading over that sole during the swing, the COM
+// back to the new midpoint.
 //
 // Conventions (as planner/path's FootstepWaypoint): `pivot` is the foot that stayed put on the
 // step into this state; the other foot just moved. The next step moves the pivot foot, placed
@@ -71,6 +80,7 @@ struct BipedPrimitive {
   double forward = 0.0;  // m
   double yaw = 0.0;      // rad
   bool turning = false;
+  double lateral = 0.0;  // m added to the nominal separation (> 0 wider, < 0 narrower)
 };
 
 class BipedRepresentation {
@@ -78,8 +88,26 @@ class BipedRepresentation {
   BipedRepresentation(const Terrain& terrain, const RobotGeometry& geometry,
                       const CostModel& costs);
 
-  // The paper's 15: 13 forward (2, 3, 4, 6, 8, ..., 24 cm) and 2 turning (+-15 deg, 4 cm).
+  // The paper's 15: 13 forward (2, 3, 4, 6, 8, ..., 24 cm) and 2 turning (+-15 deg, 4 cm); then
+  // 3 that the walking controller executes as well and that move the body away from a wall
+  // without turning its corners into it: 10 cm back, 10 cm wider (a side step out), 6 cm
+  // narrower (the other foot in after it; or first, so that the weight never goes onto the
+  // wall-side sole while it is nearest the wall). From a stance wider than nominal only the step
+  // in follows (Apply): the walking controller fell when a forward or turning step came right
+  // after a step out (crab walks along a wall: 3 of 5 seeds; 6 of 80 planned facility walks), and
+  // never in the step-out, step-in pairs. (6 cm out walked the crab too, but the finer lattice
+  // multiplied the search's states near walls 4 to 10 times.)
+  // MultiRepGraph offers the 3 only where the body meets a solid or bar (NearSolid with reach 0:
+  // the next weight shift, or one of the paper's primitives: beside walls, posts and rails): in
+  // the open they add nothing that turning and walking forward cannot do, and would fill the
+  // lattice densely in the plane.
   static const std::vector<BipedPrimitive>& Primitives();
+  static constexpr int kNumPaperPrimitives = 15;
+  // Whether the walking body over either sole of `s` (the area it sweeps from one to the other at
+  // the stance's heading), grown by `reach` (m), meets a solid or bar.
+  bool NearSolid(const BipedState& s, double reach) const;
+  // Whether `s` stands on level ground off the stairs (both soles at one height, none on a tread).
+  bool LevelOffStairs(const BipedState& s);
 
   // A biped state with both feet at their continuous poses (snapped to the lattice, z from the
   // support). nullopt with `why` set if a foot is off support or in a crawl-only zone.
@@ -91,9 +119,11 @@ class BipedRepresentation {
   bool IsValid(const BipedState& s, bool allow_crawl_zone = false, const char** why = nullptr);
 
   // Successor of `s` when `moving` (kLeft/kRight) is placed by primitive p relative to the
-  // other foot. nullopt if invalid. Sets *kind and *cost.
+  // other foot. nullopt if invalid. Sets *kind and *cost; sets *body_contact (if given) when the
+  // standing or walking body met a solid or bar (a refused step or a kBipedBarStep), whatever
+  // the footholds.
   std::optional<BipedState> Apply(const BipedState& s, int moving, const BipedPrimitive& p,
-                                  ActionKind* kind, double* cost);
+                                  ActionKind* kind, double* cost, bool* body_contact = nullptr);
 
   // The squared stance next to foot `stay`: the other foot beside it at the nominal separation.
   std::optional<BipedState> SquaredNextTo(const BipedState& s, int stay, double* cost);
@@ -118,7 +148,13 @@ class BipedRepresentation {
     bool on_stair = false;
   };
   const CachedFoothold& Foothold(int cx, int cy, int yaw_bin);
-  bool BodyFree(const BipedState& s) const;
+  // The standing clearance of a state: standing box (no bars) and torso box over the midpoint.
+  // `only`: the solids to test (Terrain::SolidsNear), all if null.
+  bool BodyFree(const BipedState& s, const std::vector<int>* only = nullptr) const;
+  // The walking body's sweep for the step from `s` to `n` (the foot `stay` holds): see the file
+  // comment. Bars count only with include_bars.
+  bool SweepFree(const BipedState& s, const BipedState& n, int stay, bool include_bars,
+                 const std::vector<int>* only = nullptr) const;
   // A footstep landing at p (sole centre, world frame) on a stair tread takes the tread's heading
   // (yaw_bin, unless far from it: turning on the stairs); *slide is the unit direction along
   // which a missed foothold is searched: across the tread, else the foot's heading.
@@ -128,6 +164,12 @@ class BipedRepresentation {
   RobotGeometry geometry_;
   CostModel costs_;
   FlatMap64<CachedFoothold> footholds_;
+  // Bounds of the walking body turned through +-d/2 half yaw bins, d = 0..kNumYawBins.
+  std::array<Eigen::Vector2d, kNumYawBins + 1> turned_lo_, turned_hi_;
+  // How far any body box checked for a step reaches from its centre (any heading), and the
+  // solids near one step (scratch: each query owns its representation).
+  double reach_ = 0.0;
+  std::vector<int> near_;
 };
 
 }  // namespace hmp::planner

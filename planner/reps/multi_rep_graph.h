@@ -35,6 +35,11 @@ struct MultiRepGraphOptions {
   // elsewhere crawling is never cheaper than walking, and offering it everywhere doubles the
   // states. +inf offers it everywhere.
   double kneel_zone_distance = 0.45;
+  // The short back and side steps (BipedRepresentation::Primitives beyond the paper's 15) are
+  // offered where one of the paper's steps meets a solid or bar with the body, or the walking
+  // body over the soles, grown by this (m), does: so that the robot can step away from a wall
+  // before it turns; < 0 never. In the open they would only multiply the states.
+  double short_step_reach = 0.0;
 };
 
 class MultiRepGraph final : public Graph {

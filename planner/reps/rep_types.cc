@@ -1,11 +1,47 @@
 #include "planner/reps/rep_types.h"
 
 #include <algorithm>
+#include <vector>
 
 #include "planner/kinematics/forward_kinematics.h"
 #include "planner/kinematics/robot_model.h"
 
 namespace hmp::planner {
+namespace {
+
+// Points whose coordinate-wise extremes bound a collision primitive posed by `pose` (box corners;
+// sphere, cylinder and capsule centres or axis ends plus and minus the radius along each axis:
+// exact for boxes, spheres and capsules, conservative for cylinders).
+std::vector<Eigen::Vector3d> ExtremePoints(const CollisionGeometry& g,
+                                           const Eigen::Isometry3d& pose) {
+  std::vector<Eigen::Vector3d> out;
+  if (g.type == GeometryType::kBox) {
+    for (int i = 0; i < 8; ++i) {
+      const Eigen::Vector3d c(((i & 1) ? 0.5 : -0.5) * g.size.x(),
+                              ((i & 2) ? 0.5 : -0.5) * g.size.y(),
+                              ((i & 4) ? 0.5 : -0.5) * g.size.z());
+      out.push_back(pose * c);
+    }
+    return out;
+  }
+  const double r = g.size.x();
+  std::vector<Eigen::Vector3d> centres;
+  if (g.type == GeometryType::kSphere) {
+    centres.push_back(pose.translation());
+  } else {
+    centres.push_back(pose * Eigen::Vector3d(0, 0, 0.5 * g.size.y()));
+    centres.push_back(pose * Eigen::Vector3d(0, 0, -0.5 * g.size.y()));
+  }
+  for (const Eigen::Vector3d& c : centres) {
+    for (int k = 0; k < 3; ++k) {
+      out.push_back(c + r * Eigen::Vector3d::Unit(k));
+      out.push_back(c - r * Eigen::Vector3d::Unit(k));
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 const char* ToString(ActionKind kind) {
   switch (kind) {
@@ -25,6 +61,7 @@ const char* ToString(ActionKind kind) {
     case ActionKind::kMount: return "mount";
     case ActionKind::kDismountTop: return "dismount_top";
     case ActionKind::kDismountBottom: return "dismount_bottom";
+    case ActionKind::kBipedBarStep: return "biped_bar_step";
     case ActionKind::kNumKinds: break;
   }
   return "unknown";
@@ -33,6 +70,41 @@ const char* ToString(ActionKind kind) {
 RobotGeometry RobotGeometry::FromRobot(const RobotModel& robot) {
   RobotGeometry g;
   KinematicsData data(robot);
+  // The walking body (see the header): the stand keyframe's upper body about its COM, torso
+  // heading frame (the keyframe faces +x), every collision primitive's extremes; and the toe, how
+  // far the legs' geometry reaches beyond the sole plate.
+  const Keyframe stand = StandKeyframe();
+  ForwardKinematics(robot, stand.root, stand.q, &data);
+  {
+    std::vector<bool> is_leg(robot.num_links(), false);
+    for (Limb leg : {Limb::kLeftLeg, Limb::kRightLeg}) {
+      for (int l = 0; l < robot.num_links(); ++l) {
+        // A link belongs to a leg if its chain passes the leg's first joint.
+        for (int k = l; k >= 0; k = robot.links()[k].parent) {
+          if (k == robot.limb(leg).links[0]) is_leg[l] = true;
+        }
+      }
+    }
+    Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e9), hi = -lo;
+    double toe = 0.0;
+    const Eigen::Isometry3d sole_inv = data.SolePose(Limb::kLeftLeg).inverse();
+    for (const CollisionGeometry& geom : robot.geometries()) {
+      const Eigen::Isometry3d pose = data.link_pose[geom.link] * geom.pose;
+      if (is_leg[geom.link]) {
+        for (const Eigen::Vector3d& p : ExtremePoints(geom, sole_inv * pose)) {
+          if (std::abs(p.y()) < 0.1 && p.z() < 0.2) toe = std::max(toe, p.x());
+        }
+        continue;
+      }
+      for (const Eigen::Vector3d& p : ExtremePoints(geom, pose)) {
+        lo = lo.cwiseMin((p - data.com).head<2>());
+        hi = hi.cwiseMax((p - data.com).head<2>());
+      }
+    }
+    g.walk_body_min = lo - Eigen::Vector2d::Constant(g.walk_body_margin);
+    g.walk_body_max = hi + Eigen::Vector2d::Constant(g.walk_body_margin);
+    g.toe_length = std::max(0.0, toe - g.sole_half.x()) + 0.005;
+  }
   const Keyframe crawl = CrawlKeyframe();
   ForwardKinematics(robot, crawl.root, crawl.q, &data);
   // The crawl keyframe faces +x with the soles on z = 0 (the support).

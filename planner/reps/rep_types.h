@@ -80,20 +80,35 @@ struct RobotGeometry {
   // Standing.
   double foot_separation = 0.22;                  // lateral distance of the sole centres
   Eigen::Vector2d sole_half{0.12, 0.065};          // sole plate half extents (x, y)
-  // Upright boxes above the legs, in the stance's heading frame. The body box holds the standing
-  // upper body (torso, head, hanging arms with their hooks and plates) and how the walking
-  // controller moves it, as sim/clearance_monitor measured it (`clearance.sweep.walking`, walking
-  // fixtures and planned walks in every direction): the arms reach 0.455 m to the side of the
-  // feet midpoint, because the body sways over each stance sole, and up to 0.335 m back or
-  // forward of it while the torso turns ahead of the feet. The stand keyframe's upper body
-  // reaches 0.335 m to the side (models/mhi_humanoid.xml). So: 0.33 m fore and aft and 0.37 m to
-  // either side (0.335 + 3 cm), over the feet midpoint (double support) and, for a state reached
-  // by a swing, over the pivot sole too (0.11 + 0.37 >= 0.455). It must be free of every solid
-  // (walls, obstacles, stair blocks). (The former 0.16 x 0.25 m box about the midpoint, the torso
-  // only, let an arm touch a wall the feet passed 0.16 m from.) Handrails and rungs are there to
-  // be held and stand where the arms reach: against them only the torso box over the midpoint is
-  // checked, so that the robot fits between a staircase's handrails and a ladder's grab rails
-  // (phase 2 moves the arms there).
+  // Upright boxes above the legs (stand_body_bottom above the lower foot to stand_body_top above
+  // the higher), all in heading frames, x forward, y left.
+  //
+  // The walking body: the standing upper body (torso, head, hanging arms with their hooks and
+  // plates) about the COM, in the torso's heading frame, from the stand keyframe's collision
+  // geometry (FromRobot: x -0.199...+0.135 m, y +-0.335 m) grown by walk_body_margin. The walking
+  // controller carries it over the stance sole with its COM (quasi-static gait: the COM shifts
+  // from sole to sole at the heading the last swing left, then the torso turns to the feet's mean
+  // heading over the stance sole during the swing), so every footstep checks the area this box
+  // sweeps along that motion (BipedRepresentation). The margin holds what the physics adds to the
+  // keyframe's geometry, measured with sim/clearance_monitor beside a wall over 20 perturbed seeds
+  // (start pose +-2 cm / 3 deg, gains, friction): the arms came up to 4.7 cm further out than the
+  // box placed over the sole centre (roll sway when the stance leg takes the load and when a wide
+  // step lands, and the start offset the controller re-anchors on): 6 cm leaves 1.3 cm to spare.
+  Eigen::Vector2d walk_body_min{-0.259, -0.395};
+  Eigen::Vector2d walk_body_max{0.195, 0.395};
+  double walk_body_margin = 0.06;
+  // The foot's hook beyond the sole plate's front edge (the J of the end effector, on the sole's
+  // centre line, up to toe_height above the sole): checked against solids for footholds off the
+  // stairs (on a tread it meets the next riser: phase 2 places stair steps).
+  double toe_length = 0.08;
+  double toe_half_width = 0.01;
+  double toe_height = 0.08;
+  // The standing clearance of every biped state: this box over the feet midpoint is free of every
+  // solid but bars (its inradius is the heuristic grid's clearance argument, docs/planner.md
+  // "Admissibility"), and the torso box over the midpoint free of bars too. Handrails and rungs
+  // are there to be held: a footstep whose walking body meets one while this torso box clears it
+  // is valid but not executable as a walk (kBipedBarStep: phase 2 moves the arms), so that the
+  // robot fits between a staircase's handrails and a ladder's grab rails.
   Eigen::Vector2d stand_body_half{0.33, 0.37};
   Eigen::Vector2d stand_torso_half{0.16, 0.25};
   double stand_body_bottom = 0.35;                // above the lower foot
@@ -141,12 +156,16 @@ enum class ActionKind : std::int8_t {
   kMount,          // special stance (biped or crawl) -> ladder, lowest rung
   kDismountTop,    // ladder -> biped on the platform the ladder leads to
   kDismountBottom,  // ladder, lowest rung -> biped at its foot
+  kBipedBarStep,    // flat footstep whose walking body (hanging arms) meets a bar the torso clears
   kNumKinds
 };
 
 const char* ToString(ActionKind kind);
-// True when a controller (walking, crawling, ladder) executes the action directly. Only steps
-// that change height are not: the walking controller needs even terrain.
-inline bool IsExecutable(ActionKind kind) { return kind != ActionKind::kBipedStairStep; }
+// True when a controller (walking, crawling, ladder) executes the action directly. Steps that
+// change height are not (the walking controller needs even terrain), nor steps whose hanging
+// arms would touch a handrail or rung (phase 2 moves the arms).
+inline bool IsExecutable(ActionKind kind) {
+  return kind != ActionKind::kBipedStairStep && kind != ActionKind::kBipedBarStep;
+}
 
 }  // namespace hmp::planner

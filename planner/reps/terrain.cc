@@ -167,26 +167,68 @@ bool Terrain::BoxFree(const Eigen::Vector2d& c, double yaw, const Eigen::Vector2
   return BoxFree(c, std::cos(yaw), std::sin(yaw), lo, hi, z_lo, z_hi, include_bars);
 }
 
-bool Terrain::BoxFree(const Eigen::Vector2d& c, double cos_yaw, double sin_yaw,
-                      const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double z_lo,
-                      double z_hi, bool include_bars) const {
+void Terrain::SolidsNear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double z_lo,
+                         double z_hi, std::vector<int>* out) const {
+  out->clear();
+  for (int i = 0; i < static_cast<int>(solids_.size()); ++i) {
+    const Solid& solid = solids_[i];
+    if (solid.z_max <= z_lo + kTouchTolerance || solid.z_min >= z_hi - kTouchTolerance) continue;
+    if ((lo.array() >= solid.hi.array()).any() || (hi.array() <= solid.lo.array()).any()) continue;
+    out->push_back(i);
+  }
+}
+
+bool Terrain::SweptBoxFree(const Eigen::Vector2d& c0, const Eigen::Vector2d& c1, double cos_yaw,
+                           double sin_yaw, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                           double z_lo, double z_hi, bool include_bars,
+                           const std::vector<int>* only) const {
   const Eigen::Vector2d axes[2] = {{cos_yaw, sin_yaw}, {-sin_yaw, cos_yaw}};
   const Eigen::Vector2d mid = 0.5 * (lo + hi);
-  const Eigen::Vector2d center = c + axes[0] * mid.x() + axes[1] * mid.y();
   const Eigen::Vector2d half = 0.5 * (hi - lo);
-  const Eigen::Vector2d extent(std::abs(axes[0].x()) * half.x() + std::abs(axes[1].x()) * half.y(),
-                               std::abs(axes[0].y()) * half.x() + std::abs(axes[1].y()) * half.y());
+  // The swept area: the box centred half way, grown by half the sweep along the sweep.
+  const Eigen::Vector2d sweep = 0.5 * (c1 - c0);
+  const Eigen::Vector2d center = 0.5 * (c0 + c1) + axes[0] * mid.x() + axes[1] * mid.y();
+  const Eigen::Vector2d extent =
+      Eigen::Vector2d(std::abs(axes[0].x()) * half.x() + std::abs(axes[1].x()) * half.y(),
+                      std::abs(axes[0].y()) * half.x() + std::abs(axes[1].y()) * half.y()) +
+      sweep.cwiseAbs();
   const Eigen::Vector2d box_lo = center - extent, box_hi = center + extent;
-  for (const Solid& solid : solids_) {
+  const bool swept = sweep.squaredNorm() > 1e-12;
+  const Eigen::Vector2d normal = swept ? Eigen::Vector2d(-sweep.y(), sweep.x()).normalized()
+                                       : Eigen::Vector2d::Zero();
+  const int count = only != nullptr ? static_cast<int>(only->size())
+                                    : static_cast<int>(solids_.size());
+  for (int k = 0; k < count; ++k) {
+    const Solid& solid = solids_[only != nullptr ? (*only)[k] : k];
     if (solid.bar && !include_bars) continue;
     if (solid.z_max <= z_lo + kTouchTolerance || solid.z_min >= z_hi - kTouchTolerance) continue;
     if ((box_lo.array() >= solid.hi.array()).any() || (box_hi.array() <= solid.lo.array()).any()) {
       continue;
     }
-    if (RectsOverlap(center, axes, half, solid.area.center, solid.axis,
-                     solid.area.half_extents)) {
-      return false;
+    if (!swept) {
+      if (RectsOverlap(center, axes, half, solid.area.center, solid.axis,
+                       solid.area.half_extents)) {
+        return false;
+      }
+      continue;
     }
+    // Separating axes of a convex hexagon (box + segment) and a rectangle: the box's two axes,
+    // the sweep's normal and the solid's two axes. Half width of the hexagon along n: the box's
+    // plus half the sweep's projection.
+    const Eigen::Vector2d d = solid.area.center - center;
+    const Eigen::Vector2d& sh = solid.area.half_extents;
+    bool separated = false;
+    for (const Eigen::Vector2d& n : {axes[0], axes[1], normal, solid.axis[0], solid.axis[1]}) {
+      const double ra = half.x() * std::abs(axes[0].dot(n)) + half.y() * std::abs(axes[1].dot(n)) +
+                        std::abs(sweep.dot(n));
+      const double rb = sh.x() * std::abs(solid.axis[0].dot(n)) +
+                        sh.y() * std::abs(solid.axis[1].dot(n));
+      if (std::abs(d.dot(n)) >= ra + rb - kTouchTolerance) {
+        separated = true;
+        break;
+      }
+    }
+    if (!separated) return false;
   }
   return true;
 }

@@ -44,9 +44,24 @@ class Terrain {
   // include_bars.
   bool BoxFree(const Eigen::Vector2d& c, double yaw, const Eigen::Vector2d& lo,
                const Eigen::Vector2d& hi, double z_lo, double z_hi, bool include_bars) const;
-  // The same with the heading given as its cosine and sine.
+  // The same with the heading given as its cosine and sine. `only` (if given) restricts the test
+  // to those solids (SolidsNear): the caller knows the others are out of reach.
   bool BoxFree(const Eigen::Vector2d& c, double cos_yaw, double sin_yaw, const Eigen::Vector2d& lo,
-               const Eigen::Vector2d& hi, double z_lo, double z_hi, bool include_bars) const;
+               const Eigen::Vector2d& hi, double z_lo, double z_hi, bool include_bars,
+               const std::vector<int>* only = nullptr) const {
+    return SweptBoxFree(c, c, cos_yaw, sin_yaw, lo, hi, z_lo, z_hi, include_bars, only);
+  }
+  // True if the box of BoxFree, carried without turning from centre c0 to c1, overlaps no world
+  // solid anywhere on the way: the exact test of the swept area (the box's Minkowski sum with the
+  // segment c0-c1, a convex hexagon) against each solid's footprint.
+  bool SweptBoxFree(const Eigen::Vector2d& c0, const Eigen::Vector2d& c1, double cos_yaw,
+                    double sin_yaw, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                    double z_lo, double z_hi, bool include_bars,
+                    const std::vector<int>* only = nullptr) const;
+  // Indices of the solids (bars included) whose bounds overlap the horizontal box [lo, hi] and
+  // the height range (z_lo, z_hi): the only ones any test inside that region can meet.
+  void SolidsNear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double z_lo, double z_hi,
+                  std::vector<int>* out) const;
 
   // The stair tread whose face is the highest face at (x, y), in its own frame: `step` is the
   // unit direction across the tread (its shorter horizontal axis, the direction one climbs or

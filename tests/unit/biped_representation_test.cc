@@ -4,18 +4,23 @@
 
 #include <cmath>
 
+#include "planner/adaptive/adaptive_planner.h"
 #include "planner/reps/multi_rep_graph.h"
 #include "tests/unit/planner_test_worlds.h"
 
 namespace hmp::planner {
 namespace {
 
-TEST(BipedRepresentation, FifteenPrimitivesThirteenForwardTwoTurning) {
+TEST(BipedRepresentation, PaperPrimitivesThenShortBackAndSideSteps) {
   const auto& p = BipedRepresentation::Primitives();
-  ASSERT_EQ(p.size(), 15u);
+  ASSERT_EQ(p.size(), 18u);
+  ASSERT_EQ(BipedRepresentation::kNumPaperPrimitives, 15);
+  // The paper's 15: 13 forward (2-24 cm), 2 turning.
   int forward = 0, turning = 0;
   double lo = 1e9, hi = -1e9;
-  for (const auto& q : p) {
+  for (int i = 0; i < BipedRepresentation::kNumPaperPrimitives; ++i) {
+    const BipedPrimitive& q = p[i];
+    EXPECT_EQ(q.lateral, 0.0);
     if (q.turning) {
       ++turning;
       EXPECT_NE(q.yaw, 0.0);
@@ -30,6 +35,11 @@ TEST(BipedRepresentation, FifteenPrimitivesThirteenForwardTwoTurning) {
   EXPECT_EQ(turning, 2);
   EXPECT_NEAR(lo, 0.02, 1e-12);
   EXPECT_NEAR(hi, 0.24, 1e-12);
+  // Then 10 cm back, 10 cm out, 6 cm in; none turns.
+  EXPECT_NEAR(p[15].forward, -0.10, 1e-12);
+  EXPECT_NEAR(p[16].lateral, 0.10, 1e-12);
+  EXPECT_NEAR(p[17].lateral, -0.06, 1e-12);
+  for (int i = 15; i < 18; ++i) EXPECT_EQ(p[i].yaw, 0.0);
 }
 
 TEST(BipedRepresentation, StepsStayOnSupportAndOutOfCrawlZones) {
@@ -55,26 +65,192 @@ TEST(BipedRepresentation, StepsStayOnSupportAndOutOfCrawlZones) {
   EXPECT_FALSE(edge);
 }
 
-// A wall face along y = -0.42: standing with the feet midpoint at y = 0 clears it (the body box
-// reaches 0.37 m to the side), but a swing whose pivot is the right sole (y = -0.11) carries the
-// body 0.11 m towards the wall: that state is refused.
-TEST(BipedRepresentation, BodySwaysOverThePivotSole) {
+// A wall face along y = -0.42: standing with the feet midpoint at y = 0 clears it (the standing
+// box reaches 0.37 m to the side), but the walking controller carries the body over the staying
+// sole: a step of the left foot puts the COM over the right sole (y = -0.11), and the walking
+// body reaches 0.395 m beyond it.
+TEST(BipedRepresentation, WalkingBodyGoesOverTheStayingSole) {
   WorldModel w = testing::FlatWorld(-1, 1, -1, 1);
   testing::AddObstacle(&w, "wall", 0.0, -0.52, 1.0, 1.0, 0.1, 1.0);
   Terrain terrain(w);
   const RobotGeometry g;
   BipedRepresentation biped(terrain, g, CostModel{});
-  ASSERT_GT(0.42 - g.stand_body_half.y(), 0.0);         // the midpoint box is clear
-  ASSERT_LT(0.42 - 0.11 - g.stand_body_half.y(), 0.0);  // the right-pivot box is not
+  ASSERT_GT(0.42 - g.stand_body_half.y(), 0.0);            // the standing box is clear
+  ASSERT_LT(0.42 - 0.11 + g.walk_body_min.y(), 0.0);       // the body over the right sole is not
+  ASSERT_GT(0.42 + g.walk_body_min.y(), 0.0);              // over the midpoint it is clear
   auto s = biped.MakeState({0.0, 0.11, 0, 0}, {0.0, -0.11, 0, 0}, Foot::kLeft, true);
   ASSERT_TRUE(s);
-  EXPECT_TRUE(biped.IsValid(*s));  // the start: no swing carried the body there
+  EXPECT_TRUE(biped.IsValid(*s));
   ActionKind kind;
   double cost;
-  // Moving the left foot keeps the right one as the pivot, beside the wall: refused.
+  // Moving the left foot: the weight goes onto the right sole, beside the wall: refused.
   EXPECT_FALSE(biped.Apply(*s, kLeft, {0.12, 0.0, false}, &kind, &cost));
-  // Moving the right foot pivots on the left sole, away from the wall: fine.
+  // Moving the right foot: over the left sole, away from the wall, then back over the midpoint.
   EXPECT_TRUE(biped.Apply(*s, kRight, {0.12, 0.0, false}, &kind, &cost));
+}
+
+// The torso turns over the staying sole during a turning step: the walking body's corners sweep
+// out beyond where a straight step puts them. Wall face at y = -0.52 (1.5 cm beyond a straight
+// step's reach over the right sole, 0.11 + 0.395 m): the straight step passes, either turn is
+// refused (the back or front corner, 0.259 or 0.195 m from the COM, turns towards the wall).
+TEST(BipedRepresentation, TurnSweepsTheBodysCorners) {
+  WorldModel w = testing::FlatWorld(-1, 1, -1, 1);
+  testing::AddObstacle(&w, "wall", 0.0, -0.62, 1.0, 1.0, 0.1, 1.0);
+  Terrain terrain(w);
+  const RobotGeometry g;
+  ASSERT_NEAR(0.11 - g.walk_body_min.y(), 0.505, 1e-9);
+  BipedRepresentation biped(terrain, g, CostModel{});
+  auto s = biped.MakeState({0.0, 0.11, 0, 0}, {0.0, -0.11, 0, 0}, Foot::kLeft, true);
+  ASSERT_TRUE(s);
+  ActionKind kind;
+  double cost;
+  EXPECT_TRUE(biped.Apply(*s, kLeft, {0.04, 0.0, false}, &kind, &cost));
+  EXPECT_FALSE(biped.Apply(*s, kLeft, {0.04, 15.0 * M_PI / 180.0, true}, &kind, &cost));
+  EXPECT_FALSE(biped.Apply(*s, kLeft, {0.04, -15.0 * M_PI / 180.0, true}, &kind, &cost));
+}
+
+// The foot's hook sticks out 0.078 m ahead of the sole plate: a sole whose front is 5 cm from a
+// wall is no foothold, 9 cm is.
+TEST(BipedRepresentation, ToeKeepsOffWalls) {
+  WorldModel w = testing::FlatWorld(-1, 2, -1, 1);
+  testing::AddObstacle(&w, "wall", 1.1, 0.0, 1.0, 0.1, 1.0, 1.0);  // face at x = 1.0
+  Terrain terrain(w);
+  BipedRepresentation biped(terrain, RobotGeometry{}, CostModel{});
+  EXPECT_FALSE(biped.MakeState({0.83, 0.11, 0, 0}, {0.83, -0.11, 0, 0}, Foot::kLeft, true));
+  EXPECT_TRUE(biped.MakeState({0.79, 0.11, 0, 0}, {0.79, -0.11, 0, 0}, Foot::kLeft, true));
+  // Turned away from the wall, the same sole position is fine.
+  EXPECT_TRUE(biped.MakeState({0.83, 0.11, 0, M_PI}, {0.83, -0.11, 0, M_PI}, Foot::kLeft, true));
+}
+
+// A handrail beside the way at 1 m height: the standing torso clears it, the walking body over
+// the sole next to it does not. That step is valid (phase 2 moves the arms) but not a walk.
+TEST(BipedRepresentation, StepsWhoseArmsMeetABarAreNotWalks) {
+  WorldModel w = testing::FlatWorld(-1, 2, -1, 1);
+  Bar rail;
+  rail.name = "rail";
+  rail.a = {-1.0, -0.45, 1.0};
+  rail.b = {2.0, -0.45, 1.0};
+  rail.radius = 0.02;
+  w.handrails.push_back(rail);
+  Shape shape;
+  shape.type = ShapeType::kCylinder;
+  shape.position = {0.5, -0.45, 1.0};
+  shape.rotation = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  shape.size = {0.02, 1.5, 0.0};
+  w.collision_geometry.push_back({"rail", SemanticClass::kHandrail, shape});
+  Terrain terrain(w);
+  const CostModel costs;
+  BipedRepresentation biped(terrain, RobotGeometry{}, costs);
+  auto s = biped.MakeState({0.0, 0.11, 0, 0}, {0.0, -0.11, 0, 0}, Foot::kLeft, true);
+  ASSERT_TRUE(s);
+  ASSERT_TRUE(biped.IsValid(*s));
+  ActionKind kind;
+  double cost;
+  // Over the right sole the arm reaches y = -0.505: across the rail.
+  auto n = biped.Apply(*s, kLeft, {0.12, 0.0, false}, &kind, &cost);
+  ASSERT_TRUE(n);
+  EXPECT_EQ(kind, ActionKind::kBipedBarStep);
+  EXPECT_FALSE(IsExecutable(kind));
+  EXPECT_DOUBLE_EQ(cost, costs.stair_step_time);
+  // Over the left sole and back to the midpoint: clear of it, a walk.
+  n = biped.Apply(*s, kRight, {0.12, 0.0, false}, &kind, &cost);
+  ASSERT_TRUE(n);
+  EXPECT_EQ(kind, ActionKind::kBipedStep);
+  EXPECT_TRUE(IsExecutable(kind));
+}
+
+// After a step out (feet 0.32 m apart) only the step in follows.
+TEST(BipedRepresentation, AfterAStepOutOnlyTheStepIn) {
+  WorldModel w = testing::FlatWorld(-1, 2, -1, 1);
+  Terrain terrain(w);
+  BipedRepresentation biped(terrain, RobotGeometry{}, CostModel{});
+  const auto& p = BipedRepresentation::Primitives();
+  auto s = biped.MakeState({0.0, 0.11, 0, 0}, {0.0, -0.11, 0, 0}, Foot::kLeft, true);
+  ASSERT_TRUE(s);
+  ActionKind kind;
+  double cost;
+  auto wide = biped.Apply(*s, kRight, p[16], &kind, &cost);  // right foot out
+  ASSERT_TRUE(wide);
+  EXPECT_EQ(wide->y[kRight], ToCell(-0.21));
+  EXPECT_EQ(kind, ActionKind::kBipedStep);
+  for (int i = 0; i < static_cast<int>(p.size()); ++i) {
+    auto n = biped.Apply(*wide, kLeft, p[i], &kind, &cost);
+    EXPECT_EQ(n.has_value(), i == 17) << "primitive " << i;
+  }
+  // The step in: the left foot 0.16 m from the right, the body 0.16 m to the right of the start.
+  auto in = biped.Apply(*wide, kLeft, p[17], &kind, &cost);
+  ASSERT_TRUE(in);
+  EXPECT_NEAR(in->Reference().y(), -0.13, 0.011);
+}
+
+// The graph offers the short back and side steps only where the body meets something: beside a
+// wall, not in the open.
+TEST(BipedRepresentation, ShortStepsOnlyBesideWalls) {
+  auto count_short = [](MultiRepGraph& graph, StateId id) {
+    std::vector<Successor> succ;
+    graph.GetSuccessors(id, &succ);
+    int n = 0;
+    for (const Successor& s : succ) {
+      // The moving foot in the staying foot's frame: a paper primitive puts it 0.22 m to the
+      // side and 2-24 cm ahead.
+      const BipedState& b = graph.biped(s.id);
+      const int stay = b.pivot, moved = 1 - b.pivot;
+      const double yaw = FromYawBin(b.yaw[stay]);
+      const double dx = FromCell(b.x[moved] - b.x[stay]), dy = FromCell(b.y[moved] - b.y[stay]);
+      const double ahead = std::cos(yaw) * dx + std::sin(yaw) * dy;
+      const double side = -std::sin(yaw) * dx + std::cos(yaw) * dy;
+      if (std::abs(std::abs(side) - 0.22) > 0.015 || ahead < 0.0) ++n;
+    }
+    return n;
+  };
+  GoalRegion goal;
+  goal.position = {1.5, 0.0, 0.0};
+  {
+    WorldModel w = testing::FlatWorld(-2, 2, -2, 2);
+    Terrain terrain(w);
+    MultiRepGraph graph(terrain, RobotGeometry{}, CostModel{}, goal);
+    std::string why;
+    const StateId start = graph.AddStart(0.0, 0.0, 0.0, &why);
+    ASSERT_NE(start, kInvalidStateId) << why;
+    EXPECT_EQ(count_short(graph, start), 0);
+  }
+  {
+    // A wall 0.5 m to the left (face at y = 0.5): over the left sole the body touches it.
+    WorldModel w = testing::FlatWorld(-2, 2, -2, 2);
+    testing::AddObstacle(&w, "wall", 0.0, 0.6, 1.0, 2.0, 0.1, 1.0);
+    Terrain terrain(w);
+    MultiRepGraph graph(terrain, RobotGeometry{}, CostModel{}, goal);
+    std::string why;
+    const StateId start = graph.AddStart(0.0, 0.0, 0.0, &why);
+    ASSERT_NE(start, kInvalidStateId) << why;
+    EXPECT_GT(count_short(graph, start), 0);
+    MultiRepGraphOptions paper_only;
+    paper_only.short_step_reach = -1.0;
+    MultiRepGraph graph2(terrain, RobotGeometry{}, CostModel{}, goal, paper_only);
+    EXPECT_EQ(count_short(graph2, graph2.AddStart(0.0, 0.0, 0.0, &why)), 0);
+  }
+}
+
+// Beside a wall 0.5 m to the left, facing along it, with the goal behind: turning in place there
+// swings the body's corners into the wall (the facility's starts along its long walls). The short
+// steps let the robot step away first; with the paper's 15 alone there is no way.
+TEST(BipedRepresentation, StepsAwayFromAWallBeforeTurning) {
+  WorldModel w = testing::FlatWorld(-2, 2, -1.5, 1.5);
+  testing::AddObstacle(&w, "wall", 0.0, 0.6, 1.0, 2.0, 0.1, 1.0);  // face at y = 0.5
+  w.goals["goal"] = {-1.2, -0.3, 0.0};
+  const AdaptivePlanner planner(w, /*robot=*/nullptr);
+  PlanQuery q;
+  q.x = 0.0, q.y = 0.0, q.yaw = 0.0, q.goal_name = "goal";
+  PlannerOptions o;
+  o.time_limit = 1e9;
+  o.max_expansions = 200000;
+  const PlanResult r = planner.Plan(q, o);
+  ASSERT_TRUE(r.ok()) << ToString(r.status) << ": " << r.message;
+  ASSERT_EQ(r.path.segments.size(), 1u);
+  EXPECT_TRUE(r.path.segments[0].executable);
+  o.graph.short_step_reach = -1.0;
+  const PlanResult paper = planner.Plan(q, o);
+  EXPECT_EQ(paper.status, PlanStatus::kNoPathExists) << paper.message;
 }
 
 TEST(BipedRepresentation, StairStepsAreNotExecutable) {
@@ -84,25 +260,25 @@ TEST(BipedRepresentation, StairStepsAreNotExecutable) {
   w.collision_geometry.push_back({"step_1", SemanticClass::kStair, tread.shape});
   Terrain terrain(w);
   BipedRepresentation biped(terrain, RobotGeometry{}, CostModel{});
-  // Left foot with its toe touching the riser (x = 0.35): a 24 cm step lands at 0.47 on the tread.
-  auto s = biped.MakeState({0.23, 0.11, 0, 0}, {0.23, -0.11, 0, 0}, Foot::kLeft, true);
+  // The soles' toes (their hooks, 0.078 m beyond the plate) may not touch the riser (x = 0.35):
+  // not with the plates' fronts at it, but 1 cm away.
+  EXPECT_FALSE(biped.MakeState({0.23, 0.11, 0, 0}, {0.23, -0.11, 0, 0}, Foot::kLeft, true));
+  auto s = biped.MakeState({0.14, 0.11, 0, 0}, {0.14, -0.11, 0, 0}, Foot::kLeft, true);
   ASSERT_TRUE(s);
   ActionKind kind;
   double cost;
+  // 24 cm lands at 0.38, half a sole on the tread: the step slides onto it (the shortest slide,
+  // at most 10 cm).
   auto up = biped.Apply(*s, kRight, {0.24, 0.0, false}, &kind, &cost);
   ASSERT_TRUE(up);
   EXPECT_EQ(kind, ActionKind::kBipedStairStep);
   EXPECT_FALSE(IsExecutable(kind));
   EXPECT_EQ(up->z[kRight], ToCell(1.0 / 6.0));
-  // Half a sole on the tread: the step slides onto it (the shortest slide, at most 8 cm).
-  auto slid = biped.Apply(*s, kRight, {0.16, 0.0, false}, &kind, &cost);
-  ASSERT_TRUE(slid);
-  EXPECT_EQ(slid->x[kRight], ToCell(0.47));
-  EXPECT_EQ(kind, ActionKind::kBipedStairStep);
+  EXPECT_EQ(up->x[kRight], ToCell(0.47));
   // The toe over the tread, the centre on the floor: no level change, rejected.
-  EXPECT_FALSE(biped.Apply(*s, kRight, {0.06, 0.0, false}, &kind, &cost));
-  // Too far from the tread's face to slide onto it.
   EXPECT_FALSE(biped.Apply(*s, kRight, {0.12, 0.0, false}, &kind, &cost));
+  // The centre on the tread (0.36) but 11 cm short of a whole sole on it: too far to slide.
+  EXPECT_FALSE(biped.Apply(*s, kRight, {0.22, 0.0, false}, &kind, &cost));
 }
 
 TEST(BipedRepresentation, StartInsideCrawlZoneMustKneel) {

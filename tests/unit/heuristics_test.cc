@@ -15,11 +15,11 @@ namespace hmp::planner {
 namespace {
 
 struct Fixture {
-  explicit Fixture(WorldModel world, const GoalRegion& g)
+  explicit Fixture(WorldModel world, const GoalRegion& g, const MultiRepGraphOptions& options = {})
       : w(std::move(world)), terrain(w), goal(g) {
     grid = MakeLayeredGrid(terrain, RobotGeometry{}, CostModel{});
     grids = MakeGoalHeuristicGrids(grid, CostModel{}, goal);
-    graph = std::make_unique<MultiRepGraph>(terrain, RobotGeometry{}, CostModel{}, goal);
+    graph = std::make_unique<MultiRepGraph>(terrain, RobotGeometry{}, CostModel{}, goal, options);
   }
   WorldModel w;
   Terrain terrain;
@@ -28,6 +28,16 @@ struct Fixture {
   std::shared_ptr<const GoalHeuristicGrids> grids;
   std::unique_ptr<MultiRepGraph> graph;
 };
+
+// Exhaustive Dijkstra beside a ladder's bars or a passage's walls cannot afford the short back
+// and side steps (offered near solids, where they fill the lattice in the plane); the anchor's
+// argument does not depend on the primitive set (every edge's cost floor and every state's
+// standing box), and ThroughACrawlZone keeps them.
+MultiRepGraphOptions PaperPrimitivesOnly() {
+  MultiRepGraphOptions o;
+  o.short_step_reach = -1.0;
+  return o;
+}
 
 // Exact optimum from `start` by Dijkstra (weighted A* with h = 0), then the check along it.
 void ExpectAnchorBelowExactCost(Fixture* f, StateId start, std::int64_t max_expansions,
@@ -40,7 +50,7 @@ void ExpectAnchorBelowExactCost(Fixture* f, StateId start, std::int64_t max_expa
   SearchBudget budget;
   budget.max_expansions = max_expansions;
   const SearchResult r = dijkstra.Solve(budget);
-  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message << " after " << r.stats.expansions << " expansions";
   AnchorHeuristic anchor(f->graph.get(), f->grids.get());
   double g = 0.0;
   std::vector<Successor> succ;
@@ -84,7 +94,7 @@ TEST(AnchorHeuristic, NeverExceedsExactCostUpALadder) {
   testing::AddLadder(&w, -0.3, 0.3, 0.82, 0.3, 0.3, 5);
   GoalRegion goal;
   goal.position = {0.0, 1.4, 1.5};
-  Fixture f(std::move(w), goal);
+  Fixture f(std::move(w), goal, PaperPrimitivesOnly());
   const StateId start = f.graph->AddLadder({0, 0});
   int reps[4] = {0, 0, 0, 0};
   ExpectAnchorBelowExactCost(&f, start, 200000, reps);
@@ -105,7 +115,7 @@ TEST(AnchorHeuristic, NeverExceedsExactCostUnderACeiling) {
   testing::AddObstacle(&w, "front_right", 0.4, -1.1, 1.0, 0.1, 0.1, 1.0);
   GoalRegion goal;
   goal.position = {1.9, 0.0, 0.0};
-  Fixture f(std::move(w), goal);
+  Fixture f(std::move(w), goal, PaperPrimitivesOnly());
   const char* why = "";
   const auto c = f.graph->crawl_rep().MakeState(1.1, 0.0, 0.0, &why);
   ASSERT_TRUE(c.has_value()) << why;

@@ -267,8 +267,8 @@ TEST(BipedRepresentation, StepsOntoTreadsAlignWithThem) {
     auto at = [&](double u, double v) -> Eigen::Vector2d {
       return Eigen::Rotation2Dd(yaw) * Eigen::Vector2d(u, v) + offset;
     };
-    // Toes 4 cm before the first riser (x = 1.0): sole centres at u = 0.84.
-    const Eigen::Vector2d l = at(0.84, 0.11), r = at(0.84, -0.11);
+    // The soles' toes (hooks) 1 cm before the first riser (x = 1.0): sole centres at u = 0.79.
+    const Eigen::Vector2d l = at(0.79, 0.11), r = at(0.79, -0.11);
     auto s = biped.MakeState({l.x(), l.y(), 0, yaw}, {r.x(), r.y(), 0, yaw}, Foot::kLeft, true);
     ASSERT_TRUE(s);
     const char* why = "";

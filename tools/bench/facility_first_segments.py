@@ -2,10 +2,11 @@
 """Planned facility paths cut at their first mode change, executed in physics: do they touch?
 
 Usage: /usr/bin/python3 tools/bench/facility_first_segments.py [--hmp build/bin/hmp]
-           [--starts 40] [--sample-seed 1] [--jobs 2] [--out first_segments.jsonl]
+           [--starts 40] [--sample-seed 1] [--start-ids 0,1,2] [--jobs 2]
+           [--out first_segments.jsonl]
 
 Draws --starts starts (seeded by --sample-seed) from worlds/facility_starts.yaml, skipping those
-inside a crawl zone, plans each to goal_mid and goal_top with `hmp plan`, keeps the plan's first
+inside a crawl zone (or takes the starts --start-ids names, crawl-zone ones skipped), plans each to goal_mid and goal_top with `hmp plan`, keeps the plan's first
 segment (the walk up to its first mode change; it must be an executable biped segment) and
 executes it with `hmp execute --seed <start id>` from where the plan starts. Each execution
 records whether it succeeded and the closest approach of the robot to the world that
@@ -88,13 +89,19 @@ def main():
     parser.add_argument("--hmp", default="build/bin/hmp")
     parser.add_argument("--starts", type=int, default=40)
     parser.add_argument("--sample-seed", type=int, default=1)
+    parser.add_argument("--start-ids", default="",
+                        help="comma-separated start ids instead of a sample")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--out", default="first_segments.jsonl")
     args = parser.parse_args()
 
     with open(STARTS) as f:
         starts = [s for s in yaml.safe_load(f)["starts"] if s.get("crawl_zone") is None]
-    sample = random.Random(args.sample_seed).sample(starts, min(args.starts, len(starts)))
+    if args.start_ids:
+        wanted = {int(i) for i in args.start_ids.split(",")}
+        sample = [s for s in starts if s["id"] in wanted]
+    else:
+        sample = random.Random(args.sample_seed).sample(starts, min(args.starts, len(starts)))
     jobs = [(s, g) for s in sample for g in GOALS]
     records = []
     t0 = time.time()
@@ -119,7 +126,8 @@ def main():
     obstacle = [r["clearance_obstacle"]["distance"] for r in executed if r["clearance_obstacle"]]
     body = [r["clearance_body"]["distance"] for r in executed if r["clearance_body"]]
     ok = sum(r["success"] for r in executed)
-    print(f"starts: {len(sample)} (sample seed {args.sample_seed}, crawl-zone starts skipped), "
+    chosen = "given ids" if args.start_ids else f"sample seed {args.sample_seed}"
+    print(f"starts: {len(sample)} ({chosen}, crawl-zone starts skipped), "
           f"runs: {len(jobs)}, planned: {sum(r['planned'] for r in records)}, "
           f"first segment walked: {len(executed)}")
     print(f"executed: {ok}/{len(executed)} succeeded; touched the world: {len(touched)}")
