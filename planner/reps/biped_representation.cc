@@ -12,12 +12,9 @@ namespace {
 // and the sole 0.24 m long: without this, a stair that is not aligned with a yaw bin reachable by
 // the primitives (every start heading + multiples of 15 degrees), or whose risers fall between
 // the 1 cm lattice's sums of primitive lengths, cannot be climbed (issue 8 item 5: the facility
-// turned by a non-multiple of 15 degrees solved none of 24 starts). 10 cm: from the floor, the
-// toe (the foot's hook, RobotGeometry::toe_length) keeps the staying sole 0.2 m from the first
-// riser, so the longest primitive lands 0.04 m past it and must slide 0.08 m onto the tread;
-// 2 cm to spare.
+// turned by a non-multiple of 15 degrees solved none of 24 starts).
 constexpr double kTreadSnapYaw = 20.0 * M_PI / 180.0;
-constexpr int kMaxSlideCells = 10;
+constexpr int kMaxSlideCells = 8;
 // Feet this much wider apart than nominal (in the staying foot's frame) are a step out's stance.
 constexpr double kWideTolerance = 0.02;
 
@@ -105,27 +102,22 @@ const BipedRepresentation::CachedFoothold& BipedRepresentation::Foothold(int cx,
   CachedFoothold& f = footholds_.FindOrInsert(key, &inserted);
   if (inserted) {
     const double x = FromCell(cx), y = FromCell(cy), yaw = FromYawBin(yaw_bin);
-    if (auto z = terrain_.FlatPatchHeight(x, y, yaw, geometry_.sole_half)) {
+    if (auto check = terrain_.Foothold(x, y, yaw, geometry_.sole_half, geometry_.hook_ahead,
+                                       geometry_.heel_overhang)) {
+      f.ok = true;
+      f.z = check->z;
+      f.on_stair = check->on_stair;
+    } else if (auto z = terrain_.FlatPatchHeight(x, y, yaw, geometry_.sole_half)) {
       f.z = *z;
-      if (auto check = terrain_.Foothold(x, y, yaw, geometry_.sole_half)) {
-        f.on_stair = check->on_stair;
-        // The toe (the foot's hook) ahead of the sole, off the stairs (see RobotGeometry).
-        const Eigen::Vector2d toe_lo(geometry_.sole_half.x(), -geometry_.toe_half_width);
-        const Eigen::Vector2d toe_hi(geometry_.sole_half.x() + geometry_.toe_length,
-                                     geometry_.toe_half_width);
-        f.ok = f.on_stair || terrain_.BoxFree({x, y}, yaw, toe_lo, toe_hi, *z + 0.005,
-                                              *z + geometry_.toe_height, /*include_bars=*/true);
-      } else {
-        // Distinguish "in a crawl zone but otherwise fine" (allowed for the start only).
-        const double c = std::cos(yaw), s = std::sin(yaw);
-        for (int i = 0; i < 5 && !f.in_zone; ++i) {
-          double lx = 0.0, ly = 0.0;
-          if (i > 0) {
-            lx = (i & 1) ? geometry_.sole_half.x() : -geometry_.sole_half.x();
-            ly = (i & 2) ? geometry_.sole_half.y() : -geometry_.sole_half.y();
-          }
-          f.in_zone = terrain_.InCrawlZone(x + c * lx - s * ly, y + s * lx + c * ly);
+      // Distinguish "in a crawl zone but otherwise fine" (allowed for the start only).
+      const double c = std::cos(yaw), s = std::sin(yaw);
+      for (int i = 0; i < 5 && !f.in_zone; ++i) {
+        double lx = 0.0, ly = 0.0;
+        if (i > 0) {
+          lx = (i & 1) ? geometry_.sole_half.x() : -geometry_.sole_half.x();
+          ly = (i & 2) ? geometry_.sole_half.y() : -geometry_.sole_half.y();
         }
+        f.in_zone = terrain_.InCrawlZone(x + c * lx - s * ly, y + s * lx + c * ly);
       }
     }
   }

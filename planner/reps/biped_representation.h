@@ -9,7 +9,7 @@
 // and position.
 //
 // Clearance (RobotGeometry): every state's standing box and torso box over the feet midpoint,
-// every foothold's sole and toe, and for every footstep the area the walking body sweeps as the
+// every foothold's sole and hook (Terrain::Foothold), and for every footstep the area the walking body sweeps as the
 // walking controller moves it: the COM from the feet midpoint onto the staying sole at the
 // state's heading, the turn to the new mean heading over that sole during the swing, the COM
 // back to the new midpoint.

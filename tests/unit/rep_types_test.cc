@@ -9,7 +9,7 @@
 namespace hmp::planner {
 namespace {
 
-// The walking body and the toe come from the robot's collision geometry (the stand keyframe),
+// The walking body and the foot's hook come from the robot's collision geometry (the stand keyframe),
 // and the defaults (used without a robot model) agree with them.
 TEST(RobotGeometry, WalkingBodyAndToeFromTheRobot) {
   const RobotModel robot =
@@ -22,12 +22,12 @@ TEST(RobotGeometry, WalkingBodyAndToeFromTheRobot) {
   EXPECT_NEAR(g.walk_body_max.x(), 0.135 + m, 0.003);
   EXPECT_NEAR(g.walk_body_min.y(), -0.335 - m, 0.003);
   EXPECT_NEAR(g.walk_body_max.y(), 0.335 + m, 0.003);
-  // The foot's hook reaches 0.073 m beyond the sole plate (+5 mm).
-  EXPECT_NEAR(g.toe_length, 0.078, 0.003);
+  // The foot's hook tip 0.193 m ahead of the sole centre (+2 mm).
+  EXPECT_NEAR(g.hook_ahead, 0.195, 0.003);
   const RobotGeometry d;
   EXPECT_LT((g.walk_body_min - d.walk_body_min).cwiseAbs().maxCoeff(), 0.005);
   EXPECT_LT((g.walk_body_max - d.walk_body_max).cwiseAbs().maxCoeff(), 0.005);
-  EXPECT_NEAR(g.toe_length, d.toe_length, 0.005);
+  EXPECT_NEAR(g.hook_ahead, d.hook_ahead, 0.003);
 }
 
 }  // namespace
