@@ -243,7 +243,7 @@ std::optional<BipedState> BipedRepresentation::MakeState(const FootPose& left,
 
 std::optional<BipedState> BipedRepresentation::Apply(const BipedState& s, int moving,
                                                      const BipedPrimitive& p, ActionKind* kind,
-                                                     double* cost, bool* body_contact) {
+                                                     double* cost) {
   const int stay = 1 - moving;
   const double side = moving == kLeft ? 1.0 : -1.0;
   const YawTrig& trig = HalfBinTrig();
@@ -299,9 +299,6 @@ std::optional<BipedState> BipedRepresentation::Apply(const BipedState& s, int mo
   if (FromCell(std::abs(n.z[moving] - n.z[stay])) > kMaxStepHeight) return std::nullopt;
   const double separation = std::hypot(FromCell(n.x[0] - n.x[1]), FromCell(n.y[0] - n.y[1]));
   if (separation > kMaxFeetSeparation) return std::nullopt;
-  auto contact = [body_contact]() {
-    if (body_contact != nullptr) *body_contact = true;
-  };
   // Every body box of this step lies within reach_ of the two midpoints or the staying sole.
   {
     const Eigen::Vector2d a = s.Reference().head<2>(), b = s.Foot(stay).head<2>(),
@@ -314,21 +311,12 @@ std::optional<BipedState> BipedRepresentation::Apply(const BipedState& s, int mo
                             geometry_.stand_body_top,
                         &near_);
   }
-  if (!BodyFree(n, &near_)) {
-    contact();
-    return std::nullopt;
-  }
+  if (!BodyFree(n, &near_)) return std::nullopt;
   const bool flat = n.z[moving] == n.z[stay] && n.z[moving] == s.z[moving];
   // The walking body's sweep: free of everything for a walk; free of all but bars is a step that
   // phase 2 makes with the arms out of the way (flat: kBipedBarStep), or a stair step.
   const bool walkable = flat && SweepFree(s, n, stay, /*include_bars=*/true, &near_);
-  if (!walkable) {
-    if (flat) contact();
-    if (!SweepFree(s, n, stay, /*include_bars=*/false, &near_)) {
-      contact();
-      return std::nullopt;
-    }
-  }
+  if (!walkable && !SweepFree(s, n, stay, /*include_bars=*/false, &near_)) return std::nullopt;
   *kind = !flat       ? ActionKind::kBipedStairStep
           : !walkable ? ActionKind::kBipedBarStep
                       : (p.turning ? ActionKind::kBipedTurn : ActionKind::kBipedStep);

@@ -97,10 +97,9 @@ class BipedRepresentation {
   // after a step out (crab walks along a wall: 3 of 5 seeds; 6 of 80 planned facility walks), and
   // never in the step-out, step-in pairs. (6 cm out walked the crab too, but the finer lattice
   // multiplied the search's states near walls 4 to 10 times.)
-  // MultiRepGraph offers the 3 only where the body meets a solid or bar (NearSolid with reach 0:
-  // the next weight shift, or one of the paper's primitives: beside walls, posts and rails): in
-  // the open they add nothing that turning and walking forward cannot do, and would fill the
-  // lattice densely in the plane.
+  // MultiRepGraph offers the 3 only beside a solid or bar (NearSolid, reach
+  // MultiRepGraphOptions::short_step_reach): in the open they add nothing that turning and
+  // walking forward cannot do, and would fill the lattice densely in the plane.
   static const std::vector<BipedPrimitive>& Primitives();
   static constexpr int kNumPaperPrimitives = 15;
   // Whether the walking body over either sole of `s` (the area it sweeps from one to the other at
@@ -119,11 +118,9 @@ class BipedRepresentation {
   bool IsValid(const BipedState& s, bool allow_crawl_zone = false, const char** why = nullptr);
 
   // Successor of `s` when `moving` (kLeft/kRight) is placed by primitive p relative to the
-  // other foot. nullopt if invalid. Sets *kind and *cost; sets *body_contact (if given) when the
-  // standing or walking body met a solid or bar (a refused step or a kBipedBarStep), whatever
-  // the footholds.
+  // other foot. nullopt if invalid. Sets *kind and *cost.
   std::optional<BipedState> Apply(const BipedState& s, int moving, const BipedPrimitive& p,
-                                  ActionKind* kind, double* cost, bool* body_contact = nullptr);
+                                  ActionKind* kind, double* cost);
 
   // The squared stance next to foot `stay`: the other foot beside it at the nominal separation.
   std::optional<BipedState> SquaredNextTo(const BipedState& s, int stay, double* cost);

@@ -144,26 +144,23 @@ void MultiRepGraph::BipedSuccessors(const BipedState& s, std::vector<Successor>*
   // Footsteps. The pivot foot stayed on the last step, so it moves now (either, when free).
   const int movers[2] = {s.pivot, 1 - s.pivot};
   const int num_movers = s.free_pivot ? 2 : 1;
-  // The paper's primitives, then the short back and side steps on level ground where the body
-  // meets something: in the weight shift that comes next (the walking body between the soles), or
-  // in one of the paper's steps of this foot (BipedRepresentation::Primitives). Only short steps
-  // that stay level.
+  // The paper's primitives, then, on level ground beside a solid or bar (the walking body's next
+  // weight shift, grown by short_step_reach, meets one), the short back and side steps that stay
+  // level.
   const auto& primitives = BipedRepresentation::Primitives();
   const int paper = BipedRepresentation::kNumPaperPrimitives;
-  const bool short_steps = options_.short_step_reach >= 0.0 && biped_.LevelOffStairs(s);
-  const bool near = short_steps && biped_.NearSolid(s, options_.short_step_reach);
+  const bool short_steps = options_.short_step_reach >= 0.0 && biped_.LevelOffStairs(s) &&
+                           biped_.NearSolid(s, options_.short_step_reach);
+  const int num_primitives = short_steps ? static_cast<int>(primitives.size()) : paper;
   for (int m = 0; m < num_movers; ++m) {
-    bool contact = near;
-    for (int i = 0; i < static_cast<int>(primitives.size()); ++i) {
-      if (i == paper && !(short_steps && contact)) break;
-      if (auto n = biped_.Apply(s, movers[m], primitives[i], &kind, &cost, &contact)) {
+    for (int i = 0; i < num_primitives; ++i) {
+      if (auto n = biped_.Apply(s, movers[m], primitives[i], &kind, &cost)) {
         if (i >= paper && kind == ActionKind::kBipedStairStep) continue;
         add(AddBiped(*n), cost, kind);
       }
     }
   }
   // Down to crawling near crawl-only zones (or when standing in one, e.g. the start).
-  const Eigen::Vector3d ref = s.Reference();
   if (s.z[0] == s.z[1] && MayKneelAt(s)) {
     if (biped_.IsSquared(s)) {
       BipedState squared = s;

@@ -41,10 +41,13 @@ struct MultiRepGraphOptions {
   // only there, so that nobody crawls across open floor).
   double blocked_kneel_zone_distance = 1.0;
   // The short back and side steps (BipedRepresentation::Primitives beyond the paper's 15) are
-  // offered where one of the paper's steps meets a solid or bar with the body, or the walking
-  // body over the soles, grown by this (m), does: so that the robot can step away from a wall
-  // before it turns; < 0 never. In the open they would only multiply the states.
-  double short_step_reach = 0.0;
+  // offered only beside a solid or bar: where the walking body's weight shift from sole to sole
+  // (BipedRepresentation::NearSolid), grown by this (m), meets one; < 0 never. They let the robot
+  // step away from a wall that its body would brush turning or walking on; in the open they add
+  // nothing that turning and walking forward cannot do and only fill the lattice densely. Offered
+  // wherever any of the paper's steps met something (the first try), they tripled the Table I
+  // benchmark's median expansions; 5 cm recovers the wall starts that 0 does not.
+  double short_step_reach = 0.05;
 };
 
 class MultiRepGraph final : public Graph {
