@@ -6,7 +6,7 @@ Usage: /usr/bin/python3 tools/bench/facility_first_segments.py [--hmp build/bin/
            [--out first_segments.jsonl]
 
 Draws --starts starts (seeded by --sample-seed) from worlds/facility_starts.yaml, skipping those
-inside a crawl zone (or takes the starts --start-ids names, crawl-zone ones skipped), plans each to goal_mid and goal_top with `hmp plan`, keeps the plan's first
+inside a crawl zone (or takes the starts --start-ids names, crawl-zone ones skipped), plans each to goal_mid and goal_top with `hmp plan --phase low`, keeps the plan's first
 segment (the walk up to its first mode change; it must be an executable biped segment) and
 executes it with `hmp execute --seed <start id>` from where the plan starts. Each execution
 records whether it succeeded and the closest approach of the robot to the world that
@@ -39,9 +39,11 @@ def run_json(cmd):
 def plan_and_execute(hmp, start, goal, tmp):
     base = {"start_id": start["id"], "start": [start["x"], start["y"], start["yaw"]], "goal": goal}
     plan_file = os.path.join(tmp, f"plan_{start['id']}_{goal}.json")
+    # Phase 1 only: its first walking segment is what tracking keeps as it is, and goal_top's
+    # paths do not track yet (the ladder mount), which would leave nothing to walk.
     code, proc = run_json([hmp, "plan", WORLD, "--start",
                            f"{start['x']},{start['y']},{start['yaw']}", "--goal", goal,
-                           "--out", plan_file, "--json"])
+                           "--phase", "low", "--out", plan_file, "--json"])
     if code != 0:
         return {**base, "planned": False, "reason": "no_plan", "message": proc.stdout[-200:]}
     with open(plan_file) as f:
