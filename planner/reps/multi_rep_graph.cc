@@ -232,9 +232,21 @@ HybridPath MultiRepGraph::ToHybridPath(const std::vector<StateId>& path,
       executable = IsExecutable(static_cast<ActionKind>(actions[0]));
     }
     switch (RepresentationOf(id)) {
-      case Representation::kBiped:
-        out.AppendWaypoints(std::vector<FootstepWaypoint>{biped_.Waypoint(biped(id))}, executable);
+      case Representation::kBiped: {
+        FootstepWaypoint w = biped_.Waypoint(biped(id));
+        // A free-pivot stance (the start, after standing up or dismounting) names as its pivot the
+        // foot that stays in the step that follows: the walking controller executes waypoint 0
+        // as a step too (the weight over its pivot sole, the other foot set down where it is), and
+        // that step's sweep (COM from the midpoint to the staying sole) is what the planner
+        // checked; over the other sole the body may meet a wall the first step steps away from.
+        if (biped(id).free_pivot && i + 1 < path.size() &&
+            RepresentationOf(path[i + 1]) == Representation::kBiped &&
+            biped(path[i + 1]).special == BipedSpecial::kNone) {
+          w.pivot = biped_.Waypoint(biped(path[i + 1])).pivot;
+        }
+        out.AppendWaypoints(std::vector<FootstepWaypoint>{w}, executable);
         break;
+      }
       case Representation::kCrawl:
         out.AppendWaypoints(std::vector<CrawlPose>{crawl_.Waypoint(crawl(id))}, executable);
         break;

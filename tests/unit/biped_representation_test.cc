@@ -248,6 +248,12 @@ TEST(BipedRepresentation, StepsAwayFromAWallBeforeTurning) {
   ASSERT_TRUE(r.ok()) << ToString(r.status) << ": " << r.message;
   ASSERT_EQ(r.path.segments.size(), 1u);
   EXPECT_TRUE(r.path.segments[0].executable);
+  // The start's waypoint names the foot the first step keeps (the right one, away from the
+  // wall): the walking controller shifts the weight onto waypoint 0's pivot sole first.
+  const auto& steps = r.path.segments[0].As<FootstepWaypoint>();
+  ASSERT_GE(steps.size(), 2u);
+  EXPECT_EQ(steps[0].pivot, steps[1].pivot);
+  EXPECT_EQ(steps[0].pivot, Foot::kRight);
   o.graph.short_step_reach = -1.0;
   const PlanResult paper = planner.Plan(q, o);
   EXPECT_EQ(paper.status, PlanStatus::kNoPathExists) << paper.message;
