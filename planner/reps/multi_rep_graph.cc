@@ -144,13 +144,23 @@ void MultiRepGraph::BipedSuccessors(const BipedState& s, std::vector<Successor>*
   // Footsteps. The pivot foot stayed on the last step, so it moves now (either, when free).
   const int movers[2] = {s.pivot, 1 - s.pivot};
   const int num_movers = s.free_pivot ? 2 : 1;
+  // The paper's primitives, then, on level ground beside a solid or bar (the walking body's next
+  // weight shift, grown by short_step_reach, meets one), the short back and side steps that stay
+  // level.
+  const auto& primitives = BipedRepresentation::Primitives();
+  const int paper = BipedRepresentation::kNumPaperPrimitives;
+  const bool short_steps = options_.short_step_reach >= 0.0 && biped_.LevelOffStairs(s) &&
+                           biped_.NearSolid(s, options_.short_step_reach);
+  const int num_primitives = short_steps ? static_cast<int>(primitives.size()) : paper;
   for (int m = 0; m < num_movers; ++m) {
-    for (const BipedPrimitive& p : BipedRepresentation::Primitives()) {
-      if (auto n = biped_.Apply(s, movers[m], p, &kind, &cost)) add(AddBiped(*n), cost, kind);
+    for (int i = 0; i < num_primitives; ++i) {
+      if (auto n = biped_.Apply(s, movers[m], primitives[i], &kind, &cost)) {
+        if (i >= paper && kind == ActionKind::kBipedStairStep) continue;
+        add(AddBiped(*n), cost, kind);
+      }
     }
   }
   // Down to crawling near crawl-only zones (or when standing in one, e.g. the start).
-  const Eigen::Vector3d ref = s.Reference();
   if (s.z[0] == s.z[1] && MayKneelAt(s)) {
     if (biped_.IsSquared(s)) {
       BipedState squared = s;
@@ -222,9 +232,21 @@ HybridPath MultiRepGraph::ToHybridPath(const std::vector<StateId>& path,
       executable = IsExecutable(static_cast<ActionKind>(actions[0]));
     }
     switch (RepresentationOf(id)) {
-      case Representation::kBiped:
-        out.AppendWaypoints(std::vector<FootstepWaypoint>{biped_.Waypoint(biped(id))}, executable);
+      case Representation::kBiped: {
+        FootstepWaypoint w = biped_.Waypoint(biped(id));
+        // A free-pivot stance (the start, after standing up or dismounting) names as its pivot the
+        // foot that stays in the step that follows: the walking controller executes waypoint 0
+        // as a step too (the weight over its pivot sole, the other foot set down where it is), and
+        // that step's sweep (COM from the midpoint to the staying sole) is what the planner
+        // checked; over the other sole the body may meet a wall the first step steps away from.
+        if (biped(id).free_pivot && i + 1 < path.size() &&
+            RepresentationOf(path[i + 1]) == Representation::kBiped &&
+            biped(path[i + 1]).special == BipedSpecial::kNone) {
+          w.pivot = biped_.Waypoint(biped(path[i + 1])).pivot;
+        }
+        out.AppendWaypoints(std::vector<FootstepWaypoint>{w}, executable);
         break;
+      }
       case Representation::kCrawl:
         out.AppendWaypoints(std::vector<CrawlPose>{crawl_.Waypoint(crawl(id))}, executable);
         break;
