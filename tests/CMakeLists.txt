@@ -43,3 +43,7 @@ set_tests_properties(execute_cli_bad_input PROPERTIES LABELS sim)
 add_test(NAME cli_determinism_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_resume_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_determinism_resume PROPERTIES LABELS sim)
+# hmp bench table1 / bench merge on a 4-query flat-world sample: shards, merge, resume, videos.
+add_test(NAME cli_bench_table1
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/table1_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_bench_table1 PROPERTIES LABELS sim)

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
     hmp::cli::Command run = add(app);
     commands[app.get_subcommands({})[before]] = run;
   }
+  std::vector<std::pair<CLI::App*, hmp::cli::Command>> nested;  // after their parents
+  hmp::cli::AddBenchTable1Commands(app, &nested);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -34,6 +36,9 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("hmp"));  // results own stdout
   spdlog::set_level(spdlog::level::from_str(log_level));
   spdlog::set_pattern("[%l] %v");
+  for (auto& [sub, run] : nested) {
+    if (sub->parsed()) commands = {{sub, run}};
+  }
   for (auto& [sub, run] : commands) {
     if (!sub->parsed()) continue;
     try {
