@@ -330,6 +330,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   std::unique_ptr<FrameRecorder> recorder;
   if (options.recording) {
     recorder = std::make_unique<FrameRecorder>(sim.model(), *options.recording);
+    recorder->SetPath(std::make_shared<const planner::HybridPath>(path));
   }
   double render_wall = 0.0;
   auto record = [&]() {
@@ -350,6 +351,13 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   Representation mode = path.segments.front().representation();
   Eigen::Quaterniond reference = sim.TorsoOrientation();
   int ticks = 0;
+  if (recorder) {  // the follow camera's overlay: "<mode>\n<segment> / <segments>"
+    recorder->SetStatus([&]() {
+      const size_t started = std::max<size_t>(1, meta.reports().size());
+      return std::string(planner::ToString(mode)) + "\n" + std::to_string(started) + " / " +
+             std::to_string(path.segments.size());
+    });
+  }
   TrajectoryHash trajectory;
   trajectory.Add(sim.data()->qpos, sim.model()->nq);
   while (true) {

@@ -45,6 +45,14 @@ double FrameClock::NextFrameTime() const { return start_time_ + next_frame_ / fp
 FrameRecorder::FrameRecorder(const mjModel* model, const RecorderOptions& options)
     : options_(options), clock_(options.fps), renderer_(model, options.render) {
   camera_ = renderer_.MakeCamera(options_.camera);
+  if (options_.camera.mode == CameraMode::kFollow) {
+    follow_ = std::make_unique<FollowCamera>(model, nullptr, options_.follow);
+    if (options_.camera.picture_in_picture) {
+      const int overview = mj_name2id(model, mjOBJ_CAMERA, "overview");
+      renderer_.SetPictureInPicture(renderer_.MakeCamera(
+          overview >= 0 ? CameraSpec::Fixed("overview") : CameraSpec::Free()));
+    }
+  }
   if (!options_.png_dir.empty()) {
     std::error_code error;
     std::filesystem::create_directories(options_.png_dir, error);
@@ -70,7 +78,18 @@ int FrameRecorder::Step(const mjData* data) {
   if (due == 0) return 0;
 
   const auto render_start = std::chrono::steady_clock::now();
+  if (follow_) {
+    camera_ = follow_->Camera(follow_->Update(data));
+    if (options_.camera.text_overlay) {
+      char t[64];
+      std::snprintf(t, sizeof t, "%.1f s", data->time);
+      const std::string status = status_ ? status_() : "";
+      renderer_.SetText(status.empty() ? "time" : "time\nmode\nsegment",
+                        std::string(t) + (status.empty() ? "" : "\n" + status));
+    }
+  }
   renderer_.Render(data, camera_, &frame_);
+  if (options_.on_frame) options_.on_frame(data, camera_, renderer_);
   stats_.render_seconds += Seconds(render_start);
   ++stats_.frames_rendered;
 
@@ -86,6 +105,12 @@ int FrameRecorder::Step(const mjData* data) {
   }
   stats_.output_seconds += Seconds(output_start);
   return due;
+}
+
+void FrameRecorder::SetPath(std::shared_ptr<const planner::HybridPath> path) {
+  if (options_.camera.mode == CameraMode::kFollow) {
+    follow_ = std::make_unique<FollowCamera>(renderer_.model(), std::move(path), options_.follow);
+  }
 }
 
 void FrameRecorder::Close() {

@@ -2,9 +2,12 @@
 
 #include <mujoco/mujoco.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 
+#include "planner/path/hybrid_path.h"
+#include "sim/follow_camera.h"
 #include "sim/image_io.h"
 #include "sim/renderer.h"
 #include "sim/video_writer.h"
@@ -43,6 +46,10 @@ struct RecorderOptions {
   int crf = 23;            // x264 quality, see VideoOptions.
   RenderOptions render;
   CameraSpec camera;
+  FollowCameraOptions follow;  // CameraMode::kFollow
+  // Called after each rendered frame with the state, the frame's camera and the renderer (e.g.
+  // a test counting the robot's pixels with Renderer::CountGeomPixels). Empty: none.
+  std::function<void(const mjData*, const mjvCamera&, Renderer&)> on_frame;
 };
 
 struct RecorderStats {
@@ -68,6 +75,12 @@ class FrameRecorder {
   // records when a frame is due at data->time. Returns the number of frames recorded (0 mostly).
   int Step(const mjData* data);
 
+  // The path being executed: the follow camera looks along it. Call before the first Step.
+  void SetPath(std::shared_ptr<const planner::HybridPath> path);
+  // The overlay's status text (mode, segment), asked for each rendered frame; the overlay shows
+  // "t = <sim time> s" and this. Used by the follow camera when its text overlay is on.
+  void SetStatus(std::function<std::string()> status) { status_ = std::move(status); }
+
   // Finishes the video. Throws VideoError if ffmpeg failed. Idempotent.
   void Close();
 
@@ -81,6 +94,8 @@ class FrameRecorder {
   FrameClock clock_;
   Renderer renderer_;
   mjvCamera camera_;
+  std::unique_ptr<FollowCamera> follow_;
+  std::function<std::string()> status_;
   std::unique_ptr<VideoWriter> video_;
   Image frame_;
   RecorderStats stats_;

@@ -47,8 +47,17 @@ CameraSpec CameraSpec::Free() {
   return spec;
 }
 
+CameraSpec CameraSpec::Follow(bool picture_in_picture) {
+  CameraSpec spec;
+  spec.mode = CameraMode::kFollow;
+  spec.picture_in_picture = picture_in_picture;
+  return spec;
+}
+
 CameraSpec CameraSpec::Parse(const std::string& text) {
   if (text.empty() || text == "track") return Tracking();
+  if (text == "follow") return Follow(false);
+  if (text == "follow:pip") return Follow(true);
   if (text.rfind("track:", 0) == 0) return Tracking(text.substr(6));
   if (text == "free") return Free();
   return Fixed(text);
@@ -153,6 +162,16 @@ mjvCamera Renderer::MakeCamera(const CameraSpec& spec) const {
       camera.fixedcamid = id;
       break;
     }
+    case CameraMode::kFollow: {  // the first frame's view before FollowCamera takes over
+      const int body = mj_name2id(model_, mjOBJ_BODY, spec.target.c_str());
+      camera.type = body >= 0 ? mjCAMERA_TRACKING : mjCAMERA_FREE;
+      camera.trackbodyid = body;
+      camera.distance = spec.distance;
+      camera.azimuth = spec.azimuth_deg;
+      camera.elevation = spec.elevation_deg;
+      if (body < 0) mjv_defaultFreeCamera(model_, &camera);
+      break;
+    }
     case CameraMode::kFree:
       if (spec.free_default) {
         mjv_defaultFreeCamera(model_, &camera);
@@ -192,6 +211,25 @@ void Renderer::Render(const mjData* data, const mjvCamera& camera, Image* out) {
                   &scene_);
   if (overlay_) overlay_(&scene_);
   mjr_render(viewport_, &scene_, &gl_context_);
+  if (pip_) {
+    mjvCamera pip = *pip_;
+    if (pip.type == mjCAMERA_TRACKING && pip.trackbodyid >= 0 && pip.trackbodyid < model_->nbody) {
+      for (int i = 0; i < 3; ++i) pip.lookat[i] = data->subtree_com[3 * pip.trackbodyid + i];
+    }
+    const int w = options_.width / 3, h = options_.height / 3, border = 2;
+    const mjrRect frame = {options_.width - w - 2 * border, options_.height - h - 2 * border,
+                           w + 2 * border, h + 2 * border};
+    const mjrRect inset = {frame.left + border, frame.bottom + border, w, h};
+    mjr_rectangle(frame, 1.0f, 1.0f, 1.0f, 1.0f);
+    mjv_updateScene(model_, const_cast<mjData*>(data), &vis_options_, nullptr, &pip, mjCAT_ALL,
+                    &scene_);
+    if (overlay_) overlay_(&scene_);
+    mjr_render(inset, &scene_, &gl_context_);
+  }
+  if (!text_left_.empty() || !text_right_.empty()) {
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport_, text_left_.c_str(),
+                text_right_.c_str(), &gl_context_);
+  }
   mjr_readPixels(bottom_up_.data(), nullptr, viewport_, &gl_context_);
 
   if (out->width != options_.width || out->height != options_.height ||
@@ -203,6 +241,53 @@ void Renderer::Render(const mjData* data, const mjvCamera& camera, Image* out) {
   for (int y = 0; y < out->height; ++y) {
     std::memcpy(out->Row(y), bottom_up_.data() + stride * (out->height - 1 - y), stride);
   }
+}
+
+int Renderer::CountGeomPixels(const mjData* data, const mjvCamera& camera,
+                              const std::vector<char>& geom_mask) {
+  if (data == nullptr) throw RenderError("Renderer::CountGeomPixels: null data");
+  if (static_cast<int>(geom_mask.size()) != model_->ngeom) {
+    throw RenderError("Renderer::CountGeomPixels: mask has " + std::to_string(geom_mask.size()) +
+                      " entries, the model " + std::to_string(model_->ngeom) + " geoms");
+  }
+  context_.MakeCurrent();
+  mjvCamera cam = camera;
+  if (cam.type == mjCAMERA_TRACKING && cam.trackbodyid >= 0 && cam.trackbodyid < model_->nbody) {
+    for (int i = 0; i < 3; ++i) cam.lookat[i] = data->subtree_com[3 * cam.trackbodyid + i];
+  }
+  const mjtByte saved_segment = scene_.flags[mjRND_SEGMENT];
+  const mjtByte saved_id = scene_.flags[mjRND_IDCOLOR];
+  const mjtByte saved_shadow = scene_.flags[mjRND_SHADOW];
+  const mjtByte saved_skybox = scene_.flags[mjRND_SKYBOX];
+  scene_.flags[mjRND_SEGMENT] = 1;
+  scene_.flags[mjRND_IDCOLOR] = 1;
+  scene_.flags[mjRND_SHADOW] = 0;
+  scene_.flags[mjRND_SKYBOX] = 0;
+  mjv_updateScene(model_, const_cast<mjData*>(data), &vis_options_, nullptr, &cam, mjCAT_ALL,
+                  &scene_);
+  mjr_render(viewport_, &scene_, &gl_context_);
+  mjr_readPixels(bottom_up_.data(), nullptr, viewport_, &gl_context_);
+  scene_.flags[mjRND_SEGMENT] = saved_segment;
+  scene_.flags[mjRND_IDCOLOR] = saved_id;
+  scene_.flags[mjRND_SHADOW] = saved_shadow;
+  scene_.flags[mjRND_SKYBOX] = saved_skybox;
+  // In MuJoCo 2.2.2 a geom's segid is its index in the scene; IDCOLOR paints segid + 1 as
+  // r + 256 g + 65536 b, the background stays 0.
+  std::vector<char> scene_mask(scene_.ngeom, 0);
+  for (int i = 0; i < scene_.ngeom; ++i) {
+    const mjvGeom& g = scene_.geoms[i];
+    if (g.objtype == mjOBJ_GEOM && g.objid >= 0 && g.objid < model_->ngeom) {
+      scene_mask[i] = geom_mask[g.objid];
+    }
+  }
+  int count = 0;
+  for (size_t p = 0; p + 2 < bottom_up_.size(); p += 3) {
+    const int id = bottom_up_[p] + 256 * bottom_up_[p + 1] + 65536 * bottom_up_[p + 2];
+    if (id <= 0) continue;
+    const int seg = id - 1;
+    if (seg < static_cast<int>(scene_mask.size()) && scene_mask[seg]) ++count;
+  }
+  return count;
 }
 
 double BenchRender(const mjModel* model, const RenderOptions& options, int frames,

@@ -5,6 +5,7 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -40,6 +41,8 @@ enum class CameraMode {
               // (for "torso": the whole robot) from distance/azimuth/elevation; no smoothing.
   kFixed,     // mjCAMERA_FIXED: the model camera named `target`.
   kFree,      // mjCAMERA_FREE: looks at `lookat`; by default MuJoCo's whole-model view.
+  kFollow,    // sim/follow_camera.h: keeps the robot in view (path ahead, occlusion by mj_ray);
+              // resolved per frame by FrameRecorder, MakeCamera gives its first-frame fallback.
 };
 
 struct CameraSpec {
@@ -52,13 +55,19 @@ struct CameraSpec {
   // else look at `lookat` with the distance and angles above.
   bool free_default = true;
   std::array<double, 3> lookat = {0.0, 0.0, 1.0};
+  // Follow camera only: a picture-in-picture of the world's "overview" camera (else the free
+  // default) in the top-right corner, and the time / mode / segment text overlay.
+  bool picture_in_picture = false;
+  bool text_overlay = true;
 
   static CameraSpec Tracking(const std::string& body = "torso");
   static CameraSpec Fixed(const std::string& camera_name);
   static CameraSpec Free();
+  static CameraSpec Follow(bool picture_in_picture = false);
 
   // Parses the CLI's --camera value: "" or "track" -> tracking "torso"; "track:BODY" -> tracking
-  // BODY; "free" -> default free camera; anything else -> the fixed model camera of that name.
+  // BODY; "free" -> default free camera; "follow" -> the following camera, "follow:pip" with a
+  // picture-in-picture; anything else -> the fixed model camera of that name.
   static CameraSpec Parse(const std::string& text);
 };
 
@@ -106,10 +115,27 @@ class Renderer {
   using Overlay = std::function<void(mjvScene*)>;
   void SetOverlay(Overlay overlay) { overlay_ = std::move(overlay); }
 
+  // Text drawn over every frame (MuJoCo's overlay font): top-left and its second column. Empty:
+  // none.
+  void SetText(std::string left, std::string right = "") {
+    text_left_ = std::move(left);
+    text_right_ = std::move(right);
+  }
+  // A second view drawn into the top-right third of every frame, framed; none: off.
+  void SetPictureInPicture(std::optional<mjvCamera> camera) { pip_ = camera; }
+
+  // Segmentation (mjRND_SEGMENT + mjRND_IDCOLOR, MuJoCo 2.2.2): renders the state from `camera`
+  // with every geom in its id colour and counts the pixels showing a geom with geom_mask[id] != 0
+  // (mask sized ngeom). No text, picture-in-picture or decorations; the flags are restored after.
+  int CountGeomPixels(const mjData* data, const mjvCamera& camera,
+                      const std::vector<char>& geom_mask);
+
  private:
   const mjModel* model_;
   RenderOptions options_;
   Overlay overlay_;
+  std::string text_left_, text_right_;
+  std::optional<mjvCamera> pip_;
   OffscreenContext context_;  // Declared before the MuJoCo objects: destroyed after them.
   mjvScene scene_;
   mjrContext gl_context_;

@@ -444,7 +444,7 @@ nlohmann::json RecordTable1Video(const nlohmann::json& record, const std::string
   eo.source_dir = source_dir;
   RecorderOptions rec;
   rec.video_path = video;
-  rec.camera = CameraSpec::Parse("track");
+  rec.camera = CameraSpec::Parse("follow");
   eo.recording = rec;
   const ExecuteResult ex = RunExecute(eo);
   return {{"index", record["index"]},
