@@ -8,6 +8,7 @@
 #include <map>
 #include <mutex>
 #include <numeric>
+#include <random>
 #include <set>
 #include <thread>
 
@@ -195,6 +196,8 @@ nlohmann::json Table1BatchKey(const Table1Options& o, int num_queries) {
   return {{"world", o.world},
           {"starts", o.starts_file},
           {"goals", o.goals},
+          {"sample", o.sample},
+          {"sample_seed", o.sample_seed},
           {"time_limit", o.time_limit},
           {"track_time_limit", o.track_time_limit},
           {"max_expansions",
@@ -211,6 +214,13 @@ std::vector<nlohmann::json> RunTable1(const Table1Options& o) {
     starts = LoadStartsFile(o.starts_file);
   } catch (const std::exception& e) {
     throw InputError(std::string("--starts ") + e.what());
+  }
+  if (o.sample > 0 && o.sample < static_cast<int>(starts.size())) {
+    std::mt19937 rng(o.sample_seed);
+    std::shuffle(starts.begin(), starts.end(), rng);
+    starts.resize(o.sample);
+    std::sort(starts.begin(), starts.end(),
+              [](const PlanStart& l, const PlanStart& r) { return l.id < r.id; });
   }
   PlanningWorld world;
   try {

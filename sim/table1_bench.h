@@ -46,6 +46,8 @@ struct Table1Options {
   std::string world = "worlds/facility.xml";
   std::string starts_file = "worlds/facility_starts.yaml";
   std::vector<std::string> goals = {"goal_mid", "goal_top"};
+  int sample = 0;                    // > 0: only this many starts, drawn with sample_seed
+  unsigned sample_seed = 0;          // (as `hmp bench plan --sample --seed`)
   double time_limit = 80.0;          // s, phase 1 (wall clock, per query)
   double track_time_limit = 180.0;   // s, phase 2
   std::optional<std::int64_t> max_expansions;  // deterministic phase-1 budget (tests)

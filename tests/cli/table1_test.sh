@@ -56,6 +56,26 @@ s = json.load(open(sys.argv[1]))["per_goal"]["goal_ahead"]
 assert s["queries"] == 4 and s["overall_rate"] == 1.0 and s["execution_rate"] == 1.0, s
 ' "$TMP/summary.json"
 
+# The report (tools/bench/table1_report.py, matplotlib) on these records.
+REPORT=(/usr/bin/python3 tools/bench/table1_report.py)
+"${REPORT[@]}" "$TMP/all.jsonl" --out "$TMP/report" >"$TMP/report.out" 2>&1
+check "report: exit 0" test $? -eq 0
+for f in table1.md table1.json table1.png map_goal_ahead.png times.png; do
+  check "report: wrote $f" test -s "$TMP/report/$f"
+done
+check "report: our row (4 queries, 100% overall)" grep -q "| goal_ahead | ours | 4 | 100.0 | 100.0 |.* 100.0 |" "$TMP/report/table1.md"
+check "report: numbers" python3 -c '
+import json, sys
+t = json.load(open(sys.argv[1]))
+r = t["ours"]["goal_ahead"]
+assert r["queries"] == 4 and r["overall"] == 100.0 and r["execution"] == 100.0, r
+assert abs(r["total_s"] - r["plan_s"] - r["track_s"]) < 1e-9, r
+assert t["paper"]["goal_top"]["overall"] == 51.52
+' "$TMP/report/table1.json"
+printf '{"index": 0}\n' >"$TMP/bad.jsonl"
+expect_exit2 "report: not a table1 record" "not an hmp bench table1 record" "${REPORT[@]}" "$TMP/bad.jsonl" --out "$TMP/r2"
+expect_exit2 "report: no such file" "no such file" "${REPORT[@]}" "$TMP/none.jsonl" --out "$TMP/r2"
+
 # Shards: disjoint, complete, same records as the whole batch (deterministic).
 "$HMP" "${B[@]}" --shard 1/2 --output "$TMP/s1.jsonl" >/dev/null 2>&1
 "$HMP" "${B[@]}" --shard 2/2 --output "$TMP/s2.jsonl" >/dev/null 2>&1

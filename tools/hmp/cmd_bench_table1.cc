@@ -27,6 +27,8 @@ struct Table1Args {
   double time_limit = 80.0, track_time_limit = 180.0;
   std::int64_t max_expansions = 0;
   std::int64_t seed = 1;
+  int sample = 0;
+  unsigned sample_seed = 0;
   int jobs = 1;
   std::string shard = "1/1";
   std::string output;
@@ -70,6 +72,9 @@ void AddBenchTable1Commands(CLI::App& app, std::vector<std::pair<CLI::App*, Comm
   cmd->add_option("--starts", a->starts, "starts YAML (worlds/facility_starts.yaml format)")
       ->capture_default_str();
   cmd->add_option("--goals", a->goals, "comma-separated goal sites")->capture_default_str();
+  cmd->add_option("--sample", a->sample, "only N starts, drawn with --sample-seed (0: all)")
+      ->check(CLI::Range(0, 1000000));
+  cmd->add_option("--sample-seed", a->sample_seed, "seed for --sample")->capture_default_str();
   cmd->add_option("--time-limit", a->time_limit, "phase-1 limit per query (s)")
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
@@ -111,6 +116,8 @@ void AddBenchTable1Commands(CLI::App& app, std::vector<std::pair<CLI::App*, Comm
         if (!g.empty()) o.goals.push_back(g);
       }
     }
+    o.sample = a->sample;
+    o.sample_seed = a->sample_seed;
     o.time_limit = a->time_limit;
     o.track_time_limit = a->track_time_limit;
     if (a->max_expansions > 0) o.max_expansions = a->max_expansions;
