@@ -47,3 +47,9 @@ set_tests_properties(cli_determinism_resume PROPERTIES LABELS sim)
 add_test(NAME cli_bench_table1
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/table1_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_bench_table1 PROPERTIES LABELS sim)
+# Opt-in (./tools/test -L slurm; excluded otherwise): a private single-node Slurm on localhost
+# runs tools/slurm/table1.sbatch over 4 queries (2 array tasks + the dependent merge). Installs
+# slurm-wlm and munge when missing.
+add_test(NAME slurm_table1_array
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_table1_array PROPERTIES LABELS slurm TIMEOUT 1800)
