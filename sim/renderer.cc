@@ -224,7 +224,11 @@ void Renderer::Render(const mjData* data, const mjvCamera& camera, Image* out) {
     mjv_updateScene(model_, const_cast<mjData*>(data), &vis_options_, nullptr, &pip, mjCAT_ALL,
                     &scene_);
     if (overlay_) overlay_(&scene_);
+    // No shadows in the inset: the shadow pass costs the same whatever the viewport's size.
+    const mjtByte shadows = scene_.flags[mjRND_SHADOW];
+    scene_.flags[mjRND_SHADOW] = 0;
     mjr_render(inset, &scene_, &gl_context_);
+    scene_.flags[mjRND_SHADOW] = shadows;
   }
   if (!text_left_.empty() || !text_right_.empty()) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport_, text_left_.c_str(),

@@ -104,7 +104,7 @@ expect_exit2 "resume: a record of another batch" "another batch" "$HMP" "${B[@]}
 expect_exit2 "resume: a record outside the shard" "not in shard" "$HMP" "${B[@]}" --shard 2/2 --resume --output "$TMP/s1.jsonl"
 
 # Videos: the K slowest (no failures here), replayed bit-identically from the saved paths.
-"$HMP" "${B[@]}" --shard 1/2 --videos 1 --video-dir "$TMP/v" --output "$TMP/v.jsonl" --json >"$TMP/vs.json" 2>/dev/null
+"$HMP" "${B[@]}" --shard 4/4 --videos 1 --video-dir "$TMP/v" --output "$TMP/v.jsonl" --json >"$TMP/vs.json" 2>/dev/null
 check "videos: one recorded, same trajectory as the run" python3 -c '
 import json, os, sys
 v = json.load(open(sys.argv[1]))["videos"]
@@ -122,5 +122,6 @@ expect_exit2 "missing starts file" "--starts" "$HMP" bench table1 --world worlds
 echo '{"fixture": "walk_3m"}' >"$TMP/foreign.jsonl"
 expect_exit2 "merge: not a table1 file" "not hmp bench table1" "$HMP" bench merge "$TMP/foreign.jsonl" --out "$TMP/x.jsonl"
 expect_exit2 "merge: no such file" "no such file" "$HMP" bench merge "$TMP/nope.jsonl" --out "$TMP/x.jsonl"
+check "bad input left no output file" test ! -e "$TMP/x.jsonl"
 
 finish

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <thread>
 
@@ -132,8 +133,16 @@ void AddBenchTable1Commands(CLI::App& app, std::vector<std::pair<CLI::App*, Comm
       o.done = ReadResumableJsonl(a->output, "--output");
       std::fprintf(stderr, "resuming: %zu runs already in %s\n", o.done.size(), a->output.c_str());
     }
-    JsonlWriter writer(a->output, a->resume, "--output");
-    o.on_record = [&writer](const nlohmann::json& r) { writer.Append(r); };
+    // Opened at the first record (or at the end): bad input found by RunTable1 before any run
+    // leaves --output as it was.
+    std::unique_ptr<JsonlWriter> writer;
+    auto open_writer = [&]() {
+      if (!writer) writer = std::make_unique<JsonlWriter>(a->output, a->resume, "--output");
+    };
+    o.on_record = [&](const nlohmann::json& r) {
+      open_writer();
+      writer->Append(r);
+    };
     const auto t0 = std::chrono::steady_clock::now();
     o.progress = [t0](int done, int total) {
       const double el =
@@ -144,6 +153,7 @@ void AddBenchTable1Commands(CLI::App& app, std::vector<std::pair<CLI::App*, Comm
       std::fflush(stderr);
     };
     const std::vector<nlohmann::json> records = sim::RunTable1(o);
+    open_writer();
     std::fprintf(stderr, "\n");
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
