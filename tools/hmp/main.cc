@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <map>
+#include <string>
 
 #include "sim/mujoco_model.h"
 #include "tools/hmp/commands.h"
@@ -41,13 +42,18 @@ int main(int argc, char** argv) {
   }
   for (auto& [sub, run] : commands) {
     if (!sub->parsed()) continue;
+    // "bench table1", not "table1", for a nested command.
+    std::string name = sub->get_name();
+    if (sub->get_parent() != nullptr && sub->get_parent() != &app) {
+      name = sub->get_parent()->get_name() + " " + name;
+    }
     try {
       return run();
     } catch (const hmp::sim::InputError& e) {
-      std::fprintf(stderr, "hmp %s: error: %s\n", sub->get_name().c_str(), e.what());
+      std::fprintf(stderr, "hmp %s: error: %s\n", name.c_str(), e.what());
       return 2;
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "hmp %s: error: %s\n", sub->get_name().c_str(), e.what());
+      std::fprintf(stderr, "hmp %s: error: %s\n", name.c_str(), e.what());
       return 3;
     }
   }
