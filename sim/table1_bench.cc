@@ -436,6 +436,8 @@ std::vector<nlohmann::json> PickTable1Videos(const std::vector<nlohmann::json>& 
   std::vector<nlohmann::json> picked, rest;
   for (const auto& r : records) {
     if (!r["execution"].is_object() || !r.contains("path_file")) continue;
+    // A path refused before anything moved has nothing to watch.
+    if (r["execution"].value("rejected", false)) continue;
     (r["success"].get<bool>() ? rest : picked).push_back(r);
   }
   std::stable_sort(rest.begin(), rest.end(), [](const nlohmann::json& a, const nlohmann::json& b) {

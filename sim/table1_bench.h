@@ -85,8 +85,9 @@ nlohmann::json Table1Summary(const std::vector<nlohmann::json>& records);
 std::vector<nlohmann::json> MergeTable1Shards(
     const std::vector<std::pair<std::string, std::vector<nlohmann::json>>>& files);
 
-// The runs worth watching: every executed run that failed, and the `slowest` executed runs with
-// the largest total wall time (plan + track + execute) among the rest.
+// The runs worth watching: every executed run that failed (but not a path refused before
+// anything moved), and the `slowest` executed runs with the largest total wall time (plan +
+// track + execute) among the successful ones.
 std::vector<nlohmann::json> PickTable1Videos(const std::vector<nlohmann::json>& records,
                                              int slowest);
 

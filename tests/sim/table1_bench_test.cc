@@ -96,9 +96,11 @@ TEST(Table1Bench, VideosAreTheFailedExecutionsAndTheSlowest) {
     if (executed) r["path_file"] = "p.json";
     return r;
   };
+  nlohmann::json refused = rec(5, true, false, 8);
+  refused["execution"]["rejected"] = true;
   const auto picked = PickTable1Videos(
       {rec(0, true, true, 5), rec(1, true, false, 1), rec(2, false, false, 9), rec(3, true, true, 7),
-       rec(4, true, true, 6)},
+       rec(4, true, true, 6), refused},
       2);
   std::vector<int> indices;
   for (const auto& r : picked) indices.push_back(r["index"]);
