@@ -178,5 +178,47 @@ TEST(FollowCamera, MovesRoundAWallThatBlocksThePreferredView) {
   EXPECT_GE(renderer.CountGeomPixels(data.get(), follow.Camera(view), mask), kMinRobotPixels);
 }
 
+// A closed room smaller than the preferred distance: no direction is free at 3.5 m, so the camera
+// is pulled in, inside the room, and still sees the robot.
+TEST(FollowCamera, PulledInInsideARoom) {
+  const std::string xml = R"(
+<mujoco>
+  <worldbody>
+    <light pos="0 0 2" dir="0 0 -1" directional="true"/>
+    <geom name="floor" type="plane" size="20 20 0.1" rgba="0.5 0.5 0.5 1"/>
+    <geom name="north" type="box" pos="0 1.6 1.5" size="1.8 0.1 1.5" rgba="0.6 0.3 0.2 1"/>
+    <geom name="south" type="box" pos="0 -1.6 1.5" size="1.8 0.1 1.5" rgba="0.6 0.3 0.2 1"/>
+    <geom name="east" type="box" pos="1.6 0 1.5" size="0.1 1.8 1.5" rgba="0.6 0.3 0.2 1"/>
+    <geom name="west" type="box" pos="-1.6 0 1.5" size="0.1 1.8 1.5" rgba="0.6 0.3 0.2 1"/>
+    <geom name="ceiling" type="box" pos="0 0 3.1" size="1.8 1.8 0.1" rgba="0.6 0.6 0.6 1"/>
+    <body name="torso" pos="0 0 1.0">
+      <freejoint/>
+      <geom type="box" size="0.15 0.2 0.3" rgba="0.9 0.9 0.9 1"/>
+      <geom type="sphere" pos="0 0 0.45" size="0.12" rgba="0.3 0.3 0.3 1"/>
+    </body>
+  </worldbody>
+</mujoco>)";
+  const testing::Model model = testing::LoadModelFromXmlString(xml);
+  testing::Data data(mj_makeData(model.get()));
+  mj_forward(model.get(), data.get());
+  FollowCamera follow(model.get());
+  const FollowView view = follow.Update(data.get());
+  EXPECT_TRUE(view.pulled);
+  EXPECT_TRUE(view.visible);
+  EXPECT_LT(view.distance, FollowCameraOptions().distance);
+  EXPECT_GE(view.distance, FollowCameraOptions().min_distance);
+  // The eye is inside the room (walls' inner faces at 1.5 m, the ceiling's at 3.0 m).
+  const double az = view.azimuth_deg * M_PI / 180, el = view.elevation_deg * M_PI / 180;
+  const Eigen::Vector3d eye =
+      view.lookat - view.distance * Eigen::Vector3d(std::cos(el) * std::cos(az),
+                                                    std::cos(el) * std::sin(az), std::sin(el));
+  EXPECT_LT(std::abs(eye.x()), 1.5) << eye.transpose();
+  EXPECT_LT(std::abs(eye.y()), 1.5) << eye.transpose();
+  EXPECT_LT(eye.z(), 3.0) << eye.transpose();
+  Renderer renderer(model.get(), RenderOptions{kWidth, kHeight});
+  EXPECT_GE(renderer.CountGeomPixels(data.get(), follow.Camera(view), RobotGeoms(model.get())),
+            kMinRobotPixels);
+}
+
 }  // namespace
 }  // namespace hmp::sim
