@@ -43,3 +43,13 @@ set_tests_properties(execute_cli_bad_input PROPERTIES LABELS sim)
 add_test(NAME cli_determinism_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_resume_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_determinism_resume PROPERTIES LABELS sim)
+# hmp bench table1 / bench merge on a 4-query flat-world sample: shards, merge, resume, videos.
+add_test(NAME cli_bench_table1
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/table1_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_bench_table1 PROPERTIES LABELS sim)
+# Opt-in (./tools/test -L slurm; excluded otherwise): a private single-node Slurm on localhost
+# runs tools/slurm/table1.sbatch over 4 queries (2 array tasks + the dependent merge). Installs
+# slurm-wlm and munge when missing.
+add_test(NAME slurm_table1_array
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_table1_array PROPERTIES LABELS slurm TIMEOUT 1800)

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <map>
+#include <string>
 
 #include "sim/mujoco_model.h"
 #include "tools/hmp/commands.h"
@@ -23,6 +24,8 @@ int main(int argc, char** argv) {
     hmp::cli::Command run = add(app);
     commands[app.get_subcommands({})[before]] = run;
   }
+  std::vector<std::pair<CLI::App*, hmp::cli::Command>> nested;  // after their parents
+  hmp::cli::AddBenchTable1Commands(app, &nested);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -34,15 +37,23 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("hmp"));  // results own stdout
   spdlog::set_level(spdlog::level::from_str(log_level));
   spdlog::set_pattern("[%l] %v");
+  for (auto& [sub, run] : nested) {
+    if (sub->parsed()) commands = {{sub, run}};
+  }
   for (auto& [sub, run] : commands) {
     if (!sub->parsed()) continue;
+    // "bench table1", not "table1", for a nested command.
+    std::string name = sub->get_name();
+    if (sub->get_parent() != nullptr && sub->get_parent() != &app) {
+      name = sub->get_parent()->get_name() + " " + name;
+    }
     try {
       return run();
     } catch (const hmp::sim::InputError& e) {
-      std::fprintf(stderr, "hmp %s: error: %s\n", sub->get_name().c_str(), e.what());
+      std::fprintf(stderr, "hmp %s: error: %s\n", name.c_str(), e.what());
       return 2;
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "hmp %s: error: %s\n", sub->get_name().c_str(), e.what());
+      std::fprintf(stderr, "hmp %s: error: %s\n", name.c_str(), e.what());
       return 3;
     }
   }
