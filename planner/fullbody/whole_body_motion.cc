@@ -24,7 +24,17 @@ RootPose ToRootPose(const Isometry3d& t) {
   p.x = t.translation().x();
   p.y = t.translation().y();
   p.z = t.translation().z();
-  p.pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+  const double cos_pitch = std::hypot(r(0, 0), r(1, 0));
+  p.pitch = std::atan2(-r(2, 0), cos_pitch);
+  if (cos_pitch < 1e-9) {
+    // Pitched +-90 degrees (the crawl posture's torso lies flat): roll and yaw turn about the
+    // same axis and the usual formulas read rounding noise; roll = 0 and all of the turn in yaw
+    // recomposes R exactly (r01 = -sin(yaw) and r11 = cos(yaw) there). Reading the noise put
+    // kneels at 120 and 240 degrees 0.22-0.29 m off their crawl pose.
+    p.roll = 0.0;
+    p.yaw = std::atan2(-r(0, 1), r(1, 1));
+    return p;
+  }
   p.roll = std::atan2(r(2, 1), r(2, 2));
   p.yaw = std::atan2(r(1, 0), r(0, 0));
   return p;

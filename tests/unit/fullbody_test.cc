@@ -35,6 +35,22 @@ std::pair<Isometry3d, Isometry3d> Stance(const Vector2d& mid, double yaw, double
   return StanceSoles(mid, yaw, z, RobotGeometry{}.foot_separation);
 }
 
+// A root pose written as roll, pitch, yaw recomposes the rotation it came from, also at pitch
+// +-90 degrees (the crawl posture's torso), where roll and yaw share an axis: at any heading.
+TEST(WholeBodyMotion, RootPosesRecomposeTheirRotationAtAnyPitchAndHeading) {
+  for (double heading = -M_PI; heading < M_PI; heading += M_PI / 12) {
+    for (double pitch : {-M_PI / 2, -1.2, 0.0, 0.4, M_PI / 2}) {
+      for (double roll : {0.0, 0.3}) {
+        const Isometry3d t = PoseFromRpy(Vector3d(1, 2, 0.5), roll, pitch, heading);
+        const Isometry3d back = ToIsometry(ToRootPose(t));
+        EXPECT_LT((back.linear() - t.linear()).norm(), 1e-9)
+            << "heading " << heading << " pitch " << pitch << " roll " << roll;
+        EXPECT_LT((back.translation() - t.translation()).norm(), 1e-12);
+      }
+    }
+  }
+}
+
 TEST(FullBodyValidity, StandingOnTheFloorIsValidAndAWallThroughTheTorsoIsNot) {
   WorldModel world = testing::FlatWorld(-5, 5, -5, 5);
   WholeBody body(Robot());
