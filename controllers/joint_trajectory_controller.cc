@@ -10,6 +10,7 @@
 
 #include "controllers/quasi_static_gait.h"
 #include "planner/kinematics/inverse_kinematics.h"
+#include "planner/path/number_check.h"
 
 namespace hmp::controllers {
 namespace {
@@ -95,7 +96,9 @@ JointTrajectoryConfig JointTrajectoryConfig::FromYamlFile(const std::string& pat
                                " is not a joint trajectory setting");
     }
     try {
-      *it->second = kv.second.as<double>();
+      *it->second = CheckConfigNumber(key, kv.second.as<double>());
+    } catch (const NumberRangeError& e) {
+      throw std::runtime_error(path + ": joint_trajectory." + e.what());
     } catch (const YAML::Exception&) {
       throw std::runtime_error(path + ": joint_trajectory." + key + " must be a number");
     }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "planner/kinematics/inverse_kinematics.h"
+#include "planner/path/number_check.h"
 
 namespace hmp::controllers::gait {
 namespace {
@@ -164,6 +165,8 @@ void ReadConfig(const std::string& path, const std::string& section, bool sectio
   const YAML::Node n = root[section] ? root[section] : root;
   try {
     read(n);
+  } catch (const NumberRangeError& e) {
+    throw std::runtime_error(path + ": " + section + "." + e.what());
   } catch (const YAML::Exception& e) {
     throw std::runtime_error("bad value in " + section + " controller config " + path + ": " +
                              e.what());
@@ -183,7 +186,7 @@ void ReadConfigSection(const std::string& path, const std::string& section,
 }
 
 void ReadIfPresent(const YAML::Node& node, const char* key, double* value) {
-  if (node[key]) *value = node[key].as<double>();
+  if (node[key]) *value = CheckConfigNumber(key, node[key].as<double>());
 }
 
 void ReadIfPresent(const YAML::Node& node, const char* key, bool* value) {
@@ -194,6 +197,7 @@ void ReadServoGains(const YAML::Node& node, const std::string& path, const std::
                     std::array<double, kJointsPerLimb>* kp) {
   if (!node["servo_kp"]) return;
   const auto values = node["servo_kp"].as<std::vector<double>>();
+  for (const double v : values) CheckConfigNumber("servo_kp", v);
   if (values.size() != kp->size()) {
     throw std::runtime_error(path + ": " + section +
                              ".servo_kp needs 7 values (one per limb joint)");

@@ -6,13 +6,20 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "planner/path/number_check.h"
+
 namespace hmp::controllers {
 namespace {
 
 constexpr int kHipRoll = 1, kHipPitch = 2, kAnklePitch = 4, kAnkleRoll = 5;
 
 void ReadIfPresent(const YAML::Node& node, const char* key, double* value) {
-  if (node[key]) *value = node[key].as<double>();
+  if (!node[key]) return;
+  try {
+    *value = CheckConfigNumber(key, node[key].as<double>());
+  } catch (const NumberRangeError& e) {
+    throw std::runtime_error(std::string("stand controller config: stand.") + e.what());
+  }
 }
 
 }  // namespace

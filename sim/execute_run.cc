@@ -19,6 +19,7 @@
 #include "controllers/segment_contract.h"
 #include "controllers/walking_controller.h"
 #include "planner/kinematics/robot_model.h"
+#include "planner/path/number_check.h"
 #include "planner/path/path_json.h"
 #include "sim/disturbance.h"
 #include "sim/execution_judge.h"
@@ -115,6 +116,49 @@ void PlaceAtPathStart(const planner::HybridPath& path, Simulation* sim, Eigen::V
   if (shift.norm() < 2e-3 && std::abs(dyaw) < 2e-3) return;
   sim->OffsetRootAtStart(shift.x(), shift.y(), dyaw);
   *moved = {shift.x(), shift.y(), dyaw};
+}
+
+// Every position a path gives must lie inside the world (its bounds grown by 2 m in x and y, 3 m
+// in z): a path from another world, or numbers no world holds, are bad input, refused before
+// anything moves with a message naming the field (planner/path/number_check.h).
+void CheckPathInWorld(const planner::HybridPath& path, const planner::WorldModel& world,
+                      const std::string& source) {
+  const Eigen::AlignedBox3d b = world.Bounds();
+  auto check = [&](size_t s, size_t w, const std::string& field, const Eigen::Vector3d& p) {
+    const std::string where = source + ": segments[" + std::to_string(s) + "].waypoints[" +
+                              std::to_string(w) + "]." + field;
+    try {
+      CheckRange(p.x(), b.min().x() - 2.0, b.max().x() + 2.0, where + ".x", "m (inside the world)");
+      CheckRange(p.y(), b.min().y() - 2.0, b.max().y() + 2.0, where + ".y", "m (inside the world)");
+      CheckRange(p.z(), b.min().z() - 3.0, b.max().z() + 3.0, where + ".z", "m (inside the world)");
+    } catch (const NumberRangeError& e) {
+      throw InputError(e.what());
+    }
+  };
+  for (size_t s = 0; s < path.segments.size(); ++s) {
+    const planner::Segment& seg = path.segments[s];
+    if (seg.Holds<planner::FootstepWaypoint>()) {
+      const auto& ws = seg.As<planner::FootstepWaypoint>();
+      for (size_t w = 0; w < ws.size(); ++w) {
+        check(s, w, "left", {ws[w].left.x, ws[w].left.y, ws[w].left.z});
+        check(s, w, "right", {ws[w].right.x, ws[w].right.y, ws[w].right.z});
+      }
+    } else if (seg.Holds<planner::CrawlPose>()) {
+      const auto& ws = seg.As<planner::CrawlPose>();
+      for (size_t w = 0; w < ws.size(); ++w) check(s, w, "", {ws[w].x, ws[w].y, ws[w].z});
+    } else if (seg.Holds<planner::LadderGrasp>()) {
+      const auto& ws = seg.As<planner::LadderGrasp>();
+      for (size_t w = 0; w < ws.size(); ++w) {
+        for (int l = 0; l < kNumLimbs; ++l) {
+          check(s, w, std::string("targets.") + kLimbNames[l], ws[w].targets[l].position);
+        }
+        if (ws[w].torso) check(s, w, "torso", ws[w].torso->Position());
+      }
+    } else if (seg.Holds<planner::FullBodyWaypoint>()) {
+      const auto& ws = seg.As<planner::FullBodyWaypoint>();
+      for (size_t w = 0; w < ws.size(); ++w) check(s, w, "root", ws[w].root.Position());
+    }
+  }
 }
 
 }  // namespace
@@ -226,6 +270,21 @@ Perturbation DrawPerturbation(std::uint64_t seed, int num_actuators,
   return p;
 }
 
+ControllerConfigs LoadControllerConfigs(const std::string& file) {
+  ControllerConfigs c;
+  if (file.empty()) return c;
+  try {
+    const YAML::Node doc = YAML::LoadFile(file);
+    c.joint_trajectory = controllers::JointTrajectoryConfig::FromYamlFile(file);
+    c.ladder = controllers::LadderConfig::FromYamlFile(file);
+    if (doc["walking"]) c.walking = controllers::WalkingConfig::FromYamlFile(file);
+    if (doc["crawl"]) c.crawl = controllers::CrawlConfig::FromYamlFile(file);
+  } catch (const std::exception& e) {
+    throw InputError(file + ": " + e.what());
+  }
+  return c;
+}
+
 ExecuteResult RunExecute(const ExecuteOptions& options) {
   using Clock = std::chrono::steady_clock;
   namespace fs = std::filesystem;
@@ -251,6 +310,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   } catch (const std::exception& e) {
     throw InputError(options.world + ": " + e.what());
   }
+  CheckPathInWorld(path, world, options.path ? std::string("path") : options.path_file);
   const planner::RobotModel robot_model =
       planner::RobotModel::LoadUrdf((root / "models/mhi_humanoid.urdf").string());
 
@@ -282,25 +342,11 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   robot.Refresh();
 
   // Controllers, configured from the defaults or the override file's sections.
-  controllers::JointTrajectoryConfig jt_config;
-  controllers::LadderConfig ladder_config;
-  controllers::WalkingConfig walking_config;
-  controllers::CrawlConfig crawl_config;
-  if (!options.controller_config.empty()) {
-    try {
-      const YAML::Node doc = YAML::LoadFile(options.controller_config);
-      jt_config = controllers::JointTrajectoryConfig::FromYamlFile(options.controller_config);
-      ladder_config = controllers::LadderConfig::FromYamlFile(options.controller_config);
-      if (doc["walking"]) {
-        walking_config = controllers::WalkingConfig::FromYamlFile(options.controller_config);
-      }
-      if (doc["crawl"]) {
-        crawl_config = controllers::CrawlConfig::FromYamlFile(options.controller_config);
-      }
-    } catch (const std::exception& e) {
-      throw InputError(options.controller_config + ": " + e.what());
-    }
-  }
+  const ControllerConfigs configs = LoadControllerConfigs(options.controller_config);
+  const controllers::JointTrajectoryConfig& jt_config = configs.joint_trajectory;
+  const controllers::LadderConfig& ladder_config = configs.ladder;
+  const controllers::WalkingConfig& walking_config = configs.walking;
+  const controllers::CrawlConfig& crawl_config = configs.crawl;
   auto joint_trajectory = std::make_shared<controllers::JointTrajectoryController>(
       jt_config, robot.Limits(), &robot_model);
   auto ladder =
@@ -508,6 +554,8 @@ std::vector<BenchFixtureResult> RunBenchControllers(const BenchOptions& options,
     int fixture;
     std::uint64_t seed;
   };
+  // Bad input is refused before any run (exit 2), not recorded as a column of failed runs.
+  LoadControllerConfigs(options.controller_config);
   std::vector<BenchFixtureResult> results(options.fixtures.size());
   std::vector<planner::HybridPath> paths;
   std::vector<Job> all_jobs;

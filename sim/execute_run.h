@@ -21,7 +21,11 @@
 #include <string>
 #include <vector>
 
+#include "controllers/crawl_controller.h"
+#include "controllers/joint_trajectory_controller.h"
+#include "controllers/ladder_controller.h"
 #include "controllers/meta_controller.h"
+#include "controllers/walking_controller.h"
 #include "planner/path/hybrid_path.h"
 #include "sim/clearance_monitor.h"
 #include "sim/disturbance.h"
@@ -91,6 +95,16 @@ struct ExecuteResult {
 
   nlohmann::json ToJson() const;
 };
+
+// The controllers' configurations: the defaults, overridden by the sections of `file` (YAML;
+// empty: defaults). Throws InputError naming the file and the bad key or value.
+struct ControllerConfigs {
+  controllers::JointTrajectoryConfig joint_trajectory;
+  controllers::LadderConfig ladder;
+  controllers::WalkingConfig walking;
+  controllers::CrawlConfig crawl;
+};
+ControllerConfigs LoadControllerConfigs(const std::string& file);
 
 // The simulated-time budget for a path: 20 s plus 6 s per full-body waypoint (or its duration +
 // 4 s), 8 per footstep, 12 per crawl pose, 30 per ladder grasp.

@@ -39,6 +39,10 @@ set_tests_properties(cli_bad_input PROPERTIES LABELS sim)
 add_test(NAME execute_cli_bad_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/execute_cli_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
 set_tests_properties(execute_cli_bad_input PROPERTIES LABELS sim)
+# Numeric input checks of every subcommand, table-driven (tests/cli/numeric_input_test.sh).
+add_test(NAME cli_numeric_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/numeric_input_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_numeric_input PROPERTIES LABELS sim)
 # Determinism (trajectory_hash across processes and --jobs) and --resume of killed batches.
 add_test(NAME cli_determinism_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_resume_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})

@@ -34,7 +34,7 @@ expect_exit2 "plan infinite yaw" "must be finite" "$HMP" plan "$W" --start 0,0,i
 expect_exit2 "plan far goal" "inside the world" "$HMP" plan "$W" --start 0,0,0 --goal 1e9,0,0
 expect_exit2 "plan unknown phase" "phase" "$HMP" plan "$W" --start 0,0,0 --goal goal_top --phase half
 expect_exit2 "plan negative tracking limit" "track-time-limit" "$HMP" plan "$W" --start 0,0,0 --goal goal_top --track-time-limit -1
-expect_exit2 "plan negative time limit" "time limit" "$HMP" plan "$W" --start 0,0,0 --goal goal_top --time-limit -5
-expect_exit2 "plan NaN time limit" "time limit" "$HMP" plan "$W" --start 0,0,0 --goal goal_top --time-limit nan
+expect_exit2 "plan negative time limit" "--time-limit" "$HMP" plan "$W" --start 0,0,0 --goal goal_top --time-limit -5
+expect_exit2 "plan NaN time limit" "--time-limit" "$HMP" plan "$W" --start 0,0,0 --goal goal_top --time-limit nan
 
 finish

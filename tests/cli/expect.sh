@@ -13,8 +13,8 @@ expect_exit() {
   if [[ $rc -ne $code ]]; then
     echo "FAIL: $what: exit $rc, expected $code"; cat "$TMP/err"; failures=$((failures + 1)); return
   fi
-  local grep_flags=-q
-  [[ $stream == err ]] && grep_flags=-qi
+  local grep_flags=-qF
+  [[ $stream == err ]] && grep_flags=-qiF
   if ! grep $grep_flags -- "$fragment" "$TMP/$stream"; then
     echo "FAIL: $what: std$stream lacks '$fragment':"; cat "$TMP/$stream"
     failures=$((failures + 1)); return

@@ -8,10 +8,28 @@
 #include <optional>
 #include <string>
 
+#include "planner/path/number_check.h"
 #include "sim/frame_recorder.h"
 #include "sim/mujoco_model.h"
 
 namespace hmp::cli {
+
+// The check of every floating-point option (planner/path/number_check.h, the one checker of
+// numbers where they enter): a NaN, an infinity (CLI::Range lets a NaN through: every comparison
+// with it is false) or a value outside [lo, hi] is refused before anything runs; CLI11 prefixes
+// the option's name, main() exits 2.
+inline CLI::Validator FiniteRange(double lo, double hi, const std::string& unit = "") {
+  return CLI::Validator(
+      [lo, hi, unit](std::string& text) -> std::string {
+        try {
+          ParseChecked(text, lo, hi, "value", unit);
+        } catch (const NumberRangeError& e) {
+          return e.what();
+        }
+        return {};
+      },
+      "FINITE in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
 
 struct VideoArgs {
   std::string video, camera = "track";
@@ -23,7 +41,7 @@ inline void AddVideoOptions(CLI::App* cmd, VideoArgs* v) {
   cmd->add_option("--video", v->video, "MP4 to record (H.264, yuv420p)");
   cmd->add_option("--fps", v->fps, "video frames per simulated second")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 240.0));
+      ->check(FiniteRange(1.0, 240.0, "frames/s"));
   cmd->add_option("--width", v->width, "video width (even)")
       ->capture_default_str()
       ->check(CLI::Range(16, 4096));

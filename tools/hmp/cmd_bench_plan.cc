@@ -21,6 +21,7 @@
 #include "sim/mujoco_model.h"
 #include "sim/plan_query.h"
 #include "sim/plan_starts.h"
+#include "tools/hmp/cli_common.h"
 #include "tools/hmp/commands.h"
 #include "tools/hmp/jsonl_output.h"
 #include "tools/hmp/plan_output.h"
@@ -79,12 +80,14 @@ Command AddBenchPlanCommand(CLI::App& app) {
   cmd->add_option("--starts", a->starts, "starts YAML (worlds/facility_starts.yaml format)")
       ->capture_default_str();
   cmd->add_option("--goals", a->goals, "comma-separated goal sites")->capture_default_str();
-  cmd->add_option("--sample", a->sample, "plan only N starts drawn with --seed (0: all)");
+  cmd->add_option("--sample", a->sample, "plan only N starts drawn with --seed (0: all)")
+      ->check(CLI::Range(0, 1000000));
   cmd->add_option("--seed", a->seed, "seed for --sample")->capture_default_str();
   cmd->add_option("--time-limit", a->time_limit, "per-query search limit (s)")
+      ->check(FiniteRange(0.0, 1e6, "s"))
       ->capture_default_str();
-  cmd->add_option("--w1", a->w1, "MR-MHA* w1")->check(CLI::Range(1.0, 1e6))->capture_default_str();
-  cmd->add_option("--w2", a->w2, "MR-MHA* w2")->check(CLI::Range(1.0, 1e6))->capture_default_str();
+  cmd->add_option("--w1", a->w1, "MR-MHA* w1")->check(FiniteRange(1.0, 1e6))->capture_default_str();
+  cmd->add_option("--w2", a->w2, "MR-MHA* w2")->check(FiniteRange(1.0, 1e6))->capture_default_str();
   cmd->add_option("--jobs", a->jobs, "worker threads, each with its own graph and search")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
@@ -120,6 +123,21 @@ Command AddBenchPlanCommand(CLI::App& app) {
     }
     for (const auto& g : goals) {
       if (!world.world.goals.count(g)) throw sim::InputError("unknown goal '" + g + "' in " + a->world);
+    }
+    // Every start inside the world (its bounds grown by 1 m, as the planner's own query check),
+    // before any query runs: a bad file is bad input (exit 2), not a column of invalid_start.
+    {
+      const Eigen::AlignedBox3d bounds = world.world.Bounds();
+      for (const Start& s : starts) {
+        const std::string where = "--starts " + a->starts + ": start id " + std::to_string(s.id);
+        try {
+          CheckRange(s.x, bounds.min().x() - 1.0, bounds.max().x() + 1.0, where + " x", "m");
+          CheckRange(s.y, bounds.min().y() - 1.0, bounds.max().y() + 1.0, where + " y", "m");
+          CheckRange(s.yaw, -1e3, 1e3, where + " yaw", "rad");
+        } catch (const NumberRangeError& e) {
+          throw sim::InputError(std::string(e.what()) + " (inside the world " + a->world + ")");
+        }
+      }
     }
     const auto setup_start = std::chrono::steady_clock::now();
     const planner::AdaptivePlanner planner(world.world, world.robot.get());

@@ -10,6 +10,7 @@
 #include "sim/mujoco_model.h"
 #include "sim/plan_query.h"
 #include "sim/world_loader.h"
+#include "tools/hmp/cli_common.h"
 #include "tools/hmp/commands.h"
 #include "tools/hmp/plan_output.h"
 
@@ -88,19 +89,21 @@ Command AddPlanCommand(CLI::App& app) {
   cmd->add_option("--start", a->start, "X,Y,YAW: standing start (m, m, rad)")->required();
   cmd->add_option("--goal", a->goal, "goal site name (goal_top, goal_mid, ...) or X,Y,Z")
       ->required();
-  cmd->add_option("--time-limit", a->time_limit, "search time limit (s)")->capture_default_str();
+  cmd->add_option("--time-limit", a->time_limit, "search time limit (s)")
+      ->check(FiniteRange(0.0, 1e6, "s"))
+      ->capture_default_str();
   cmd->add_option("--w1", a->w1, "MR-MHA* heuristic inflation (>= 1)")
-      ->check(CLI::Range(1.0, 1e6))
+      ->check(FiniteRange(1.0, 1e6))
       ->capture_default_str();
   cmd->add_option("--w2", a->w2, "MR-MHA* anchor factor (>= 1)")
-      ->check(CLI::Range(1.0, 1e6))
+      ->check(FiniteRange(1.0, 1e6))
       ->capture_default_str();
   cmd->add_option("--phase", a->phase,
                   "low: phase 1 only; full: also track it into an executable path")
       ->check(CLI::IsMember({"low", "full"}))
       ->capture_default_str();
   cmd->add_option("--track-time-limit", a->track_time_limit, "tracking time limit (s)")
-      ->check(CLI::Range(0.0, 1e6))
+      ->check(FiniteRange(0.0, 1e6, "s"))
       ->capture_default_str();
   cmd->add_flag("--pass-ladders", a->pass_ladders,
                 "keep ladder segments as phase 1 made them (their mount and dismount are not "

@@ -21,7 +21,7 @@ Command AddSimCommand(CLI::App& app) {
   cmd->add_option("WORLD", a->world, "MJCF world")->required();
   cmd->add_option("--keyframe", a->keyframe, "start posture")->capture_default_str();
   cmd->add_option("--duration", a->duration, "simulated seconds")
-      ->capture_default_str()->check(CLI::Range(0.0, 1e6));
+      ->capture_default_str()->check(FiniteRange(0.0, 1e6, "s"));
   AddVideoOptions(cmd, &a->video);
   cmd->add_option("--metrics", a->metrics, "write metrics JSON here (also printed)");
   cmd->add_option("--controller-config", a->controller_config, "YAML (controllers/config/stand.yaml)");
