@@ -484,7 +484,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
       bool done = true;
       if (grasps_[mv.waypoint].hooked[l]) {
         const LatchResult r = robot.RequestLatch(mv.limb);
-        done = r != LatchResult::kTooFar;
+        done = r == LatchResult::kLatched || r == LatchResult::kAlreadyLatched;
         // Standing (the ladder not yet holding the body), a hook left sitting on top of its bar
         // pushes the body over backwards: seat it again at once.
         bool on_top = false;

@@ -40,7 +40,9 @@ struct JointLimits {
   JointVector effort = JointVector::Constant(1e9);    // N m
 };
 
-enum class LatchResult { kLatched, kAlreadyLatched, kTooFar };
+// kTooFar: the hook site is not within the latch radius of a bar; kTooFast: it is, but moving
+// faster than the hook can close on a bar (sim/hook_latch.h). Both: not latched, retry.
+enum class LatchResult { kLatched, kAlreadyLatched, kTooFar, kTooFast };
 
 class RobotInterface {
  public:
@@ -54,7 +56,8 @@ class RobotInterface {
   virtual void CommandJointPositions(const JointVector& q_target) = 0;
 
   // Engages the hook of `limb` only if its hook site is within the latch radius (2 cm) of a rung
-  // or handrail axis; the mechanism may release it later above its rated load.
+  // or handrail axis and slower than the hook's approach speed limit; the mechanism releases it
+  // later above its rated load or when the load pulls the bar out of the hook's opening.
   virtual LatchResult RequestLatch(Limb limb) = 0;
   virtual void RequestRelease(Limb limb) = 0;
 };

@@ -209,6 +209,7 @@ nlohmann::json ExecuteResult::ToJson() const {
       {"wall_time", wall_time},
       {"realtime_factor", realtime_factor},
       {"max_latch_force", max_latch_force},
+      {"latch_model", latch_model},
       {"frames", frames},
       {"hold_duration", hold_duration},
       {"pushes", pushes_json},
@@ -316,6 +317,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
 
   ExecuteResult result;
   result.seed = options.seed;
+  result.latch_model = options.latch.hook_shape ? "hook" : "pin";
   result.pushes = options.pushes;
   result.keyframe = StartKeyframe(options, path);
   sim.ResetToKeyframe(result.keyframe);
@@ -507,6 +509,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   }
   result.segments = meta.reports();
   result.latch_events = latch.events();
+  result.latch_model = options.latch.hook_shape ? "hook" : "pin";
   result.max_latch_force = latch.max_force();
   result.final_torso_position = sim.TorsoPosition();
   result.final_torso_rpy = RollPitchYaw(sim.TorsoOrientation());
@@ -623,6 +626,7 @@ std::vector<BenchFixtureResult> RunBenchControllers(const BenchOptions& options,
       o.seed = job.seed;
       o.source_dir = options.source_dir;
       o.controller_config = options.controller_config;
+      o.latch = options.latch;
       ExecuteResult run;
       try {
         run = RunExecute(o);

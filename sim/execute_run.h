@@ -85,6 +85,7 @@ struct ExecuteResult {
   double wall_time = 0.0;
   double realtime_factor = 0.0;  // sim time / physics+control wall time (rendering excluded)
   double max_latch_force = 0.0;
+  std::string latch_model = "hook";  // "hook" or the declared "pin" (sim/hook_latch.h)
   int frames = 0;
   std::vector<controllers::SegmentReport> segments;
   std::vector<LatchEvent> latch_events;
@@ -130,6 +131,7 @@ struct BenchOptions {
   int jobs = 2;
   std::string source_dir = ".";
   std::string controller_config;
+  HookLatchConfig latch;  // hook_shape false: the declared pin
   // Records of runs already done (a resumed batch; each has "fixture" and "seed", see
   // BenchRecord): not run again, counted in the results as recorded. A record for a run this
   // batch does not ask for, or a run recorded twice, is an InputError.

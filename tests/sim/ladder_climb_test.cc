@@ -31,6 +31,8 @@ TEST(LadderClimbTest, MountAndClimbReachTheTopRungOnTwoSeeds) {
     o.world = test::SourcePath("worlds/ladder.xml");
     o.source_dir = test::SourcePath("");
     o.seed = seed;
+    // The declared pin: the ladder controller does not climb on hooks yet (execute_test.cc).
+    o.latch.hook_shape = false;
     const ExecuteResult r = RunExecute(o);
     EXPECT_FALSE(r.fallen) << "seed " << seed << ": " << r.fall_reason;
     ASSERT_EQ(r.segments.size(), 2u) << "seed " << seed << ": " << r.message;

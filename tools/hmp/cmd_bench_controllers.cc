@@ -21,6 +21,7 @@ Command AddBenchControllersCommand(CLI::App& app) {
     bool json = false, resume = false;
     std::string fixtures_dir = "tests/data/paths", source_dir = ".", controller_config, output;
     std::vector<std::string> only;
+    std::string latch = "hook";
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -42,6 +43,11 @@ Command AddBenchControllersCommand(CLI::App& app) {
   cmd->add_option("--output", a->output,
                   "JSON Lines, one record per run (fixture, seed, result, trajectory_hash), "
                   "written as each run finishes");
+  cmd->add_option("--latch", a->latch,
+                  "hook: the hook latch (sim/hook_latch.h); pin: the former two-way pin, declared "
+                  "in every record (the ladder controller does not climb on hooks yet)")
+      ->check(CLI::IsMember({"hook", "pin"}))
+      ->capture_default_str();
   cmd->add_flag("--resume", a->resume,
                 "keep the records already in --output (a killed batch) and run only the rest");
   return [a]() {
@@ -51,6 +57,7 @@ Command AddBenchControllersCommand(CLI::App& app) {
     options.jobs = a->jobs;
     options.source_dir = a->source_dir;
     options.controller_config = a->controller_config;
+    options.latch.hook_shape = a->latch == "hook";
     if (!fs::is_directory(a->fixtures_dir)) {
       throw sim::InputError("fixtures folder " + a->fixtures_dir + " does not exist");
     }
@@ -89,7 +96,10 @@ Command AddBenchControllersCommand(CLI::App& app) {
     };
     const auto results = sim::RunBenchControllers(options, progress);
     nlohmann::json doc = {
-        {"seeds", a->seeds}, {"jobs", a->jobs}, {"fixtures", nlohmann::json::array()}};
+        {"seeds", a->seeds},
+        {"jobs", a->jobs},
+        {"latch_model", a->latch},
+        {"fixtures", nlohmann::json::array()}};
     for (const auto& r : results) doc["fixtures"].push_back(r.ToJson());
     if (a->json) {
       std::cout << doc.dump(2) << "\n";

@@ -17,6 +17,7 @@ Command AddExecuteCommand(CLI::App& app) {
     std::string source_dir = ".";
     std::int64_t seed = -1;
     std::vector<std::string> pushes;
+    std::string latch = "hook";
     VideoArgs video;
   };
   auto a = std::make_shared<Args>();
@@ -31,6 +32,11 @@ Command AddExecuteCommand(CLI::App& app) {
   cmd->add_option("--push", a->pushes,
                   "declared disturbance T:FX,FY,FZ:D: a force (N, world frame) on the torso from "
                   "time T for D s; repeatable");
+  cmd->add_option("--latch", a->latch,
+                  "hook: the hook latch (sim/hook_latch.h); pin: the former two-way pin, declared "
+                  "in the result")
+      ->check(CLI::IsMember({"hook", "pin"}))
+      ->capture_default_str();
   cmd->add_option("--controller-config", a->controller_config,
                   "YAML with joint_trajectory:/ladder: sections (controllers/config/*.yaml)");
   cmd->add_option("--keyframe", a->keyframe, "start posture (default: the path's metadata)");
@@ -44,6 +50,7 @@ Command AddExecuteCommand(CLI::App& app) {
     options.controller_config = a->controller_config;
     options.source_dir = a->source_dir;
     options.keyframe = a->keyframe;
+    options.latch.hook_shape = a->latch == "hook";
     if (a->seed >= 0) options.seed = static_cast<std::uint64_t>(a->seed);
     for (const std::string& text : a->pushes) options.pushes.push_back(sim::ParsePush(text));
     options.recording = RecorderFromArgs(a->video, a->world);
