@@ -164,12 +164,17 @@ void CheckPathInWorld(const planner::HybridPath& path, const planner::WorldModel
 }  // namespace
 
 nlohmann::json Perturbation::ToJson() const {
-  return {{"dx", dx},
+  return {{"classes", classes},
+          {"dx", dx},
           {"dy", dy},
           {"dyaw", dyaw},
           {"friction_scale", friction_scale},
           {"gain_scale_min", gain_scale_min},
-          {"gain_scale_max", gain_scale_max}};
+          {"gain_scale_max", gain_scale_max},
+          {"mass_scale_min", mass_scale_min},
+          {"mass_scale_max", mass_scale_max},
+          {"latency_ticks", latency_ticks},
+          {"push_force", push_force}};
 }
 
 nlohmann::json ExecuteResult::ToJson() const {
@@ -222,7 +227,12 @@ nlohmann::json ExecuteResult::ToJson() const {
       {"segments", segs},
       {"latch_events", latches},
       {"trajectory_hash", trajectory_hash},
-      {"trajectory_ticks", trajectory_ticks}};
+      {"trajectory_ticks", trajectory_ticks},
+      {"estimator", estimator.ToJson()}};
+  if (estimator.kind == EstimatorKind::kImu) {
+    j["estimator"]["max_position_error"] = estimator_max_position_error;
+    j["estimator"]["max_orientation_error"] = estimator_max_orientation_error;
+  }
   j["seed"] = seed ? nlohmann::json(*seed) : nlohmann::json(nullptr);
   j["goal_distance"] = goal_distance ? nlohmann::json(*goal_distance) : nlohmann::json(nullptr);
   return j;
@@ -318,23 +328,64 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   ExecuteResult result;
   result.seed = options.seed;
   result.latch_model = options.latch.hook_shape ? "hook" : "pin";
-  result.pushes = options.pushes;
   result.keyframe = StartKeyframe(options, path);
   sim.ResetToKeyframe(result.keyframe);
   PlaceAtPathStart(path, &sim, &result.start_placement);
+  const double budget = options.max_sim_time > 0 ? options.max_sim_time : ExecuteBudget(path);
+  std::vector<Push> pushes = options.pushes;
+  int latency_ticks = 0;
   if (options.seed) {
+    const std::vector<std::string>& classes = options.perturb;
     std::vector<double> gains;
-    result.perturbation = DrawPerturbation(*options.seed, kNumActuatedJoints, &gains);
-    ApplyModelPerturbation(sim.mutable_model(), result.perturbation, gains, sim.robot());
-    const Perturbation& p = result.perturbation;
+    Perturbation p = DrawPerturbation(*options.seed, kNumActuatedJoints, &gains);
+    // The pose, friction and gain draws come from one stream (as before classes existed): a
+    // class left out keeps its nominal value, the others their draws.
+    if (!HasClass(classes, "pose")) p.dx = p.dy = p.dyaw = 0.0;
+    if (!HasClass(classes, "friction")) p.friction_scale = 1.0;
+    if (!HasClass(classes, "gain")) {
+      std::fill(gains.begin(), gains.end(), 1.0);
+      p.gain_scale_min = p.gain_scale_max = 1.0;
+    }
+    p.classes = classes;
+    ApplyModelPerturbation(sim.mutable_model(), p, gains, sim.robot());
+    if (HasClass(classes, "mass")) {
+      mjModel* m = sim.mutable_model();
+      const std::vector<double> scales = DrawMassScales(*options.seed, m->nbody);
+      p.mass_scale_min = 1e9;
+      p.mass_scale_max = -1e9;
+      for (int b = 1; b < m->nbody; ++b) {
+        if (m->body_rootid[b] != sim.robot().root_body) continue;  // the robot's bodies only
+        m->body_mass[b] *= scales[b];
+        for (int k = 0; k < 3; ++k) m->body_inertia[3 * b + k] *= scales[b];
+        p.mass_scale_min = std::min(p.mass_scale_min, scales[b]);
+        p.mass_scale_max = std::max(p.mass_scale_max, scales[b]);
+      }
+      // Subtree masses from the new masses (mj_comPos divides by them); mj_setConst would reset
+      // mjData to qpos0.
+      for (int b = 0; b < m->nbody; ++b) m->body_subtreemass[b] = m->body_mass[b];
+      for (int b = m->nbody - 1; b > 0; --b) {
+        m->body_subtreemass[m->body_parentid[b]] += m->body_subtreemass[b];
+      }
+      mj_forward(m, sim.data());
+    }
+    latency_ticks = LatencyTicksOf(classes);
+    p.latency_ticks = latency_ticks;
+    p.push_force = PushForceOf(classes);
+    if (p.push_force > 0) {
+      const std::vector<Push> drawn = DrawPushes(*options.seed, p.push_force, budget);
+      pushes.insert(pushes.end(), drawn.begin(), drawn.end());
+    }
+    result.perturbation = p;
     sim.OffsetRootAtStart(p.dx, p.dy, p.dyaw);
   }
+  result.pushes = pushes;
 
   std::vector<planner::Bar> bars = world.rungs;
   bars.insert(bars.end(), world.handrails.begin(), world.handrails.end());
   HookLatch latch(&sim, bars, options.latch);
   SimRobotInterface robot(&sim, options.control_period);
   robot.AttachLatch(&latch);
+  robot.SetCommandLatency(latency_ticks);
   controllers::JointVector velocity = controllers::JointVector::Constant(1e9);
   for (int i = 0; i < kNumActuatedJoints; ++i) {
     const int link = robot_model.ActuatedLink(i);
@@ -342,6 +393,8 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   }
   robot.SetVelocityLimits(velocity);
   robot.Refresh();
+  robot.SetEstimator(options.estimator, options.seed.value_or(0));
+  result.estimator = options.estimator;
 
   // Controllers, configured from the defaults or the override file's sections.
   const ControllerConfigs configs = LoadControllerConfigs(options.controller_config);
@@ -389,7 +442,6 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   std::optional<ClearanceMonitor> clearance;
   if (options.clearance_period > 0) clearance.emplace(sim.model(), sim.robot());
   double next_clearance_sample = 0.0;
-  const double budget = options.max_sim_time > 0 ? options.max_sim_time : ExecuteBudget(path);
   const auto start = Clock::now();
   record();
   ControllerResult status = ControllerResult::Running();
@@ -429,7 +481,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
       }
     }
     ++ticks;
-    ApplyPushes(options.pushes, &sim);
+    ApplyPushes(pushes, &sim);
     const StepReport report = sim.Step(robot.StepsPerTick());
     trajectory.Add(sim.data()->qpos, sim.model()->nq);
     if (!report.ok()) {
@@ -508,6 +560,8 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
     result.sweep = clearance->sweep();
   }
   result.segments = meta.reports();
+  result.estimator_max_position_error = robot.max_position_error();
+  result.estimator_max_orientation_error = robot.max_orientation_error();
   result.latch_events = latch.events();
   result.latch_model = options.latch.hook_shape ? "hook" : "pin";
   result.max_latch_force = latch.max_force();
@@ -591,6 +645,24 @@ std::vector<BenchFixtureResult> RunBenchControllers(const BenchOptions& options,
     }
     const std::string name = r["fixture"].get<std::string>();
     const std::uint64_t seed = r["seed"].get<std::uint64_t>();
+    const std::string kind = r.contains("estimator") && r["estimator"].is_object()
+                                 ? r["estimator"].value("kind", std::string("truth"))
+                                 : std::string("truth");
+    if (kind != ToString(options.estimator.kind)) {
+      throw InputError("resumed record for fixture " + name + " seed " + std::to_string(seed) +
+                       " ran on the " + kind + " estimator, this batch on " +
+                       ToString(options.estimator.kind) + " (same --estimator?)");
+    }
+    // A record of another --perturb batch is not a run of this one.
+    const nlohmann::json classes = r.contains("perturbation") && r["perturbation"].is_object() &&
+                                           r["perturbation"].contains("classes")
+                                       ? r["perturbation"]["classes"]
+                                       : nlohmann::json(DefaultPerturbClasses());
+    if (classes != nlohmann::json(options.perturb)) {
+      throw InputError("resumed record for fixture " + name + " seed " + std::to_string(seed) +
+                       " was perturbed by " + classes.dump() + ", this batch by " +
+                       nlohmann::json(options.perturb).dump() + " (same --perturb?)");
+    }
     for (size_t i = 0; i < all_jobs.size(); ++i) {
       if (results[all_jobs[i].fixture].name == name && all_jobs[i].seed == seed) {
         return static_cast<int>(i);
@@ -627,6 +699,8 @@ std::vector<BenchFixtureResult> RunBenchControllers(const BenchOptions& options,
       o.source_dir = options.source_dir;
       o.controller_config = options.controller_config;
       o.latch = options.latch;
+      o.perturb = options.perturb;
+      o.estimator = options.estimator;
       ExecuteResult run;
       try {
         run = RunExecute(o);

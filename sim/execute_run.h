@@ -9,9 +9,12 @@
 // (before the first step) so that its pivot sole stands where the first waypoint's does;
 // reported as `start_placement`.
 //
-// Seeded perturbations (RunExecute with `seed`), all applied before the first step and reported:
-// the initial pose (x, y +-2 cm, yaw +-3 degrees, at reset), friction of every geom (one factor in
-// +-20%) and every actuator's gain (independent factors in +-10%, kp and the matching bias term).
+// Seeded perturbations (RunExecute with `seed`), the classes `perturb` names (sim/disturbance.h;
+// default pose, friction, gain), all applied before the first step and reported in the result's
+// "perturbation" (with the drawn pushes in "pushes"): the initial pose (x, y +-2 cm, yaw +-3
+// degrees, at reset), friction of every geom (one factor in +-20%), every actuator's gain
+// (independent factors in +-10%, kp and the matching bias term), every robot body's mass and
+// inertia (+-10% each), a command latency of 1 or 2 control ticks, torso pushes of 50/100/150 N.
 
 #include <cstdint>
 #include <functional>
@@ -32,6 +35,7 @@
 #include "sim/execution_judge.h"
 #include "sim/frame_recorder.h"
 #include "sim/hook_latch.h"
+#include "sim/state_estimator.h"
 
 namespace hmp::sim {
 
@@ -50,12 +54,20 @@ struct ExecuteOptions {
   std::vector<Push> pushes;               // declared disturbances (sim/disturbance.h)
   double clearance_period = 0.02;         // s between closest-approach samples; 0: off
   HookLatchConfig latch;
+  // Perturbation classes of a seeded run (sim/disturbance.h); ignored without a seed.
+  std::vector<std::string> perturb = DefaultPerturbClasses();
+  // What the controllers see of the torso (sim/state_estimator.h): truth (default) or imu.
+  EstimatorOptions estimator;
 };
 
 struct Perturbation {
   double dx = 0, dy = 0, dyaw = 0;  // m, m, rad
   double friction_scale = 1.0;
   double gain_scale_min = 1.0, gain_scale_max = 1.0;
+  std::vector<std::string> classes;  // what was perturbed (sim/disturbance.h names)
+  double mass_scale_min = 1.0, mass_scale_max = 1.0;
+  int latency_ticks = 0;
+  double push_force = 0.0;  // N, of the push class; the pushes are in ExecuteResult::pushes
   nlohmann::json ToJson() const;
 };
 
@@ -93,6 +105,9 @@ struct ExecuteResult {
   // the same world, path, seed and options, in any process or bench worker.
   std::string trajectory_hash;
   int trajectory_ticks = 0;
+  EstimatorOptions estimator;          // declared: what the controllers saw
+  double estimator_max_position_error = 0.0;     // m, imu estimate vs truth over the run
+  double estimator_max_orientation_error = 0.0;  // rad
 
   nlohmann::json ToJson() const;
 };
@@ -132,6 +147,8 @@ struct BenchOptions {
   std::string source_dir = ".";
   std::string controller_config;
   HookLatchConfig latch;  // hook_shape false: the declared pin
+  std::vector<std::string> perturb = DefaultPerturbClasses();  // every run's perturbation classes
+  EstimatorOptions estimator;                                   // every run's state estimator
   // Records of runs already done (a resumed batch; each has "fixture" and "seed", see
   // BenchRecord): not run again, counted in the results as recorded. A record for a run this
   // batch does not ask for, or a run recorded twice, is an InputError.

@@ -23,6 +23,16 @@ SimRobotInterface::SimRobotInterface(Simulation* sim, double control_period)
 
 void SimRobotInterface::Refresh() {
   const mjModel* m = sim_->model();
+  // A new tick: last tick's command enters the latency line; the one due now drives the servos.
+  if (latency_ > 0 && has_pending_) {
+    delayed_.push_back(pending_);
+    has_pending_ = false;
+    if (static_cast<int>(delayed_.size()) >= latency_) {
+      const controllers::JointVector due = delayed_.front();
+      delayed_.pop_front();
+      for (int i = 0; i < kNumActuatedJoints; ++i) sim_->data()->ctrl[sim_->robot().actuator[i]] = due[i];
+    }
+  }
   const mjData* d = sim_->data();
   const RobotIndex& index = sim_->robot();
   state_.time = d->time;
@@ -46,6 +56,49 @@ void SimRobotInterface::Refresh() {
     state_.latched[l] = latch_ != nullptr && latch_->latched(static_cast<Limb>(l));
   }
   (void)m;
+  if (estimator_) {
+    // What the sensors see: gyro = the torso's angular velocity (body frame); accelerometer =
+    // R^T (a - g), a from the torso's velocity change over the tick; each effector's point in
+    // the torso frame (forward kinematics of the measured joints; the joint encoders are exact).
+    const Eigen::Vector3d p = state_.torso_position;
+    const Eigen::Quaterniond q = state_.torso_orientation;
+    const Eigen::Vector3d v = state_.torso_linear_velocity;
+    ImuTruth imu;
+    imu.angular_velocity = state_.torso_angular_velocity;
+    const Eigen::Vector3d a =
+        has_last_velocity_ ? Eigen::Vector3d((v - last_velocity_) / control_period_)
+                           : Eigen::Vector3d::Zero();
+    last_velocity_ = v;
+    has_last_velocity_ = true;
+    imu.specific_force = q.conjugate() * (a + Eigen::Vector3d(0, 0, 9.81));
+    std::array<Eigen::Vector3d, kNumLimbs> effector;
+    std::array<bool, kNumLimbs> stance;
+    for (int l = 0; l < kNumLimbs; ++l) {
+      const int b = index.effector_body[l];
+      effector[l] = q.conjugate() * (Eigen::Vector3d(d->xpos[3 * b], d->xpos[3 * b + 1],
+                                                     d->xpos[3 * b + 2]) - p);
+      stance[l] = state_.latched[l] || state_.contacts[l].force_world.norm() > stance_force_;
+    }
+    estimator_->Update(imu, effector, stance, control_period_);
+    const TorsoEstimate& e = estimator_->estimate();
+    max_position_error_ = std::max(max_position_error_, (e.position - p).norm());
+    max_orientation_error_ = std::max(max_orientation_error_, e.orientation.angularDistance(q));
+    state_.torso_position = e.position;
+    state_.torso_orientation = e.orientation;
+    state_.torso_linear_velocity = e.linear_velocity;
+    state_.torso_angular_velocity = e.angular_velocity;
+  }
+}
+
+void SimRobotInterface::SetEstimator(const EstimatorOptions& options, std::uint64_t seed) {
+  estimator_.reset();
+  if (options.kind != EstimatorKind::kImu) return;
+  Refresh();  // the truth now: the robot's start pose
+  estimator_ = std::make_unique<ImuLegOdometry>(options, seed);
+  estimator_->Reset(state_.torso_position, state_.torso_orientation);
+  stance_force_ = options.stance_force;
+  has_last_velocity_ = false;
+  Refresh();
 }
 
 void SimRobotInterface::CommandJointPositions(const controllers::JointVector& q_target) {
@@ -54,8 +107,14 @@ void SimRobotInterface::CommandJointPositions(const controllers::JointVector& q_
   for (int i = 0; i < kNumActuatedJoints; ++i) {
     double q = q_target[i];
     if (!std::isfinite(q)) q = state_.q[i];  // never feed NaN to the servos
-    d->ctrl[index.actuator[i]] = std::clamp(q, limits_.lower[i], limits_.upper[i]);
+    q = std::clamp(q, limits_.lower[i], limits_.upper[i]);
+    if (latency_ > 0) {
+      pending_[i] = q;
+    } else {
+      d->ctrl[index.actuator[i]] = q;
+    }
   }
+  has_pending_ = latency_ > 0;
 }
 
 controllers::LatchResult SimRobotInterface::RequestLatch(Limb limb) {

@@ -29,6 +29,9 @@ expect_exit2 "execute malformed push" "T:FX,FY,FZ:D" "$HMP" execute worlds/flat.
 "$HMP" plan worlds/crawl.xml --start 0,0,0 --goal goal_exit --phase low --out "$TMP/phase1.json" >/dev/null
 expect_exit2 "execute phase-1 path" "kneel down or stand up" "$HMP" execute worlds/crawl.xml "$TMP/phase1.json"
 expect_exit1 "execute pushed over" '"fallen": true' "$HMP" execute worlds/flat.xml tests/data/paths/walk_3m.json --push 10:0,1000,0:0.3
+expect_exit2 "execute unknown perturbation class" "accepted: none, pose" "$HMP" execute worlds/flat.xml "$FIX" --seed 1 --perturb wind
+expect_exit2 "bench two push classes" "at most one" "$HMP" bench-controllers --only walk_3m --seeds 1 --perturb push50,push100
+expect_exit2 "bench unknown estimator" "--estimator" "$HMP" bench-controllers --only walk_3m --seeds 1 --estimator gps
 expect_exit2 "bench missing fixtures" "does not exist" "$HMP" bench-controllers --fixtures-dir "$TMP/none"
 
 finish

@@ -79,6 +79,9 @@ bench-controllers|zero seeds|--seeds|--seeds 0 --only walk_3m
 bench-controllers|negative seeds|--seeds|--seeds -1 --only walk_3m
 bench-controllers|NaN seeds|--seeds|--seeds nan --only walk_3m
 bench-controllers|zero jobs|--jobs|--jobs 0 --only walk_3m
+bench-controllers|NaN sensor noise|--sensor-noise|--seeds 1 --only walk_3m --estimator imu --sensor-noise nan
+bench-controllers|negative sensor noise|finite number in [0, 100]|--seeds 1 --only walk_3m --estimator imu --sensor-noise -1
+execute|infinite sensor noise|--sensor-noise|$F $FIX --estimator imu --sensor-noise inf
 bench-controllers|NaN in controller config|walking.swing_time|--seeds 1 --only walk_3m --controller-config $TMP/walk_nan.yaml
 bench plan|negative time limit|--time-limit|--starts worlds/facility_starts.yaml --output $TMP/o.jsonl --time-limit -1
 bench plan|NaN time limit|--time-limit|--starts worlds/facility_starts.yaml --output $TMP/o.jsonl --time-limit nan

@@ -9,7 +9,9 @@
 #include <string>
 
 #include "planner/path/number_check.h"
+#include "sim/disturbance.h"
 #include "sim/frame_recorder.h"
+#include "sim/state_estimator.h"
 #include "sim/mujoco_model.h"
 
 namespace hmp::cli {
@@ -86,6 +88,36 @@ inline std::optional<sim::RecorderOptions> RecorderFromArgs(const VideoArgs& v,
   rec.camera = sim::CameraSpec::Parse(v.camera);
   RequireCamera(sim::LoadModel(world).get(), rec.camera, world);
   return rec;
+}
+
+// Disturbance and state-estimation options of `hmp execute` and `hmp bench-controllers`.
+struct RunConditionArgs {
+  std::string perturb = "pose,friction,gain";
+  std::string estimator = "truth";
+  double sensor_noise = 1.0;
+};
+
+inline void AddRunConditionOptions(CLI::App* cmd, RunConditionArgs* r) {
+  cmd->add_option("--perturb", r->perturb,
+                  "seeded perturbation classes, comma-separated (none, pose, friction, gain, mass, "
+                  "latency1, latency2, push50, push100, push150; sim/disturbance.h)")
+      ->capture_default_str();
+  cmd->add_option("--estimator", r->estimator,
+                  "torso state the controllers see: truth (the simulator's) or imu (IMU + leg "
+                  "odometry, sim/state_estimator.h)")
+      ->check(CLI::IsMember({"truth", "imu"}))
+      ->capture_default_str();
+  cmd->add_option("--sensor-noise", r->sensor_noise,
+                  "IMU noise and bias scale (models/README.md, IMU model); with --estimator imu")
+      ->check(FiniteRange(0.0, 100.0))
+      ->capture_default_str();
+}
+
+inline sim::EstimatorOptions EstimatorFromArgs(const RunConditionArgs& r) {
+  sim::EstimatorOptions e;
+  e.kind = sim::ParseEstimatorKind(r.estimator);
+  e.noise_scale = r.sensor_noise;
+  return e;
 }
 
 // Writes metrics to `path` (if given) and stdout.

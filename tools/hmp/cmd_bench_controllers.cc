@@ -10,6 +10,7 @@
 
 #include "sim/execute_run.h"
 #include "sim/mujoco_model.h"
+#include "tools/hmp/cli_common.h"
 #include "tools/hmp/commands.h"
 #include "tools/hmp/jsonl_output.h"
 
@@ -22,6 +23,7 @@ Command AddBenchControllersCommand(CLI::App& app) {
     std::string fixtures_dir = "tests/data/paths", source_dir = ".", controller_config, output;
     std::vector<std::string> only;
     std::string latch = "hook";
+    RunConditionArgs conditions;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -48,6 +50,7 @@ Command AddBenchControllersCommand(CLI::App& app) {
                   "in every record (the ladder controller does not climb on hooks yet)")
       ->check(CLI::IsMember({"hook", "pin"}))
       ->capture_default_str();
+  AddRunConditionOptions(cmd, &a->conditions);
   cmd->add_flag("--resume", a->resume,
                 "keep the records already in --output (a killed batch) and run only the rest");
   return [a]() {
@@ -58,6 +61,8 @@ Command AddBenchControllersCommand(CLI::App& app) {
     options.source_dir = a->source_dir;
     options.controller_config = a->controller_config;
     options.latch.hook_shape = a->latch == "hook";
+    options.perturb = sim::ParsePerturbClasses(a->conditions.perturb);
+    options.estimator = EstimatorFromArgs(a->conditions);
     if (!fs::is_directory(a->fixtures_dir)) {
       throw sim::InputError("fixtures folder " + a->fixtures_dir + " does not exist");
     }
@@ -99,11 +104,17 @@ Command AddBenchControllersCommand(CLI::App& app) {
         {"seeds", a->seeds},
         {"jobs", a->jobs},
         {"latch_model", a->latch},
+        {"perturb", options.perturb},
+        {"estimator", options.estimator.ToJson()},
         {"fixtures", nlohmann::json::array()}};
     for (const auto& r : results) doc["fixtures"].push_back(r.ToJson());
     if (a->json) {
       std::cout << doc.dump(2) << "\n";
     } else {
+      std::string classes;
+      for (const auto& c : options.perturb) classes += (classes.empty() ? "" : ",") + c;
+      std::printf("perturb: %s; estimator: %s\n", classes.empty() ? "none" : classes.c_str(),
+                  sim::ToString(options.estimator.kind));
       std::printf("%-20s %-20s %5s %8s %8s %9s %9s  %s\n", "fixture", "world", "runs", "success",
                   "rt_factor", "sim_s", "err_m", "failures");
       for (const auto& r : results) {

@@ -19,6 +19,7 @@ Command AddExecuteCommand(CLI::App& app) {
     std::vector<std::string> pushes;
     std::string latch = "hook";
     VideoArgs video;
+    RunConditionArgs conditions;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -41,6 +42,7 @@ Command AddExecuteCommand(CLI::App& app) {
                   "YAML with joint_trajectory:/ladder: sections (controllers/config/*.yaml)");
   cmd->add_option("--keyframe", a->keyframe, "start posture (default: the path's metadata)");
   AddVideoOptions(cmd, &a->video);
+  AddRunConditionOptions(cmd, &a->conditions);
   cmd->add_option("--metrics", a->metrics, "write metrics JSON here (also printed)");
   cmd->add_option("--source-dir", a->source_dir, "project root (models/)")->capture_default_str();
   return [a]() {
@@ -52,6 +54,8 @@ Command AddExecuteCommand(CLI::App& app) {
     options.keyframe = a->keyframe;
     options.latch.hook_shape = a->latch == "hook";
     if (a->seed >= 0) options.seed = static_cast<std::uint64_t>(a->seed);
+    options.perturb = sim::ParsePerturbClasses(a->conditions.perturb);
+    options.estimator = EstimatorFromArgs(a->conditions);
     for (const std::string& text : a->pushes) options.pushes.push_back(sim::ParsePush(text));
     options.recording = RecorderFromArgs(a->video, a->world);
     const sim::ExecuteResult result = sim::RunExecute(options);

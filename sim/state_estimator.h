@@ -1,0 +1,100 @@
+#pragma once
+// State estimation for the controllers (DESIGN.md, "Honest physics": the state estimate is
+// declared, never silently the truth). Two estimators of the torso (floating base) state:
+// - truth: the free joint's qpos/qvel (world position, orientation, velocities), as MuJoCo has
+//   them: what a motion-capture room would give; the default, and what the nominal benches use.
+// - imu: what the robot could know on its own. An IMU on the torso (gyroscope and accelerometer,
+//   each with a constant per-run bias and white noise per sample, drawn from the run's seed)
+//   and leg odometry: orientation by a complementary (Mahony) filter, gyro integration corrected
+//   towards the accelerometer's gravity direction (roll and pitch observable, yaw drifts with the
+//   gyro bias); position by leg odometry over the stance contacts (every limb whose effector is
+//   in contact or latched is assumed not to move in the world: the torso moves by minus the
+//   change of the effector's position seen from the torso, averaged over such limbs; none: the
+//   last velocity carries it); linear velocity by low-passed differences of that position.
+// Joint angles and velocities and contact forces stay as measured (encoders and foot/hook load
+// cells are taken as exact). The noise figures and their sources: models/README.md, "IMU model".
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+
+#include "planner/path/robot_layout.h"
+
+namespace hmp::sim {
+
+enum class EstimatorKind { kTruth, kImu };
+// "truth" | "imu"; throws InputError naming the accepted names otherwise.
+EstimatorKind ParseEstimatorKind(const std::string& text);
+const char* ToString(EstimatorKind kind);
+
+// 1-sigma figures per sample at the control rate (500 Hz). Assumed from a mid-grade industrial
+// MEMS IMU (models/README.md, "IMU model").
+struct ImuNoise {
+  double gyro_noise = 0.003;   // rad/s, white noise per sample
+  double gyro_bias = 1e-4;     // rad/s, constant per run, per axis
+  double accel_noise = 0.02;   // m/s^2, white noise per sample
+  double accel_bias = 0.01;    // m/s^2, constant per run, per axis
+  nlohmann::json ToJson() const;
+};
+
+struct EstimatorOptions {
+  EstimatorKind kind = EstimatorKind::kTruth;
+  double noise_scale = 1.0;  // --sensor-noise: every figure of `noise` times this (0: none)
+  ImuNoise noise;
+  // 1/s, accelerometer correction of roll and pitch (Mahony kp). 1/s (the first choice) let the
+  // torso's own accelerations tilt the estimate by 0.07 rad while crawling, noiseless.
+  double tilt_gain = 0.1;
+  double stance_force = 60.0;       // N, an effector loaded above this is a stance contact
+  double velocity_time = 0.02;      // s, low-pass time constant of the velocity estimate
+  nlohmann::json ToJson() const;
+};
+
+// What the sensors see of the truth in one control tick (filled by SimRobotInterface).
+struct ImuTruth {
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // rad/s, torso frame
+  Eigen::Vector3d specific_force = Eigen::Vector3d::Zero();    // m/s^2, torso frame, R^T (a - g)
+};
+
+struct TorsoEstimate {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m, world
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // torso -> world
+  Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();   // m/s, world
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // rad/s, torso frame
+};
+
+class ImuLegOdometry {
+ public:
+  // `seed` draws the run's biases and noise (same seed, same sensor readings).
+  ImuLegOdometry(const EstimatorOptions& options, std::uint64_t seed);
+
+  // Starts from the robot's known start pose (it is placed there; IMUs are aligned at rest).
+  void Reset(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation);
+
+  // One control tick: the true IMU quantities (noise is added here), each limb's effector point
+  // in the torso frame (forward kinematics of the measured joints) and whether it is a stance
+  // contact (loaded or latched); dt in s.
+  void Update(const ImuTruth& truth, const std::array<Eigen::Vector3d, kNumLimbs>& effector,
+              const std::array<bool, kNumLimbs>& stance, double dt);
+
+  const TorsoEstimate& estimate() const { return estimate_; }
+  const Eigen::Vector3d& gyro_bias() const { return gyro_bias_; }
+  const Eigen::Vector3d& accel_bias() const { return accel_bias_; }
+
+ private:
+  EstimatorOptions options_;
+  ImuNoise noise_;  // scaled
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_bias_ = Eigen::Vector3d::Zero();
+  TorsoEstimate estimate_;
+  bool started_ = false;
+  std::array<Eigen::Vector3d, kNumLimbs> last_effector_{};  // world-rotated, torso-relative
+  std::array<bool, kNumLimbs> last_stance_{};
+};
+
+}  // namespace hmp::sim
