@@ -19,6 +19,7 @@
 #include "controllers/segment_contract.h"
 #include "controllers/walking_controller.h"
 #include "planner/kinematics/robot_model.h"
+#include "planner/path/number_check.h"
 #include "planner/path/path_json.h"
 #include "sim/disturbance.h"
 #include "sim/execution_judge.h"
@@ -120,15 +121,63 @@ void PlaceAtPathStart(const planner::HybridPath& path, Simulation* sim, Eigen::V
   *moved = {shift.x(), shift.y(), dyaw, rise};
 }
 
+// Every position a path gives must lie inside the world (its bounds grown by 2 m in x and y, 3 m
+// in z): a path from another world, or numbers no world holds, are bad input, refused before
+// anything moves with a message naming the field (planner/path/number_check.h).
+void CheckPathInWorld(const planner::HybridPath& path, const planner::WorldModel& world,
+                      const std::string& source) {
+  const Eigen::AlignedBox3d b = world.Bounds();
+  auto check = [&](size_t s, size_t w, const std::string& field, const Eigen::Vector3d& p) {
+    const std::string where = source + ": segments[" + std::to_string(s) + "].waypoints[" +
+                              std::to_string(w) + "]." + field;
+    try {
+      CheckRange(p.x(), b.min().x() - 2.0, b.max().x() + 2.0, where + ".x", "m (inside the world)");
+      CheckRange(p.y(), b.min().y() - 2.0, b.max().y() + 2.0, where + ".y", "m (inside the world)");
+      CheckRange(p.z(), b.min().z() - 3.0, b.max().z() + 3.0, where + ".z", "m (inside the world)");
+    } catch (const NumberRangeError& e) {
+      throw InputError(e.what());
+    }
+  };
+  for (size_t s = 0; s < path.segments.size(); ++s) {
+    const planner::Segment& seg = path.segments[s];
+    if (seg.Holds<planner::FootstepWaypoint>()) {
+      const auto& ws = seg.As<planner::FootstepWaypoint>();
+      for (size_t w = 0; w < ws.size(); ++w) {
+        check(s, w, "left", {ws[w].left.x, ws[w].left.y, ws[w].left.z});
+        check(s, w, "right", {ws[w].right.x, ws[w].right.y, ws[w].right.z});
+      }
+    } else if (seg.Holds<planner::CrawlPose>()) {
+      const auto& ws = seg.As<planner::CrawlPose>();
+      for (size_t w = 0; w < ws.size(); ++w) check(s, w, "", {ws[w].x, ws[w].y, ws[w].z});
+    } else if (seg.Holds<planner::LadderGrasp>()) {
+      const auto& ws = seg.As<planner::LadderGrasp>();
+      for (size_t w = 0; w < ws.size(); ++w) {
+        for (int l = 0; l < kNumLimbs; ++l) {
+          check(s, w, std::string("targets.") + kLimbNames[l], ws[w].targets[l].position);
+        }
+        if (ws[w].torso) check(s, w, "torso", ws[w].torso->Position());
+      }
+    } else if (seg.Holds<planner::FullBodyWaypoint>()) {
+      const auto& ws = seg.As<planner::FullBodyWaypoint>();
+      for (size_t w = 0; w < ws.size(); ++w) check(s, w, "root", ws[w].root.Position());
+    }
+  }
+}
+
 }  // namespace
 
 nlohmann::json Perturbation::ToJson() const {
-  return {{"dx", dx},
+  return {{"classes", classes},
+          {"dx", dx},
           {"dy", dy},
           {"dyaw", dyaw},
           {"friction_scale", friction_scale},
           {"gain_scale_min", gain_scale_min},
-          {"gain_scale_max", gain_scale_max}};
+          {"gain_scale_max", gain_scale_max},
+          {"mass_scale_min", mass_scale_min},
+          {"mass_scale_max", mass_scale_max},
+          {"latency_ticks", latency_ticks},
+          {"push_force", push_force}};
 }
 
 nlohmann::json ExecuteResult::ToJson() const {
@@ -172,6 +221,7 @@ nlohmann::json ExecuteResult::ToJson() const {
       {"wall_time", wall_time},
       {"realtime_factor", realtime_factor},
       {"max_latch_force", max_latch_force},
+      {"latch_model", latch_model},
       {"frames", frames},
       {"hold_duration", hold_duration},
       {"pushes", pushes_json},
@@ -187,7 +237,12 @@ nlohmann::json ExecuteResult::ToJson() const {
       {"segments", segs},
       {"latch_events", latches},
       {"trajectory_hash", trajectory_hash},
-      {"trajectory_ticks", trajectory_ticks}};
+      {"trajectory_ticks", trajectory_ticks},
+      {"estimator", estimator.ToJson()}};
+  if (estimator.kind == EstimatorKind::kImu) {
+    j["estimator"]["max_position_error"] = estimator_max_position_error;
+    j["estimator"]["max_orientation_error"] = estimator_max_orientation_error;
+  }
   j["seed"] = seed ? nlohmann::json(*seed) : nlohmann::json(nullptr);
   j["goal_distance"] = goal_distance ? nlohmann::json(*goal_distance) : nlohmann::json(nullptr);
   return j;
@@ -236,6 +291,21 @@ Perturbation DrawPerturbation(std::uint64_t seed, int num_actuators,
   return p;
 }
 
+ControllerConfigs LoadControllerConfigs(const std::string& file) {
+  ControllerConfigs c;
+  if (file.empty()) return c;
+  try {
+    const YAML::Node doc = YAML::LoadFile(file);
+    c.joint_trajectory = controllers::JointTrajectoryConfig::FromYamlFile(file);
+    c.ladder = controllers::LadderConfig::FromYamlFile(file);
+    if (doc["walking"]) c.walking = controllers::WalkingConfig::FromYamlFile(file);
+    if (doc["crawl"]) c.crawl = controllers::CrawlConfig::FromYamlFile(file);
+  } catch (const std::exception& e) {
+    throw InputError(file + ": " + e.what());
+  }
+  return c;
+}
+
 ExecuteResult RunExecute(const ExecuteOptions& options) {
   using Clock = std::chrono::steady_clock;
   namespace fs = std::filesystem;
@@ -261,28 +331,71 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   } catch (const std::exception& e) {
     throw InputError(options.world + ": " + e.what());
   }
+  CheckPathInWorld(path, world, options.path ? std::string("path") : options.path_file);
   const planner::RobotModel robot_model =
       planner::RobotModel::LoadUrdf((root / "models/mhi_humanoid.urdf").string());
 
   ExecuteResult result;
   result.seed = options.seed;
-  result.pushes = options.pushes;
+  result.latch_model = options.latch.hook_shape ? "hook" : "pin";
   result.keyframe = StartKeyframe(options, path);
   sim.ResetToKeyframe(result.keyframe);
   PlaceAtPathStart(path, &sim, &result.start_placement);
+  const double budget = options.max_sim_time > 0 ? options.max_sim_time : ExecuteBudget(path);
+  std::vector<Push> pushes = options.pushes;
+  int latency_ticks = 0;
   if (options.seed) {
+    const std::vector<std::string>& classes = options.perturb;
     std::vector<double> gains;
-    result.perturbation = DrawPerturbation(*options.seed, kNumActuatedJoints, &gains);
-    ApplyModelPerturbation(sim.mutable_model(), result.perturbation, gains, sim.robot());
-    const Perturbation& p = result.perturbation;
+    Perturbation p = DrawPerturbation(*options.seed, kNumActuatedJoints, &gains);
+    // The pose, friction and gain draws come from one stream (as before classes existed): a
+    // class left out keeps its nominal value, the others their draws.
+    if (!HasClass(classes, "pose")) p.dx = p.dy = p.dyaw = 0.0;
+    if (!HasClass(classes, "friction")) p.friction_scale = 1.0;
+    if (!HasClass(classes, "gain")) {
+      std::fill(gains.begin(), gains.end(), 1.0);
+      p.gain_scale_min = p.gain_scale_max = 1.0;
+    }
+    p.classes = classes;
+    ApplyModelPerturbation(sim.mutable_model(), p, gains, sim.robot());
+    if (HasClass(classes, "mass")) {
+      mjModel* m = sim.mutable_model();
+      const std::vector<double> scales = DrawMassScales(*options.seed, m->nbody);
+      p.mass_scale_min = 1e9;
+      p.mass_scale_max = -1e9;
+      for (int b = 1; b < m->nbody; ++b) {
+        if (m->body_rootid[b] != sim.robot().root_body) continue;  // the robot's bodies only
+        m->body_mass[b] *= scales[b];
+        for (int k = 0; k < 3; ++k) m->body_inertia[3 * b + k] *= scales[b];
+        p.mass_scale_min = std::min(p.mass_scale_min, scales[b]);
+        p.mass_scale_max = std::max(p.mass_scale_max, scales[b]);
+      }
+      // Subtree masses from the new masses (mj_comPos divides by them); mj_setConst would reset
+      // mjData to qpos0.
+      for (int b = 0; b < m->nbody; ++b) m->body_subtreemass[b] = m->body_mass[b];
+      for (int b = m->nbody - 1; b > 0; --b) {
+        m->body_subtreemass[m->body_parentid[b]] += m->body_subtreemass[b];
+      }
+      mj_forward(m, sim.data());
+    }
+    latency_ticks = LatencyTicksOf(classes);
+    p.latency_ticks = latency_ticks;
+    p.push_force = PushForceOf(classes);
+    if (p.push_force > 0) {
+      const std::vector<Push> drawn = DrawPushes(*options.seed, p.push_force, budget);
+      pushes.insert(pushes.end(), drawn.begin(), drawn.end());
+    }
+    result.perturbation = p;
     sim.OffsetRootAtStart(p.dx, p.dy, p.dyaw);
   }
+  result.pushes = pushes;
 
   std::vector<planner::Bar> bars = world.rungs;
   bars.insert(bars.end(), world.handrails.begin(), world.handrails.end());
   HookLatch latch(&sim, bars, options.latch);
   SimRobotInterface robot(&sim, options.control_period);
   robot.AttachLatch(&latch);
+  robot.SetCommandLatency(latency_ticks);
   controllers::JointVector velocity = controllers::JointVector::Constant(1e9);
   for (int i = 0; i < kNumActuatedJoints; ++i) {
     const int link = robot_model.ActuatedLink(i);
@@ -290,27 +403,15 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   }
   robot.SetVelocityLimits(velocity);
   robot.Refresh();
+  robot.SetEstimator(options.estimator, options.seed.value_or(0));
+  result.estimator = options.estimator;
 
   // Controllers, configured from the defaults or the override file's sections.
-  controllers::JointTrajectoryConfig jt_config;
-  controllers::LadderConfig ladder_config;
-  controllers::WalkingConfig walking_config;
-  controllers::CrawlConfig crawl_config;
-  if (!options.controller_config.empty()) {
-    try {
-      const YAML::Node doc = YAML::LoadFile(options.controller_config);
-      jt_config = controllers::JointTrajectoryConfig::FromYamlFile(options.controller_config);
-      ladder_config = controllers::LadderConfig::FromYamlFile(options.controller_config);
-      if (doc["walking"]) {
-        walking_config = controllers::WalkingConfig::FromYamlFile(options.controller_config);
-      }
-      if (doc["crawl"]) {
-        crawl_config = controllers::CrawlConfig::FromYamlFile(options.controller_config);
-      }
-    } catch (const std::exception& e) {
-      throw InputError(options.controller_config + ": " + e.what());
-    }
-  }
+  const ControllerConfigs configs = LoadControllerConfigs(options.controller_config);
+  const controllers::JointTrajectoryConfig& jt_config = configs.joint_trajectory;
+  const controllers::LadderConfig& ladder_config = configs.ladder;
+  const controllers::WalkingConfig& walking_config = configs.walking;
+  const controllers::CrawlConfig& crawl_config = configs.crawl;
   auto joint_trajectory = std::make_shared<controllers::JointTrajectoryController>(
       jt_config, robot.Limits(), &robot_model);
   auto ladder =
@@ -352,7 +453,6 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   std::optional<ClearanceMonitor> clearance;
   if (options.clearance_period > 0) clearance.emplace(sim.model(), sim.robot());
   double next_clearance_sample = 0.0;
-  const double budget = options.max_sim_time > 0 ? options.max_sim_time : ExecuteBudget(path);
   const auto start = Clock::now();
   record();
   ControllerResult status = ControllerResult::Running();
@@ -399,7 +499,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
       }
     }
     ++ticks;
-    ApplyPushes(options.pushes, &sim);
+    ApplyPushes(pushes, &sim);
     const StepReport report = sim.Step(robot.StepsPerTick());
     trajectory.Add(sim.data()->qpos, sim.model()->nq);
     if (!report.ok()) {
@@ -478,7 +578,10 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
     result.sweep = clearance->sweep();
   }
   result.segments = meta.reports();
+  result.estimator_max_position_error = robot.max_position_error();
+  result.estimator_max_orientation_error = robot.max_orientation_error();
   result.latch_events = latch.events();
+  result.latch_model = options.latch.hook_shape ? "hook" : "pin";
   result.max_latch_force = latch.max_force();
   result.final_torso_position = sim.TorsoPosition();
   result.final_torso_rpy = RollPitchYaw(sim.TorsoOrientation());
@@ -532,6 +635,8 @@ std::vector<BenchFixtureResult> RunBenchControllers(const BenchOptions& options,
     int fixture;
     std::uint64_t seed;
   };
+  // Bad input is refused before any run (exit 2), not recorded as a column of failed runs.
+  LoadControllerConfigs(options.controller_config);
   std::vector<BenchFixtureResult> results(options.fixtures.size());
   std::vector<planner::HybridPath> paths;
   std::vector<Job> all_jobs;
@@ -564,6 +669,24 @@ std::vector<BenchFixtureResult> RunBenchControllers(const BenchOptions& options,
     }
     const std::string name = r["fixture"].get<std::string>();
     const std::uint64_t seed = r["seed"].get<std::uint64_t>();
+    const std::string kind = r.contains("estimator") && r["estimator"].is_object()
+                                 ? r["estimator"].value("kind", std::string("truth"))
+                                 : std::string("truth");
+    if (kind != ToString(options.estimator.kind)) {
+      throw InputError("resumed record for fixture " + name + " seed " + std::to_string(seed) +
+                       " ran on the " + kind + " estimator, this batch on " +
+                       ToString(options.estimator.kind) + " (same --estimator?)");
+    }
+    // A record of another --perturb batch is not a run of this one.
+    const nlohmann::json classes = r.contains("perturbation") && r["perturbation"].is_object() &&
+                                           r["perturbation"].contains("classes")
+                                       ? r["perturbation"]["classes"]
+                                       : nlohmann::json(DefaultPerturbClasses());
+    if (classes != nlohmann::json(options.perturb)) {
+      throw InputError("resumed record for fixture " + name + " seed " + std::to_string(seed) +
+                       " was perturbed by " + classes.dump() + ", this batch by " +
+                       nlohmann::json(options.perturb).dump() + " (same --perturb?)");
+    }
     for (size_t i = 0; i < all_jobs.size(); ++i) {
       if (results[all_jobs[i].fixture].name == name && all_jobs[i].seed == seed) {
         return static_cast<int>(i);
@@ -599,6 +722,9 @@ std::vector<BenchFixtureResult> RunBenchControllers(const BenchOptions& options,
       o.seed = job.seed;
       o.source_dir = options.source_dir;
       o.controller_config = options.controller_config;
+      o.latch = options.latch;
+      o.perturb = options.perturb;
+      o.estimator = options.estimator;
       ExecuteResult run;
       try {
         run = RunExecute(o);

@@ -9,9 +9,12 @@
 // (before the first step) so that its pivot sole stands where the first waypoint's does;
 // reported as `start_placement`.
 //
-// Seeded perturbations (RunExecute with `seed`), all applied before the first step and reported:
-// the initial pose (x, y +-2 cm, yaw +-3 degrees, at reset), friction of every geom (one factor in
-// +-20%) and every actuator's gain (independent factors in +-10%, kp and the matching bias term).
+// Seeded perturbations (RunExecute with `seed`), the classes `perturb` names (sim/disturbance.h;
+// default pose, friction, gain), all applied before the first step and reported in the result's
+// "perturbation" (with the drawn pushes in "pushes"): the initial pose (x, y +-2 cm, yaw +-3
+// degrees, at reset), friction of every geom (one factor in +-20%), every actuator's gain
+// (independent factors in +-10%, kp and the matching bias term), every robot body's mass and
+// inertia (+-10% each), a command latency of 1 or 2 control ticks, torso pushes of 50/100/150 N.
 
 #include <array>
 #include <cstdint>
@@ -22,13 +25,18 @@
 #include <string>
 #include <vector>
 
+#include "controllers/crawl_controller.h"
+#include "controllers/joint_trajectory_controller.h"
+#include "controllers/ladder_controller.h"
 #include "controllers/meta_controller.h"
+#include "controllers/walking_controller.h"
 #include "planner/path/hybrid_path.h"
 #include "sim/clearance_monitor.h"
 #include "sim/disturbance.h"
 #include "sim/execution_judge.h"
 #include "sim/frame_recorder.h"
 #include "sim/hook_latch.h"
+#include "sim/state_estimator.h"
 
 namespace hmp::sim {
 
@@ -47,12 +55,20 @@ struct ExecuteOptions {
   std::vector<Push> pushes;               // declared disturbances (sim/disturbance.h)
   double clearance_period = 0.02;         // s between closest-approach samples; 0: off
   HookLatchConfig latch;
+  // Perturbation classes of a seeded run (sim/disturbance.h); ignored without a seed.
+  std::vector<std::string> perturb = DefaultPerturbClasses();
+  // What the controllers see of the torso (sim/state_estimator.h): truth (default) or imu.
+  EstimatorOptions estimator;
 };
 
 struct Perturbation {
   double dx = 0, dy = 0, dyaw = 0;  // m, m, rad
   double friction_scale = 1.0;
   double gain_scale_min = 1.0, gain_scale_max = 1.0;
+  std::vector<std::string> classes;  // what was perturbed (sim/disturbance.h names)
+  double mass_scale_min = 1.0, mass_scale_max = 1.0;
+  int latency_ticks = 0;
+  double push_force = 0.0;  // N, of the push class; the pushes are in ExecuteResult::pushes
   nlohmann::json ToJson() const;
 };
 
@@ -85,6 +101,7 @@ struct ExecuteResult {
   double wall_time = 0.0;
   double realtime_factor = 0.0;  // sim time / physics+control wall time (rendering excluded)
   double max_latch_force = 0.0;
+  std::string latch_model = "hook";  // "hook" or the declared "pin" (sim/hook_latch.h)
   int frames = 0;
   std::vector<controllers::SegmentReport> segments;
   std::vector<LatchEvent> latch_events;
@@ -92,9 +109,22 @@ struct ExecuteResult {
   // the same world, path, seed and options, in any process or bench worker.
   std::string trajectory_hash;
   int trajectory_ticks = 0;
+  EstimatorOptions estimator;          // declared: what the controllers saw
+  double estimator_max_position_error = 0.0;     // m, imu estimate vs truth over the run
+  double estimator_max_orientation_error = 0.0;  // rad
 
   nlohmann::json ToJson() const;
 };
+
+// The controllers' configurations: the defaults, overridden by the sections of `file` (YAML;
+// empty: defaults). Throws InputError naming the file and the bad key or value.
+struct ControllerConfigs {
+  controllers::JointTrajectoryConfig joint_trajectory;
+  controllers::LadderConfig ladder;
+  controllers::WalkingConfig walking;
+  controllers::CrawlConfig crawl;
+};
+ControllerConfigs LoadControllerConfigs(const std::string& file);
 
 // The simulated-time budget for a path: 20 s plus 6 s per full-body waypoint (or its duration +
 // 4 s), 8 per footstep, 12 per crawl pose, 30 per ladder grasp.
@@ -120,6 +150,9 @@ struct BenchOptions {
   int jobs = 2;
   std::string source_dir = ".";
   std::string controller_config;
+  HookLatchConfig latch;  // hook_shape false: the declared pin
+  std::vector<std::string> perturb = DefaultPerturbClasses();  // every run's perturbation classes
+  EstimatorOptions estimator;                                   // every run's state estimator
   // Records of runs already done (a resumed batch; each has "fixture" and "seed", see
   // BenchRecord): not run again, counted in the results as recorded. A record for a run this
   // batch does not ask for, or a run recorded twice, is an InputError.

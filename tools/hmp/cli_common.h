@@ -8,10 +8,30 @@
 #include <optional>
 #include <string>
 
+#include "planner/path/number_check.h"
+#include "sim/disturbance.h"
 #include "sim/frame_recorder.h"
+#include "sim/state_estimator.h"
 #include "sim/mujoco_model.h"
 
 namespace hmp::cli {
+
+// The check of every floating-point option (planner/path/number_check.h, the one checker of
+// numbers where they enter): a NaN, an infinity (CLI::Range lets a NaN through: every comparison
+// with it is false) or a value outside [lo, hi] is refused before anything runs; CLI11 prefixes
+// the option's name, main() exits 2.
+inline CLI::Validator FiniteRange(double lo, double hi, const std::string& unit = "") {
+  return CLI::Validator(
+      [lo, hi, unit](std::string& text) -> std::string {
+        try {
+          ParseChecked(text, lo, hi, "value", unit);
+        } catch (const NumberRangeError& e) {
+          return e.what();
+        }
+        return {};
+      },
+      "FINITE in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
 
 struct VideoArgs {
   std::string video, camera = "track";
@@ -23,7 +43,7 @@ inline void AddVideoOptions(CLI::App* cmd, VideoArgs* v) {
   cmd->add_option("--video", v->video, "MP4 to record (H.264, yuv420p)");
   cmd->add_option("--fps", v->fps, "video frames per simulated second")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 240.0));
+      ->check(FiniteRange(1.0, 240.0, "frames/s"));
   cmd->add_option("--width", v->width, "video width (even)")
       ->capture_default_str()
       ->check(CLI::Range(16, 4096));
@@ -68,6 +88,36 @@ inline std::optional<sim::RecorderOptions> RecorderFromArgs(const VideoArgs& v,
   rec.camera = sim::CameraSpec::Parse(v.camera);
   RequireCamera(sim::LoadModel(world).get(), rec.camera, world);
   return rec;
+}
+
+// Disturbance and state-estimation options of `hmp execute` and `hmp bench-controllers`.
+struct RunConditionArgs {
+  std::string perturb = "pose,friction,gain";
+  std::string estimator = "truth";
+  double sensor_noise = 1.0;
+};
+
+inline void AddRunConditionOptions(CLI::App* cmd, RunConditionArgs* r) {
+  cmd->add_option("--perturb", r->perturb,
+                  "seeded perturbation classes, comma-separated (none, pose, friction, gain, mass, "
+                  "latency1, latency2, push50, push100, push150; sim/disturbance.h)")
+      ->capture_default_str();
+  cmd->add_option("--estimator", r->estimator,
+                  "torso state the controllers see: truth (the simulator's) or imu (IMU + leg "
+                  "odometry, sim/state_estimator.h)")
+      ->check(CLI::IsMember({"truth", "imu"}))
+      ->capture_default_str();
+  cmd->add_option("--sensor-noise", r->sensor_noise,
+                  "IMU noise and bias scale (models/README.md, IMU model); with --estimator imu")
+      ->check(FiniteRange(0.0, 100.0))
+      ->capture_default_str();
+}
+
+inline sim::EstimatorOptions EstimatorFromArgs(const RunConditionArgs& r) {
+  sim::EstimatorOptions e;
+  e.kind = sim::ParseEstimatorKind(r.estimator);
+  e.noise_scale = r.sensor_noise;
+  return e;
 }
 
 // Writes metrics to `path` (if given) and stdout.
