@@ -46,9 +46,10 @@ struct FrameCounts {
 // seconds, and counts the robot's pixels in each (and, for comparison, from the default tracking
 // camera).
 FrameCounts RunAndCount(const std::string& world, const planner::HybridPath& path, double period,
-                        ExecuteResult* result) {
+                        ExecuteResult* result, bool pin_latch = false) {
   FrameCounts counts;
   ExecuteOptions o;
+  o.latch.hook_shape = !pin_latch;
   o.world = test::SourcePath(world);
   o.path = path;
   o.source_dir = test::SourcePath("");
@@ -95,6 +96,8 @@ void ExpectVisibleInEveryFrame(const FrameCounts& c, const std::string& what) {
 struct Fixture {
   const char* path;
   const char* world;
+  // The declared pin latch: the ladder controller does not climb on hooks yet (execute_test.cc).
+  bool pin_latch = false;
 };
 
 class FollowCameraFixtures : public ::testing::TestWithParam<Fixture> {};
@@ -103,14 +106,14 @@ TEST_P(FollowCameraFixtures, RobotVisibleInEverySampledFrame) {
   const Fixture& f = GetParam();
   const planner::HybridPath path = planner::LoadPathFile(test::SourcePath(f.path));
   ExecuteResult r;
-  const FrameCounts c = RunAndCount(f.world, path, 4.0, &r);
+  const FrameCounts c = RunAndCount(f.world, path, 4.0, &r, f.pin_latch);
   EXPECT_TRUE(r.success) << r.reason << ": " << r.message;
   ExpectVisibleInEveryFrame(c, f.path);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Fixtures, FollowCameraFixtures,
-    ::testing::Values(Fixture{"tests/data/paths/ladder_climb.json", "worlds/ladder.xml"},
+    ::testing::Values(Fixture{"tests/data/paths/ladder_climb.json", "worlds/ladder.xml", true},
                       Fixture{"tests/data/paths/stairs_up.json", "worlds/stairs.xml"},
                       Fixture{"tests/data/paths/crawl_2m.json", "worlds/crawl.xml"}),
     [](const ::testing::TestParamInfo<Fixture>& info) {
