@@ -17,6 +17,7 @@
 #include "sim/execute_run.h"
 #include "sim/mujoco_model.h"
 #include "sim/plan_query.h"
+#include "sim/summary_stats.h"
 
 namespace hmp::sim {
 namespace {
@@ -34,23 +35,6 @@ nlohmann::json StartJson(const PlanStart& s) {
           {"y", s.y},
           {"yaw", s.yaw},
           {"crawl_zone", s.crawl_zone.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.crawl_zone)}};
-}
-
-double Percentile(std::vector<double> v, double p) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const double idx = p * (v.size() - 1);
-  const size_t lo = static_cast<size_t>(std::floor(idx)), hi = static_cast<size_t>(std::ceil(idx));
-  return v[lo] + (v[hi] - v[lo]) * (idx - lo);
-}
-
-nlohmann::json Stats(const std::vector<double>& v) {
-  if (v.empty()) return {{"n", 0}};
-  return {{"n", v.size()},
-          {"median", Percentile(v, 0.5)},
-          {"p95", Percentile(v, 0.95)},
-          {"mean", std::accumulate(v.begin(), v.end(), 0.0) / v.size()},
-          {"max", *std::max_element(v.begin(), v.end())}};
 }
 
 bool IsInt(const nlohmann::json& r, const char* key) {
@@ -354,11 +338,11 @@ nlohmann::json Table1Summary(const std::vector<nlohmann::json>& records) {
                    {"track_rate", rate(tracked, planned)},  // of the planned, as the paper
                    {"execution_rate", rate(ok, executed)},  // of the executed
                    {"overall_rate", rate(ok, n)},
-                   {"planning_time", Stats(plan_t)},
-                   {"track_time", Stats(track_t)},
-                   {"total_planning_time_success", Stats(total_t)},
-                   {"sim_time", Stats(sim_t)},
-                   {"wall_time", Stats(wall_t)},
+                   {"planning_time", SummaryStats(plan_t)},
+                   {"track_time", SummaryStats(track_t)},
+                   {"total_planning_time_success", SummaryStats(total_t)},
+                   {"sim_time", SummaryStats(sim_t)},
+                   {"wall_time", SummaryStats(wall_t)},
                    {"failures", causes}};
   }
   return {{"runs", records.size()}, {"per_goal", per_goal}};

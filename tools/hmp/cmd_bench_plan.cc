@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "sim/summary_stats.h"
 #include "planner/adaptive/adaptive_planner.h"
 #include "sim/mujoco_model.h"
 #include "sim/plan_query.h"
@@ -50,24 +51,6 @@ struct Job {
   Start start;
   std::string goal;
 };
-
-double Percentile(std::vector<double> v, double p) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const double idx = p * (v.size() - 1);
-  const size_t lo = static_cast<size_t>(std::floor(idx)), hi = static_cast<size_t>(std::ceil(idx));
-  return v[lo] + (v[hi] - v[lo]) * (idx - lo);
-}
-
-nlohmann::json Stats(const std::vector<double>& v) {
-  if (v.empty()) return {{"n", 0}};
-  const double mean = std::accumulate(v.begin(), v.end(), 0.0) / v.size();
-  return {{"n", v.size()},
-          {"median", Percentile(v, 0.5)},
-          {"p95", Percentile(v, 0.95)},
-          {"mean", mean},
-          {"max", *std::max_element(v.begin(), v.end())}};
-}
 
 }  // namespace
 
@@ -265,10 +248,10 @@ Command AddBenchPlanCommand(CLI::App& app) {
                      {"success", ok_times.size()},
                      {"success_rate", rs.empty() ? 0.0 : double(ok_times.size()) / rs.size()},
                      {"statuses", statuses},
-                     {"planning_time_all", Stats(times)},
-                     {"planning_time_success", Stats(ok_times)},
-                     {"cpu_time_all", Stats(cpu)},
-                     {"expansions", Stats(expansions)},
+                     {"planning_time_all", sim::SummaryStats(times)},
+                     {"planning_time_success", sim::SummaryStats(ok_times)},
+                     {"cpu_time_all", sim::SummaryStats(cpu)},
+                     {"expansions", sim::SummaryStats(expansions)},
                      {"failures", failures}};
     }
     summary["per_goal"] = per_goal;
