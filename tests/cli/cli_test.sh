@@ -2,12 +2,8 @@
 # Bad input to the CLI: a message on stderr naming the problem, exit code 2, no crash.
 set -u
 HERE=$(cd "$(dirname "$0")" && pwd)
-HMP=$1
-SRC=$2
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
 
-source "$HERE/expect.sh"
+source "$HERE/expect.sh" "$@"
 
 printf '<mujoco><worldbody><geom type="box" size="1 1"</worldbody></mujoco>' >"$TMP/malformed.xml"
 printf 'not: [valid' >"$TMP/bad.yaml"

@@ -9,13 +9,9 @@
 # Usage: determinism_resume_test.sh HMP_BINARY SOURCE_DIR
 set -u
 HERE=$(cd "$(dirname "$0")" && pwd)
-HMP=$1
-SRC=$2
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-cd "$SRC" || exit 2
 
-source "$HERE/expect.sh"
+source "$HERE/expect.sh" "$@"
+cd "$SRC" || exit 2
 
 check() {  # check description command...: the command succeeds
   local what=$1

@@ -3,13 +3,9 @@
 # exit code 2, nothing simulated; a run in which the robot falls: exit code 1. Usage: execute_cli_test.sh HMP_BINARY SOURCE_DIR
 set -u
 HERE=$(cd "$(dirname "$0")" && pwd)
-HMP=$1
-SRC=$2
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-cd "$SRC" || exit 2
 
-source "$HERE/expect.sh"
+source "$HERE/expect.sh" "$@"
+cd "$SRC" || exit 2
 
 FIX=tests/data/paths/stand_crawl_stand.json
 printf '{"format": "hmp.hybrid_path", "version": 1, "segments": [{"representation": "swim", "executable": true, "waypoints": [{}]}]}' >"$TMP/unknown.json"

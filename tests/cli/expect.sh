@@ -1,4 +1,12 @@
-# Sourced by the CLI test scripts. Needs HMP, TMP; counts into `failures` and `checks`.
+# Sourced by the CLI test scripts: `source expect.sh HMP_BINARY SOURCE_DIR` sets HMP and SRC and
+# makes a scratch folder TMP, removed at exit; `source expect.sh` alone (tests/slurm) keeps the
+# caller's. Counts into `failures` and `checks`.
+if (($# >= 2)); then
+  HMP=$1
+  SRC=$2
+  TMP=$(mktemp -d)
+  trap 'rm -rf "$TMP"' EXIT
+fi
 failures=0
 checks=0
 

@@ -6,13 +6,9 @@
 # Table-driven: one row per case. Usage: numeric_input_test.sh HMP_BINARY SOURCE_DIR
 set -u
 HERE=$(cd "$(dirname "$0")" && pwd)
-HMP=$1
-SRC=$2
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-cd "$SRC" || exit 2
 
-source "$HERE/expect.sh"
+source "$HERE/expect.sh" "$@"
+cd "$SRC" || exit 2
 
 W=worlds/facility.xml
 F=worlds/flat.xml

@@ -5,12 +5,8 @@
 # Usage: table1_test.sh HMP_BINARY SOURCE_DIR
 set -u
 HERE=$(cd "$(dirname "$0")" && pwd)
-HMP=$1
-SRC=$2
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
+source "$HERE/expect.sh" "$@"
 cd "$SRC" || exit 2
-source "$HERE/expect.sh"
 
 check() {
   local what=$1
