@@ -140,22 +140,23 @@ TEST(FollowCamera, PlannedFacilityGoalMidRobotVisible) {
   ExpectVisibleInEveryFrame(c, "facility goal_mid");
 }
 
+// A floor, `geoms` (the world's obstacles) and a torso-like free body at 1 m, lit from `light_z`.
+std::string TorsoWorld(double light_z, const std::string& geoms) {
+  return "<mujoco><worldbody><light pos=\"0 0 " + std::to_string(light_z) +
+         "\" dir=\"0 0 -1\" directional=\"true\"/>"
+         "<geom name=\"floor\" type=\"plane\" size=\"20 20 0.1\" rgba=\"0.5 0.5 0.5 1\"/>" +
+         geoms +
+         "<body name=\"torso\" pos=\"0 0 1.0\"><freejoint/>"
+         "<geom type=\"box\" size=\"0.15 0.2 0.3\" rgba=\"0.9 0.9 0.9 1\"/>"
+         "<geom type=\"sphere\" pos=\"0 0 0.45\" size=\"0.12\" rgba=\"0.3 0.3 0.3 1\"/>"
+         "</body></worldbody></mujoco>";
+}
+
 // A wall where the preferred view would be: the camera moves round and still sees the robot.
 TEST(FollowCamera, MovesRoundAWallThatBlocksThePreferredView) {
-  const std::string xml = R"(
-<mujoco>
-  <worldbody>
-    <light pos="0 0 6" dir="0 0 -1" directional="true"/>
-    <geom name="floor" type="plane" size="20 20 0.1" rgba="0.5 0.5 0.5 1"/>
+  const std::string xml = TorsoWorld(6.0, R"(
     <geom name="wall" type="box" pos="-1.6 -1.3 1.2" size="0.2 0.9 1.6" euler="0 0 40"
-          rgba="0.6 0.3 0.2 1"/>
-    <body name="torso" pos="0 0 1.0">
-      <freejoint/>
-      <geom type="box" size="0.15 0.2 0.3" rgba="0.9 0.9 0.9 1"/>
-      <geom type="sphere" pos="0 0 0.45" size="0.12" rgba="0.3 0.3 0.3 1"/>
-    </body>
-  </worldbody>
-</mujoco>)";
+          rgba="0.6 0.3 0.2 1"/>)");
   const testing::Model model = testing::LoadModelFromXmlString(xml);
   testing::Data data(mj_makeData(model.get()));
   mj_forward(model.get(), data.get());
@@ -184,23 +185,12 @@ TEST(FollowCamera, MovesRoundAWallThatBlocksThePreferredView) {
 // A closed room smaller than the preferred distance: no direction is free at 3.5 m, so the camera
 // is pulled in, inside the room, and still sees the robot.
 TEST(FollowCamera, PulledInInsideARoom) {
-  const std::string xml = R"(
-<mujoco>
-  <worldbody>
-    <light pos="0 0 2" dir="0 0 -1" directional="true"/>
-    <geom name="floor" type="plane" size="20 20 0.1" rgba="0.5 0.5 0.5 1"/>
+  const std::string xml = TorsoWorld(2.0, R"(
     <geom name="north" type="box" pos="0 1.6 1.5" size="1.8 0.1 1.5" rgba="0.6 0.3 0.2 1"/>
     <geom name="south" type="box" pos="0 -1.6 1.5" size="1.8 0.1 1.5" rgba="0.6 0.3 0.2 1"/>
     <geom name="east" type="box" pos="1.6 0 1.5" size="0.1 1.8 1.5" rgba="0.6 0.3 0.2 1"/>
     <geom name="west" type="box" pos="-1.6 0 1.5" size="0.1 1.8 1.5" rgba="0.6 0.3 0.2 1"/>
-    <geom name="ceiling" type="box" pos="0 0 3.1" size="1.8 1.8 0.1" rgba="0.6 0.6 0.6 1"/>
-    <body name="torso" pos="0 0 1.0">
-      <freejoint/>
-      <geom type="box" size="0.15 0.2 0.3" rgba="0.9 0.9 0.9 1"/>
-      <geom type="sphere" pos="0 0 0.45" size="0.12" rgba="0.3 0.3 0.3 1"/>
-    </body>
-  </worldbody>
-</mujoco>)";
+    <geom name="ceiling" type="box" pos="0 0 3.1" size="1.8 1.8 0.1" rgba="0.6 0.6 0.6 1"/>)");
   const testing::Model model = testing::LoadModelFromXmlString(xml);
   testing::Data data(mj_makeData(model.get()));
   mj_forward(model.get(), data.get());
