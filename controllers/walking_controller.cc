@@ -290,12 +290,10 @@ bool WalkingController::QueueFinalCorrection() {
     FootstepWaypoint w = last_;
     w.pivot = f == 0 ? planner::Foot::kRight : planner::Foot::kLeft;  // the other foot stays
     FootPose& aim = f == 0 ? w.left : w.right;
-    const Eigen::Vector3d lead = gait::ClampAbs(
-        Eigen::Vector3d(landing_error_[f]), 2.0 * config_.final_correction_distance);
-    aim.x -= lead.x();
-    aim.y -= lead.y();
-    aim.yaw -= std::clamp(landing_error_[f].z(), -2.0 * config_.final_correction_yaw,
-                          2.0 * config_.final_correction_yaw);
+    const Eigen::Vector3d& e = landing_error_[f];
+    aim.x -= gait::ClampAbs(e.x(), 2.0 * config_.final_correction_distance);
+    aim.y -= gait::ClampAbs(e.y(), 2.0 * config_.final_correction_distance);
+    aim.yaw -= gait::ClampAbs(e.z(), 2.0 * config_.final_correction_yaw);
     queue_.push_back(w);
     allowed_time_ +=
         config_.shift_time + config_.hold_time + config_.swing_time + config_.land_time;
