@@ -529,8 +529,10 @@ std::optional<LadderMotion> LadderMounting::Mount(const Isometry3d& left, const 
   if (!start) return fail("no stand posture at the ladder's foot: " + problem);
   // The hand rung: phase 1's, else higher ones up to `hands_above_feet` over the feet's rung
   // (a low rung close in front of the body has the elbows against the torso).
+  // `ladder` outlives the loop: `candidates` points into it.
+  const std::vector<Bar> ladder = LadderOf(world_, *hand_rung);
   std::vector<const Bar*> candidates;
-  for (const Bar& r : LadderOf(world_, *hand_rung)) {
+  for (const Bar& r : ladder) {
     if (r.Midpoint().z() >= hand_rung->Midpoint().z() - 1e-6 &&
         r.Midpoint().z() <= foot_rung->Midpoint().z() + options_.hands_above_feet + 1e-6) {
       candidates.push_back(&r);
