@@ -6,6 +6,8 @@
 #include <optional>
 #include <sstream>
 
+#include <spdlog/spdlog.h>
+
 #include "planner/fullbody/fullbody_validity.h"
 #include "planner/fullbody/kneeling.h"
 #include "planner/fullbody/ladder_mounting.h"
@@ -240,6 +242,7 @@ class Tracker {
         if (v.ok) return m;
         why = v.message;
       }
+      spdlog::debug("{}: candidate {}: {}", what, result->candidates_tried, why);
       if (first_problem.empty()) first_problem = why;
     }
     Fail(result, TrackingStatus::kFailed,
@@ -252,8 +255,11 @@ class Tracker {
                                    const std::vector<FootstepWaypoint>& steps,
                                    const std::string& where, TrackingResult* result) {
     std::string why;
-    std::optional<BodyPose> standing =
-        StandPostureAt(body_, SolePose(from.left), SolePose(from.right), &why);
+    // After a dismount the robot stands as the dismount left it (the hands in their carrying
+    // posture, clear of the rails it walks out between), not in the stand posture.
+    std::optional<BodyPose> standing = std::move(dismounted_);
+    dismounted_.reset();
+    if (!standing) standing = StandPostureAt(body_, SolePose(from.left), SolePose(from.right), &why);
     if (!standing) {
       Fail(result, TrackingStatus::kFailed,
            where + ": no stand posture at the stance before the steps: " + why);
@@ -493,6 +499,8 @@ class Tracker {
     result->path.AppendWaypoints(off->grasps, true);
     ++result->motions;
     ladder_holding_.reset();
+    const LadderGrasp& last = off->grasps.back();
+    dismounted_ = ladder_.PoseFor(last, ladder_.TorsoPoseFor(last));
     return true;
   }
 
@@ -501,6 +509,7 @@ class Tracker {
   FullBodyValidity validity_;
   LadderMounting ladder_;
   std::optional<LadderGrasp> ladder_holding_;
+  std::optional<BodyPose> dismounted_;  // the pose a dismount ended in, until the next steps
   TrackingOptions options_;
   std::chrono::steady_clock::time_point start_;
 };
