@@ -72,24 +72,8 @@ const char* ToString(ActionKind kind) {
 
 namespace {
 
-// Radius of a sphere about the geometry's centre that holds it.
-double BoundingRadius(const CollisionGeometry& g) {
-  switch (g.type) {
-    case GeometryType::kBox:
-      return 0.5 * g.size.norm();
-    case GeometryType::kSphere:
-      return g.size.x();
-    case GeometryType::kCylinder:
-      return std::hypot(g.size.x(), 0.5 * g.size.y());
-    case GeometryType::kCapsule:
-      return g.size.x() + 0.5 * g.size.y();
-  }
-  return 0.0;
-}
-
 // The nominal kneel at the origin facing +x, floor z = 0: per 0.25 m height band, the horizontal
-// bounds of every collision geometry's bounding sphere over the motion's waypoints and the
-// midpoints between them.
+// bounds of every collision geometry over the motion's waypoints and the midpoints between them.
 std::vector<RobotGeometry::SweepBand> KneelSweep(const RobotModel& robot, double separation) {
   WholeBody body(robot);
   const Eigen::Vector2d side(0.0, 0.5 * separation);
@@ -103,10 +87,15 @@ std::vector<RobotGeometry::SweepBand> KneelSweep(const RobotModel& robot, double
   auto add = [&](const Eigen::Isometry3d& root, const JointVector& q) {
     ForwardKinematics(robot, root, q, &fk);
     for (const CollisionGeometry& g : robot.geometries()) {
-      const Eigen::Vector3d c = (fk.link_pose[g.link] * g.pose).translation();
-      const double r = BoundingRadius(g);
-      for (int b = std::max(0, static_cast<int>((c.z() - r) / kBand));
-           b <= static_cast<int>((c.z() + r) / kBand); ++b) {
+      // The geometry's axis-aligned bounds, in every band they reach (a bounding sphere made a
+      // hand's sole plate 0.14 m wide each way, and the sweep 5 cm wider than the robot).
+      Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+      for (const Eigen::Vector3d& p : ExtremePoints(g, fk.link_pose[g.link] * g.pose)) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      for (int b = std::max(0, static_cast<int>(lo.z() / kBand));
+           b <= static_cast<int>(hi.z() / kBand); ++b) {
         while (static_cast<int>(bands.size()) <= b) {
           RobotGeometry::SweepBand band;
           band.z_lo = kBand * bands.size();
@@ -115,8 +104,8 @@ std::vector<RobotGeometry::SweepBand> KneelSweep(const RobotModel& robot, double
           band.hi = -band.lo;
           bands.push_back(band);
         }
-        bands[b].lo = bands[b].lo.cwiseMin(c.head<2>() - Eigen::Vector2d::Constant(r));
-        bands[b].hi = bands[b].hi.cwiseMax(c.head<2>() + Eigen::Vector2d::Constant(r));
+        bands[b].lo = bands[b].lo.cwiseMin(lo.head<2>());
+        bands[b].hi = bands[b].hi.cwiseMax(hi.head<2>());
       }
     }
   };
@@ -203,8 +192,11 @@ RobotGeometry RobotGeometry::FromRobot(const RobotModel& robot) {
   // creep gait carries each limb and the body beyond the keyframe's pose. sim/clearance_monitor
   // measured the crawling sweep about the COM (`clearance.sweep.crawling`, crawl_2m and
   // stand_crawl_stand): arms 0.61 m ahead and 0.45 m to either side, legs 0.54 m behind, that is
-  // 0.17, 0.19 and 0.22 m beyond these link origins; the margins below add 3 cm to those.
-  const Eigen::Vector2d behind_and_right(0.25, 0.22), ahead_and_left(0.20, 0.22);
+  // 0.17, 0.19 and 0.22 m beyond these link origins; the margins below add 3 cm to those. On
+  // planned paths (Table I goal_mid runs, which turn while crawling) the left arm swings out
+  // further: 0.54 m to the left (0.46 m to the right), so the left margin is 0.30 m; with 0.22 m
+  // a start 0.5 m from a wall crawled with its shoulder 3 mm from it.
+  const Eigen::Vector2d behind_and_right(0.25, 0.22), ahead_and_left(0.20, 0.30);
   g.crawl_box_min = lo - behind_and_right;
   g.crawl_box_max = hi + ahead_and_left;
   g.crawl_box_top = std::max(top + 0.15, 0.8);
