@@ -61,7 +61,20 @@ std::vector<KneelParameters> KneelCandidates() {
 }
 
 std::vector<SteppingParameters> SteppingCandidates() {
-  std::vector<SteppingParameters> out;
+  std::vector<SteppingParameters> out, carried;
+  // The hands carried in front of the chest, after the hanging arms' variants.
+  for (double side : {0.17, 0.12}) {
+    for (double clearance : {0.06, 0.09, 0.12}) {
+      for (double lean : {0.25, 0.15, 0.35}) {
+        SteppingParameters p;
+        p.clearance = clearance;
+        p.lean = lean;
+        p.carry_arms = true;
+        p.carry_side = side;
+        carried.push_back(p);
+      }
+    }
+  }
   for (double arm_out : {0.0, 0.2}) {
     for (double arm_back : {0.0, 0.3}) {
       for (double clearance : {0.06, 0.09, 0.12}) {
@@ -76,6 +89,7 @@ std::vector<SteppingParameters> SteppingCandidates() {
       }
     }
   }
+  out.insert(out.end(), carried.begin(), carried.end());
   return out;
 }
 

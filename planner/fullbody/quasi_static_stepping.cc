@@ -4,11 +4,17 @@
 #include <cmath>
 #include <tuple>
 
+#include "planner/kinematics/inverse_kinematics.h"
+
 namespace hmp::planner {
 
 using Eigen::Isometry3d;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
+
+namespace {
+constexpr double kSwingForward = 0.6;  // rad of shoulder pitch, on the way to carrying
+}  // namespace
 
 QuasiStaticStepper::QuasiStaticStepper(WholeBody& body, const BodyPose& start,
                                        const Isometry3d& left, const Isometry3d& right,
@@ -21,9 +27,37 @@ QuasiStaticStepper::QuasiStaticStepper(WholeBody& body, const BodyPose& start,
     pose_.q[base + 1] += arm == Limb::kLeftArm ? p_.arm_out : -p_.arm_out;
     pose_.q[base + 2] += p_.arm_back;
   }
+  if (p_.carry_arms) CarryArms();
+}
+
+// The arms swung forward first (straight into the carrying posture, a hanging arm's plate crossed
+// the thigh beside it; rolled out, it met a stair post), then into the carrying posture; the body
+// stands still meanwhile.
+void QuasiStaticStepper::CarryArms() {
+  for (Limb arm : {Limb::kLeftArm, Limb::kRightArm}) {
+    pose_.q[LimbIndex(arm) * kJointsPerLimb + 2] -= kSwingForward;
+  }
+  motion_.Add(pose_, LimbContacts::Feet(), p_.shift_time);
+  for (Limb arm : {Limb::kLeftArm, Limb::kRightArm}) {
+    const double side = arm == Limb::kLeftArm ? 1.0 : -1.0;
+    Isometry3d hook = Isometry3d::Identity();  // level, facing forward
+    hook.translation() = Vector3d(p_.carry_forward, side * p_.carry_side, p_.carry_up);
+    const IkResult ik =
+        SolveLimbPose(body_.model(), arm, hook, LimbSegment(pose_.q, arm), {}, EndFrame::kHook);
+    if (!ik.ok()) {
+      no_carry_ = "carrying posture: " + ik.message;
+      return;
+    }
+    LimbSegment(pose_.q, arm) = ik.q;
+  }
+  motion_.Add(pose_, LimbContacts::Feet(), p_.shift_time);
 }
 
 bool QuasiStaticStepper::Step(int leg, const Isometry3d& target) {
+  if (!no_carry_.empty()) {
+    failure_ = no_carry_;
+    return false;
+  }
   const int stance = 1 - leg;
   const Isometry3d from = feet_[leg];
   const double top = std::max(from.translation().z(), target.translation().z()) + p_.clearance;
@@ -54,6 +88,13 @@ bool QuasiStaticStepper::Settle() {
   if (!stand) {
     failure_ = "stand posture: " + failure_;
     return false;
+  }
+  if (p_.carry_arms) {  // down the way the arms came up: swung forward, then hanging
+    pose_ = *stand;
+    for (Limb arm : {Limb::kLeftArm, Limb::kRightArm}) {
+      pose_.q[LimbIndex(arm) * kJointsPerLimb + 2] -= kSwingForward;
+    }
+    motion_.Add(pose_, LimbContacts::Feet(), p_.settle_time);
   }
   pose_ = *stand;
   motion_.Add(pose_, LimbContacts::Feet(), p_.settle_time);

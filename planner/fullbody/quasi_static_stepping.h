@@ -26,6 +26,12 @@ struct SteppingParameters {
   // (rad), so that a thigh lifted onto a high tread clears the hanging hand.
   double arm_back = 0.0;
   double arm_out = 0.0;
+  // Instead, the hands carried in front of the chest (hook site in the torso frame: forward, to
+  // the side, up; the dismount's carrying posture): clear of the thighs a high step lifts, and
+  // inside the shoulders, clear of handrails and posts beside the stairs. 0.45 m forward keeps the
+  // plates 4 cm ahead of the torso shell.
+  bool carry_arms = false;
+  double carry_forward = 0.45, carry_side = 0.17, carry_up = 0.30;
   // Settle() ends in the stand posture (what the walking controller starts from best: walking
   // on from the leaned settle pose, an arm touched the stairs' handrail). Off, it ends leaned with
   // the COM between the feet (the stairs_up fixture: the joint-trajectory controller alone holds
@@ -54,6 +60,7 @@ class QuasiStaticStepper {
   const std::string& failure() const { return failure_; }
 
  private:
+  void CarryArms();
   // One waypoint holding `contacts` once reached (the swing foot has landed after "lower").
   bool Pose(int stance, const Eigen::Isometry3d& swing, const LimbContacts& contacts,
             double duration, const char* what);
@@ -64,6 +71,7 @@ class QuasiStaticStepper {
   BodyPose pose_;
   BodyMotion motion_;
   std::string failure_;
+  std::string no_carry_;  // why the carrying posture has no IK solution (carry_arms)
 };
 
 }  // namespace hmp::planner
