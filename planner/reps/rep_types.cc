@@ -194,9 +194,11 @@ RobotGeometry RobotGeometry::FromRobot(const RobotModel& robot) {
   // stand_crawl_stand): arms 0.61 m ahead and 0.45 m to either side, legs 0.54 m behind, that is
   // 0.17, 0.19 and 0.22 m beyond these link origins; the margins below add 3 cm to those. On
   // planned paths (Table I goal_mid runs, which turn while crawling) the left arm swings out
-  // further: 0.54 m to the left (0.46 m to the right), so the left margin is 0.30 m; with 0.22 m
-  // a start 0.5 m from a wall crawled with its shoulder 3 mm from it.
-  const Eigen::Vector2d behind_and_right(0.25, 0.22), ahead_and_left(0.20, 0.30);
+  // further, 0.54 m to the left of the COM (0.46 m to the right), and the COM drifts off the
+  // planned path: a start 0.5 m from a wall on its right crawled with its shoulder 3 mm from the
+  // wall, 0.497 m right of the plan. The box is checked about the planned COM, so the side
+  // margins hold those: 0.30 m on the left, 0.26 m on the right.
+  const Eigen::Vector2d behind_and_right(0.25, 0.26), ahead_and_left(0.20, 0.30);
   g.crawl_box_min = lo - behind_and_right;
   g.crawl_box_max = hi + ahead_and_left;
   g.crawl_box_top = std::max(top + 0.15, 0.8);
