@@ -524,11 +524,13 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
       break;
   }
 
-  // A hook that was holding and is not latched any more (overload): the climb has failed.
+  // A hook that was holding and is not latched any more (overloaded, or pulled out of its bar's
+  // mouth by a load the hook cannot hold): the climb has failed. The latch's events say which.
   for (int l = 0; l < kNumLimbs; ++l) {
     if (current_.hooked[l] && MovingLimb() != l && !s.latched[l]) {
       return ControllerResult::Failed(reason::kLatchFailed,
-                                      std::string(kLimbNames[l]) + " hook let go (overload)");
+                                      std::string(kLimbNames[l]) +
+                                          " hook let go (overloaded or pulled out of its bar)");
     }
   }
 
