@@ -62,8 +62,10 @@ std::vector<KneelParameters> KneelCandidates() {
 
 std::vector<SteppingParameters> SteppingCandidates() {
   std::vector<SteppingParameters> out, carried;
-  // The hands carried in front of the chest, after the hanging arms' variants.
-  for (double side : {0.17, 0.12}) {
+  // The hands carried in front of the chest, after the hanging arms' variants. Hands close
+  // together keep the elbows in (0.25 m out at 0.12 m, inside the shoulders at 0.27 m; further
+  // apart they stick out further, and further forward the robot tipped over in physics).
+  for (double side : {0.12, 0.08}) {
     for (double clearance : {0.06, 0.09, 0.12}) {
       for (double lean : {0.25, 0.15, 0.35}) {
         SteppingParameters p;
