@@ -61,22 +61,7 @@ std::vector<KneelParameters> KneelCandidates() {
 }
 
 std::vector<SteppingParameters> SteppingCandidates() {
-  std::vector<SteppingParameters> out, carried;
-  // The hands carried in front of the chest, after the hanging arms' variants. Hands close
-  // together keep the elbows in (0.25 m out at 0.12 m, inside the shoulders at 0.27 m; further
-  // apart they stick out further, and further forward the robot tipped over in physics).
-  for (double side : {0.12, 0.08}) {
-    for (double clearance : {0.06, 0.09, 0.12}) {
-      for (double lean : {0.25, 0.15, 0.35}) {
-        SteppingParameters p;
-        p.clearance = clearance;
-        p.lean = lean;
-        p.carry_arms = true;
-        p.carry_side = side;
-        carried.push_back(p);
-      }
-    }
-  }
+  std::vector<SteppingParameters> out;
   for (double arm_out : {0.0, 0.2}) {
     for (double arm_back : {0.0, 0.3}) {
       for (double clearance : {0.06, 0.09, 0.12}) {
@@ -91,7 +76,21 @@ std::vector<SteppingParameters> SteppingCandidates() {
       }
     }
   }
-  out.insert(out.end(), carried.begin(), carried.end());
+  // Then the hands carried in front of the chest. Hands close together keep the elbows in
+  // (0.25 m out at 0.12 m, inside the shoulders at 0.27 m; further apart they stick out further,
+  // and further forward the robot tipped over in physics).
+  for (double side : {0.12, 0.08}) {
+    for (double clearance : {0.06, 0.09, 0.12}) {
+      for (double lean : {0.25, 0.15, 0.35}) {
+        SteppingParameters p;
+        p.clearance = clearance;
+        p.lean = lean;
+        p.carry_arms = true;
+        p.carry_side = side;
+        out.push_back(p);
+      }
+    }
+  }
   return out;
 }
 

@@ -13,7 +13,15 @@ using Eigen::Vector2d;
 using Eigen::Vector3d;
 
 namespace {
-constexpr double kSwingForward = 0.6;  // rad of shoulder pitch, on the way to carrying
+
+// Both shoulders pitched forward (the way between hanging and carrying arms).
+void SwingArmsForward(BodyPose* pose) {
+  constexpr double kSwingForward = 0.6;  // rad
+  for (Limb arm : {Limb::kLeftArm, Limb::kRightArm}) {
+    pose->q[LimbIndex(arm) * kJointsPerLimb + 2] -= kSwingForward;
+  }
+}
+
 }  // namespace
 
 QuasiStaticStepper::QuasiStaticStepper(WholeBody& body, const BodyPose& start,
@@ -34,9 +42,7 @@ QuasiStaticStepper::QuasiStaticStepper(WholeBody& body, const BodyPose& start,
 // the thigh beside it; rolled out, it met a stair post), then into the carrying posture; the body
 // stands still meanwhile.
 void QuasiStaticStepper::CarryArms() {
-  for (Limb arm : {Limb::kLeftArm, Limb::kRightArm}) {
-    pose_.q[LimbIndex(arm) * kJointsPerLimb + 2] -= kSwingForward;
-  }
+  SwingArmsForward(&pose_);
   motion_.Add(pose_, LimbContacts::Feet(), p_.shift_time);
   for (Limb arm : {Limb::kLeftArm, Limb::kRightArm}) {
     const double side = arm == Limb::kLeftArm ? 1.0 : -1.0;
@@ -91,9 +97,7 @@ bool QuasiStaticStepper::Settle() {
   }
   if (p_.carry_arms) {  // down the way the arms came up: swung forward, then hanging
     pose_ = *stand;
-    for (Limb arm : {Limb::kLeftArm, Limb::kRightArm}) {
-      pose_.q[LimbIndex(arm) * kJointsPerLimb + 2] -= kSwingForward;
-    }
+    SwingArmsForward(&pose_);
     motion_.Add(pose_, LimbContacts::Feet(), p_.settle_time);
   }
   pose_ = *stand;

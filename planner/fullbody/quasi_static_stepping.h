@@ -2,7 +2,8 @@
 // Quasi-static full-body stepping (the stair steps of a multi-modal path, and any footstep the
 // walking controller cannot take): per step, shift the COM over the stance sole, lift the swing
 // foot, carry it over, set it down, so that the COM is over the stance sole whenever a foot is in
-// the air. The arms hold their standing posture; the torso faces the feet's mean heading, leaning
+// the air. The arms hold their standing posture (or carry the hands in front of the chest:
+// SteppingParameters::carry_arms); the torso faces the feet's mean heading, leaning
 // forward by `lean`. Root height follows the feet: `height` above the stance sole, but never more
 // than `max_height` above the lower sole (the lower leg's reach). Any heading, any face height.
 
