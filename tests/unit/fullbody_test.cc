@@ -134,6 +134,15 @@ TEST(Kneeling, StandingUpIsTheKneelBackwardsEndingInTheStandPosture) {
   EXPECT_FALSE(up->contacts.back().sole[LimbIndex(Limb::kLeftArm)]);
 }
 
+// The soles `l` / `r` moved 0.3 m ahead along `yaw` and 0.15 m up (one step onto a face).
+std::pair<Isometry3d, Isometry3d> OneStepUp(const Isometry3d& l, const Isometry3d& r, double yaw) {
+  const Vector3d step(0.3 * std::cos(yaw), 0.3 * std::sin(yaw), 0.15);
+  Isometry3d target_l = l, target_r = r;
+  target_l.translation() += step;
+  target_r.translation() += step;
+  return {target_l, target_r};
+}
+
 TEST(QuasiStaticStepping, StepsUpOntoAFaceAtAnyHeading) {
   WholeBody body(Robot());
   const double yaw = 1.0;
@@ -141,10 +150,7 @@ TEST(QuasiStaticStepping, StepsUpOntoAFaceAtAnyHeading) {
   const auto stand = StandPostureAt(body, l, r);
   ASSERT_TRUE(stand);
   QuasiStaticStepper stepper(body, *stand, l, r, SteppingParameters{});
-  const Vector2d ahead(std::cos(yaw), std::sin(yaw));
-  Isometry3d target_l = l, target_r = r;
-  target_l.translation() += Vector3d(0.3 * ahead.x(), 0.3 * ahead.y(), 0.15);
-  target_r.translation() += Vector3d(0.3 * ahead.x(), 0.3 * ahead.y(), 0.15);
+  const auto [target_l, target_r] = OneStepUp(l, r, yaw);
   ASSERT_TRUE(stepper.Step(0, target_l)) << stepper.failure();
   ASSERT_TRUE(stepper.Step(1, target_r)) << stepper.failure();
   ASSERT_TRUE(stepper.Settle()) << stepper.failure();
@@ -175,10 +181,7 @@ TEST(QuasiStaticStepping, CarriesTheHandsInFrontOfTheChestWhileStepping) {
   SteppingParameters p;
   p.carry_arms = true;
   QuasiStaticStepper stepper(body, *stand, l, r, p);
-  const Vector2d ahead(std::cos(yaw), std::sin(yaw));
-  Isometry3d target_l = l, target_r = r;
-  target_l.translation() += Vector3d(0.3 * ahead.x(), 0.3 * ahead.y(), 0.15);
-  target_r.translation() += Vector3d(0.3 * ahead.x(), 0.3 * ahead.y(), 0.15);
+  const auto [target_l, target_r] = OneStepUp(l, r, yaw);
   ASSERT_TRUE(stepper.Step(0, target_l)) << stepper.failure();
   ASSERT_TRUE(stepper.Step(1, target_r)) << stepper.failure();
   ASSERT_TRUE(stepper.Settle()) << stepper.failure();
