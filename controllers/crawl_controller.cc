@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "controllers/config_schema.h"
 #include "controllers/quasi_static_gait.h"
 
 namespace hmp::controllers {
 namespace {
 
 using gait::Blend;
-using gait::ReadIfPresent;
 using gait::Rz;
 using gait::Where;
 using gait::WrapAngle;
@@ -58,33 +58,7 @@ Eigen::AngleAxisd BodyTilt(const Eigen::Matrix3d& r) {
 }  // namespace
 
 CrawlConfig CrawlConfig::FromYamlFile(const std::string& path) {
-  CrawlConfig c;
-  gait::ReadConfigFile(path, "crawl", [&](const YAML::Node& n) {
-    ReadIfPresent(n, "lift_height", &c.lift_height);
-    ReadIfPresent(n, "shift_time", &c.shift_time);
-    ReadIfPresent(n, "swing_time", &c.swing_time);
-    ReadIfPresent(n, "land_time", &c.land_time);
-    ReadIfPresent(n, "body_time", &c.body_time);
-    ReadIfPresent(n, "final_hold_time", &c.final_hold_time);
-    ReadIfPresent(n, "max_cycle_translation", &c.max_cycle_translation);
-    ReadIfPresent(n, "max_cycle_yaw", &c.max_cycle_yaw);
-    ReadIfPresent(n, "com_kp", &c.com_kp);
-    ReadIfPresent(n, "com_ki", &c.com_ki);
-    ReadIfPresent(n, "max_com_correction", &c.max_com_correction);
-    ReadIfPresent(n, "tilt_kp", &c.tilt_kp);
-    ReadIfPresent(n, "max_tilt_correction", &c.max_tilt_correction);
-    ReadIfPresent(n, "sag_feedforward", &c.sag_feedforward);
-    gait::ReadServoGains(n, path, "crawl", &c.servo_kp);
-    ReadIfPresent(n, "max_feedforward", &c.max_feedforward);
-    ReadIfPresent(n, "max_translation", &c.max_translation);
-    ReadIfPresent(n, "max_yaw", &c.max_yaw);
-    ReadIfPresent(n, "max_height_change", &c.max_height_change);
-    ReadIfPresent(n, "start_tolerance", &c.start_tolerance);
-    ReadIfPresent(n, "goal_tolerance", &c.goal_tolerance);
-    ReadIfPresent(n, "timeout_factor", &c.timeout_factor);
-    ReadIfPresent(n, "timeout_margin", &c.timeout_margin);
-  });
-  return c;
+  return LoadConfigFile(path).crawl;
 }
 
 CrawlController::CrawlController(CrawlConfig config, const planner::RobotModel& model)

@@ -35,6 +35,7 @@
 
 #include "controllers/quasi_static_gait.h"
 #include "controllers/segment_controller.h"
+#include "controllers/servo_model.h"
 #include "planner/kinematics/forward_kinematics.h"
 #include "planner/kinematics/robot_model.h"
 
@@ -56,7 +57,7 @@ struct CrawlConfig {
   double tilt_kp = 0.8;               // rad of commanded body counter-rotation per rad of tilt
   double max_tilt_correction = 0.15;  // rad
   bool sag_feedforward = true;
-  std::array<double, 7> servo_kp = {2000, 2500, 2500, 2500, 1500, 1500, 600};  // N m/rad
+  std::array<double, 7> servo_kp = kModelServoKp;  // N m/rad; a file sets servo.kp
   double max_feedforward = 0.25;                                               // rad
   // Reachability (Accept/Append refuse with waypoint_unreachable beyond these).
   double max_translation = 0.15;    // m between consecutive poses
@@ -68,7 +69,8 @@ struct CrawlConfig {
   double timeout_factor = 1.5;
   double timeout_margin = 10.0;  // s
 
-  // Reads the `crawl:` map (or the top level) of a YAML file; missing keys keep the defaults.
+  // The `crawl` section of a config file (controllers/config_schema.h, LoadConfigFile):
+  // missing keys keep their defaults; throws ConfigError naming the file and every bad key.
   static CrawlConfig FromYamlFile(const std::string& path);
 };
 

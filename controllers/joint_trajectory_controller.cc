@@ -1,6 +1,5 @@
 #include "controllers/joint_trajectory_controller.h"
 
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "controllers/config_schema.h"
 #include "controllers/quasi_static_gait.h"
 #include "planner/kinematics/inverse_kinematics.h"
-#include "planner/path/number_check.h"
 
 namespace hmp::controllers {
 namespace {
@@ -44,66 +43,7 @@ bool ArmsFree(const RobotState& s) {
 }  // namespace
 
 JointTrajectoryConfig JointTrajectoryConfig::FromYamlFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("cannot read joint trajectory config " + path + ": " + e.what());
-  }
-  const YAML::Node node = root["joint_trajectory"] ? root["joint_trajectory"] : root;
-  JointTrajectoryConfig c;
-  const std::vector<std::pair<const char*, double*>> fields = {
-      {"velocity_fraction", &c.velocity_fraction},
-      {"min_duration", &c.min_duration},
-      {"error_gain", &c.error_gain},
-      {"integral_gain", &c.integral_gain},
-      {"max_correction", &c.max_correction},
-      {"balance_ankle_kp", &c.balance_ankle_kp},
-      {"balance_ankle_kd", &c.balance_ankle_kd},
-      {"balance_hip_kp", &c.balance_hip_kp},
-      {"balance_hip_kd", &c.balance_hip_kd},
-      {"max_balance_correction", &c.max_balance_correction},
-      {"balance_com_gain", &c.balance_com_gain},
-      {"max_feedforward", &c.max_feedforward},
-      {"max_swing_correction", &c.max_swing_correction},
-      {"swing_release_time", &c.swing_release_time},
-      {"joint_tolerance", &c.joint_tolerance},
-      {"root_position_tolerance", &c.root_position_tolerance},
-      {"root_orientation_tolerance", &c.root_orientation_tolerance},
-      {"settle_velocity", &c.settle_velocity},
-      {"settle_timeout", &c.settle_timeout},
-      {"abort_root_distance", &c.abort_root_distance},
-      {"max_root_step", &c.max_root_step},
-      {"limit_margin", &c.limit_margin}};
-  const std::vector<std::pair<const char*, bool*>> flags = {
-      {"sag_feedforward", &c.sag_feedforward}, {"swing_placement", &c.swing_placement}};
-  if (!node.IsMap()) return c;
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    auto flag =
-        std::find_if(flags.begin(), flags.end(), [&](const auto& f) { return key == f.first; });
-    if (flag != flags.end()) {
-      *flag->second = kv.second.as<bool>();
-      continue;
-    }
-    auto it =
-        std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return key == f.first; });
-    if (it == fields.end()) {
-      if (node == root && root["joint_trajectory"]) continue;
-      // A file with sections for other controllers: only complain inside our own section.
-      if (!root["joint_trajectory"] && kv.second.IsMap()) continue;
-      throw std::runtime_error(path + ": joint_trajectory." + key +
-                               " is not a joint trajectory setting");
-    }
-    try {
-      *it->second = CheckConfigNumber(key, kv.second.as<double>());
-    } catch (const NumberRangeError& e) {
-      throw std::runtime_error(path + ": joint_trajectory." + e.what());
-    } catch (const YAML::Exception&) {
-      throw std::runtime_error(path + ": joint_trajectory." + key + " must be a number");
-    }
-  }
-  return c;
+  return LoadConfigFile(path).joint_trajectory;
 }
 
 double JointTrajectoryController::DurationFor(const JointVector& from, const JointVector& to,
@@ -221,7 +161,6 @@ ControllerResult JointTrajectoryController::Accept(const planner::Segment& segme
   knot_times_.push_back(0.0);
   AddWaypoints(list);
   started_ = false;
-  correction_.setZero();
   swing_correction_.setZero();
   return ControllerResult::Running();
 }
@@ -363,8 +302,7 @@ JointVector JointTrajectoryController::SagFeedforward(const RobotState& s,
     share[1] = 1.0 - share[0];
   }
   const bool single = down[0] != down[1];
-  constexpr double kLegMass = 21.0;  // kg, one limb (models/README.md)
-  const double weight = (model_->total_mass() - (single ? kLegMass : 0.0)) * 9.81;
+  const double weight = (model_->total_mass() - (single ? kLimbMass : 0.0)) * 9.81;
   gait::ServoSag servo;
   servo.kp = config_.servo_kp;
   servo.max_feedforward = config_.max_feedforward;
@@ -395,8 +333,6 @@ ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
   const JointVector q_ref = ReferenceAt(t);
   const JointVector error = q_ref - s.q;
   const double dt = robot.ControlPeriod();
-  correction_ = gait::ClampAbs(JointVector(correction_ + config_.integral_gain * dt * error),
-                               config_.max_correction);
   const JointVector proportional =
       gait::ClampAbs(JointVector(config_.error_gain * error), config_.max_correction);
   // One FK of the planned body per tick, shared by the COM feedback and the sag feedforward.
@@ -413,8 +349,8 @@ ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
   const PlannedBody* body = planned ? &*planned : nullptr;
   const JointVector sag_ff = SagFeedforward(s, sag ? body : nullptr, q_ref);
   const JointVector swing_fix = SwingPlacement(s, swing ? body : nullptr, q_ref, dt);
-  robot.CommandJointPositions(q_ref + correction_ + proportional + BalanceCorrection(s, t, body) +
-                              sag_ff + swing_fix);
+  robot.CommandJointPositions(q_ref + proportional + BalanceCorrection(s, t, body) + sag_ff +
+                              swing_fix);
 
   // The root is checked against the interpolated waypoint roots, never commanded.
   last_root_error_ = (s.torso_position - RootPositionAt(t)).norm();

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "controllers/segment_controller.h"
+#include "controllers/servo_model.h"
 #include "planner/kinematics/forward_kinematics.h"
 #include "planner/kinematics/robot_model.h"
 
@@ -32,15 +33,14 @@ namespace hmp::controllers {
 struct JointTrajectoryConfig {
   double velocity_fraction = 0.5;  // of each joint's velocity limit, at the profile's peak
   double min_duration = 0.4;       // s, per waypoint when none is given
-  // Tracking-error correction: proportional (stiffens the servos by 1 + error_gain against their
-  // gravity sag) and integral. The integral is off by default: on a standing robot it winds up
-  // against the slow whole-body rocking mode about the toes and destabilises it (measured: the
-  // stand -> crawl transition falls with 2/s, tracks with 0).
+  // Tracking-error correction, proportional: stiffens the servos by 1 + error_gain against their
+  // gravity sag. (An integral term was removed: off by default, on a standing robot it wound up
+  // against the slow whole-body rocking mode about the toes; the stand -> crawl transition fell
+  // with 2/s and tracked with 0.)
   // 2.0 (servos three times stiffer against slow errors): stair stepping needs it, the front
   // knee lifting the body onto the next tread sags 0.2 rad at 0.5 (stairs_up: 20/20 seeds at
   // 2.0, 1/6 at 1.0-1.5, 0/4 at 0.5); stand <-> crawl tracks with either.
   double error_gain = 2.0;       // rad of correction per rad of tracking error
-  double integral_gain = 0.0;    // 1/s: correction rate per rad of tracking error
   double max_correction = 0.15;  // rad, clamp on each joint's correction
   // Balance feedback while only the legs support the robot (as the stand controller does): the
   // torso's tilt against the planned root orientation, and its rate, drive ankle and hip pitch and
@@ -62,7 +62,7 @@ struct JointTrajectoryConfig {
   // share of the weight each supporting sole carries (the planned COM between the planned soles,
   // all of it on a single support). Model-based, not the measured contact force, which rings.
   bool sag_feedforward = true;
-  std::array<double, 7> servo_kp = {2000, 2500, 2500, 2500, 1500, 1500, 600};  // N m/rad (MJCF)
+  std::array<double, 7> servo_kp = kModelServoKp;  // N m/rad; a file sets servo.kp
   double max_feedforward = 0.25;                                               // rad per joint
   // Swing-sole placement in the world (needs the robot model): while one leg supports and the
   // other is in the air, the swing leg's joints are re-solved (limb IK) so that its sole reaches
@@ -83,8 +83,8 @@ struct JointTrajectoryConfig {
   double max_root_step = 0.45;        // m, root translation between consecutive waypoints
   double limit_margin = 1e-3;         // rad, joint targets may exceed the range by this much
 
-  // Reads the `joint_trajectory:` section of a YAML file (or its top level when there is none);
-  // missing keys keep their defaults, unknown keys are an error naming the key.
+  // The `joint_trajectory` section of a config file (controllers/config_schema.h, LoadConfigFile):
+  // missing keys keep their defaults; throws ConfigError naming the file and every bad key.
   static JointTrajectoryConfig FromYamlFile(const std::string& path);
 };
 
@@ -158,7 +158,6 @@ class JointTrajectoryController : public SegmentController {
   std::vector<double> knot_times_;  // s since Accept
   double start_time_ = 0.0;
   bool started_ = false;
-  JointVector correction_ = JointVector::Zero();
   JointVector swing_correction_ = JointVector::Zero();
   double last_joint_error_ = 0.0;
   double last_root_error_ = 0.0;

@@ -1,7 +1,6 @@
 #include "controllers/ladder_controller.h"
 
 #include <spdlog/spdlog.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "controllers/config_schema.h"
 #include "controllers/quasi_static_gait.h"
 
 namespace hmp::controllers {
@@ -28,46 +28,7 @@ Eigen::Vector3d Forward(const LadderGrasp& g) {
 }  // namespace
 
 LadderConfig LadderConfig::FromYamlFile(const std::string& path) {
-  LadderConfig c;
-  const std::vector<std::pair<const char*, double*>> fields = {
-      {"release_time", &c.release_time},
-      {"lift_time", &c.lift_time},
-      {"move_time", &c.move_time},
-      {"seat_time", &c.seat_time},
-      {"settle_time", &c.settle_time},
-      {"latch_timeout", &c.latch_timeout},
-      {"torso_time", &c.torso_time},
-      {"torso_speed", &c.torso_speed},
-      {"arm_shift", &c.arm_shift},
-      {"handover_time", &c.handover_time},
-      {"across_rise", &c.across_rise},
-      {"clearance", &c.clearance},
-      {"standoff", &c.standoff},
-      {"torso_back", &c.torso_back},
-      {"torso_up", &c.torso_up},
-      {"reach_tolerance", &c.reach_tolerance},
-      {"max_limb_step", &c.max_limb_step},
-      {"integral_gain", &c.integral_gain},
-      {"max_correction", &c.max_correction},
-      {"hook_gain", &c.hook_gain},
-      {"max_hook_correction", &c.max_hook_correction},
-      {"torso_gain", &c.torso_gain},
-      {"torso_integral_gain", &c.torso_integral_gain},
-      {"torso_damping", &c.torso_damping},
-      {"max_torso_correction", &c.max_torso_correction},
-      {"latch_retries", &c.latch_retries}};
-  // A file without a ladder section is for other controllers only: the defaults stay.
-  gait::ReadConfigSection(path, "ladder", [&](const YAML::Node& node) {
-    for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
-      if (std::none_of(fields.begin(), fields.end(),
-                       [&](const auto& f) { return key == f.first; })) {
-        throw std::runtime_error(path + ": ladder." + key + " is not a ladder controller setting");
-      }
-    }
-    for (const auto& [key, value] : fields) gait::ReadIfPresent(node, key, value);
-  });
-  return c;
+  return LoadConfigFile(path).ladder;
 }
 
 Eigen::Isometry3d LadderController::TorsoPoseFor(const LadderGrasp& grasp) const {
@@ -183,7 +144,6 @@ ControllerResult LadderController::Accept(const planner::Segment& segment,
   seat_offset_.setZero();
   retries_ = 0;
   q_cmd_ = state.q;
-  correction_.setZero();
   waypoint_ = 0;
   PlanMoves(0);
   started_ = false;
@@ -331,16 +291,7 @@ int LadderController::MovingLimb() const {
 
 Eigen::Isometry3d LadderController::TorsoGoal(const Eigen::Isometry3d& now) const {
   const int w = moves_.empty() ? static_cast<int>(grasps_.size()) - 1 : moves_.front().waypoint;
-  Eigen::Isometry3d goal = TorsoTarget(grasps_[w], now);
-  if (moves_.empty() || moves_.front().torso_only || grasps_[w].torso) return goal;
-  const Limb limb = moves_.front().limb;
-  if (limb != Limb::kLeftArm && limb != Limb::kRightArm) return goal;
-  int holding = 0;
-  for (int l = 0; l < kNumLimbs; ++l) holding += current_.hooked[l] ? 1 : 0;
-  if (holding < 2) return goal;
-  const Eigen::Vector3d left = Eigen::Vector3d::UnitZ().cross(Forward(grasps_[w]));
-  goal.translation() += (limb == Limb::kLeftArm ? -1.0 : 1.0) * config_.arm_shift * left;
-  return goal;
+  return TorsoTarget(grasps_[w], now);
 }
 
 void LadderController::StartTorsoMove(const RobotState& s, double now) {
@@ -379,7 +330,6 @@ bool LadderController::RetrySeat(const RobotState& s, double now) {
   if (seat_offset_.norm() > config_.max_hook_correction) {
     seat_offset_ *= config_.max_hook_correction / seat_offset_.norm();
   }
-  hook_correction_.setZero();
   move_from_ = hook;
   StartPhase(Phase::kLift, now);
   return true;
@@ -452,11 +402,9 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
           const Eigen::Vector3d target = grasps_[moves_.front().waypoint].targets[l].position;
           if ((fk_.HookPose(limb).translation() - target).norm() <= config_.reach_tolerance &&
               !s.latched[l]) {
-            hook_correction_.setZero();
-            StartPhase(Phase::kLatch, now);
+                      StartPhase(Phase::kLatch, now);
           } else {
-            hook_correction_.setZero();
-            if (s.latched[l]) robot.RequestRelease(limb);
+                      if (s.latched[l]) robot.RequestRelease(limb);
             StartPhase(Phase::kRelease, now);
           }
         }
@@ -532,22 +480,6 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
     }
   }
 
-  // Task-space feedback on the moving hook while it settles and latches: the servos sag under
-  // the limb's weight, so the hook's measured position (FK of the measured state) is driven onto
-  // its target by integrating the error into the IK target (a free limb: no closed chain).
-  // Off (zero gain): no FK of the measured body for it every tick.
-  if (config_.hook_gain != 0.0 && MovingLimb() >= 0 &&
-      (phase_ == Phase::kSettle || phase_ == Phase::kLatch)) {
-    const Move& mv = moves_.front();
-    gait::MeasureBody(model_, s, &fk_);
-    const Eigen::Vector3d error = grasps_[mv.waypoint].targets[LimbIndex(mv.limb)].position -
-                                  fk_.HookPose(mv.limb).translation();
-    hook_correction_ += config_.hook_gain * robot.ControlPeriod() * error;
-    if (hook_correction_.norm() > config_.max_hook_correction) {
-      hook_correction_ *= config_.max_hook_correction / hook_correction_.norm();
-    }
-  }
-
   // Desired torso pose.
   Eigen::Isometry3d torso = torso_to_;
   if (phase_ == Phase::kTorso) {
@@ -568,7 +500,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
     Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
     if (moving) {
       const auto& g = grasps_[moves_.front().waypoint].targets[l];
-      target.translation() = HookTargetNow(now) + hook_correction_;
+      target.translation() = HookTargetNow(now);
       // The hook turns to its new orientation while it moves (lift to seat), never in a jump.
       double u = 0.0;
       const double tp = now - phase_start_;
@@ -620,11 +552,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
     }
   }
   q_cmd_ = q;
-  const double dt = robot.ControlPeriod();
-  correction_ =
-      gait::ClampAbs(JointVector(correction_ + config_.integral_gain * dt * (q_cmd_ - s.q)),
-                     config_.max_correction);
-  robot.CommandJointPositions(q_cmd_ + correction_);
+  robot.CommandJointPositions(q_cmd_);
   if (spdlog::should_log(spdlog::level::debug) && std::fmod(now, 0.25) < robot.ControlPeriod()) {
     LogTick(s, torso);
   }

@@ -32,10 +32,14 @@
 // measured torso pose error minus damping (one correction for all closed chains); the moving
 // limb reaches from the measured torso while the ladder holds the torso (from the torso pose at
 // the move's start while the robot stands), and hands over to the commanded torso over
-// `handover_time` once it arrives; optionally
-// (`hook_gain`) its measured hook position error is integrated into its target while it settles
-// and latches; a hook that was holding and is no longer latched (overload) fails the segment with
-// latch_failed.
+// `handover_time` once it arrives; a hook that was holding and is no longer latched (overload)
+// fails the segment with latch_failed.
+//
+// Removed knobs (off by default, measured no better, yet they ran code every tick): `arm_shift`
+// (torso sideways before an arm lets go: no better with 0.05-0.15 m), `integral_gain` (joint
+// integrators of the holding limbs: they wind up against each other in the closed chains of the
+// latched limbs, a 2.5 kN hook overload at 2/s; the torso PI below replaces them) and `hook_gain`
+// (task-space integral of the moving hook's error: 2/6 climbs with 3/s against 3/6 without).
 //
 // Success: every target of the last grasp reached (hook site within `reach_tolerance`, by FK of
 // the measured state) and latched where `hooked` says so.
@@ -60,10 +64,6 @@ struct LadderConfig {
   double latch_timeout = 1.5;  // s of latch retries
   double torso_time = 1.5;     // s for a torso shift between limb moves (at least)
   double torso_speed = 0.15;   // m/s, longer torso shifts (stepping off) take longer
-  // m, torso shift sideways towards the other arm before an arm lets go: the body then hangs
-  // under the arm that holds instead of swinging over to it when the other one releases. Off:
-  // measured no better with 0.05-0.15 m.
-  double arm_shift = 0.0;
   // s: a limb that has just arrived (latched) goes over from reaching from the measured torso to
   // holding the commanded one over this time. At once, its joints jumped by the torso feedback's
   // offset (up to 25 cm with the body hanging off one hand), and a latch overloaded.
@@ -78,14 +78,8 @@ struct LadderConfig {
   double torso_up = -0.15;        // m, torso frame above the mean hook target
   double reach_tolerance = 0.03;  // m, hook site to target at the end
   double max_limb_step = 0.75;    // m, one limb's target change between grasps (reach check)
-  // 1/s, servo sag correction of the holding limbs. Off: with three or four hooks latched the
-  // limbs form closed chains, and integrators on every joint wind up against each other into
-  // internal forces (measured: a 2.5 kN hook overload while a leg moved, with 2/s).
-  double integral_gain = 0.0;
-  double max_correction = 0.15;  // rad
-  // Task-space feedback of the moving hook while it settles and latches (1/s, m).
-  // Off by default: measured on 6 seeds, 3/6 climbs completed without it, 2/6 with 3/s.
-  double hook_gain = 0.0;
+  // m, clamp of the move by the measured miss with which a hook that did not latch is seated
+  // again (latch_retries).
   double max_hook_correction = 0.06;
   // Torso feedback through the holding limbs (once two hooks hold): the torso pose they are
   // commanded to is the desired one plus `torso_gain` times the measured pose error plus its
@@ -103,7 +97,7 @@ struct LadderConfig {
   // seated again, up to this many times, before the segment fails with latch_failed.
   double latch_retries = 2;
 
-  // Reads the `ladder:` section of a YAML file (or its top level); missing keys keep defaults.
+  // The `ladder` section of a config file (controllers/config_schema.h, LoadConfigFile).
   static LadderConfig FromYamlFile(const std::string& path);
 };
 
@@ -177,8 +171,6 @@ class LadderController : public SegmentController {
   double handover_start_ = 0.0;
   std::array<int, kNumLimbs> ik_status_{};  // last IK status per limb (debug log)
   JointVector q_cmd_ = JointVector::Zero();
-  JointVector correction_ = JointVector::Zero();
-  Eigen::Vector3d hook_correction_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d seat_offset_ = Eigen::Vector3d::Zero();  // retry: measured miss, added
   int retries_ = 0;
   Eigen::Matrix<double, 6, 1> torso_integral_ = Eigen::Matrix<double, 6, 1>::Zero();

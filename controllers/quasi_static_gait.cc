@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "planner/kinematics/inverse_kinematics.h"
-#include "planner/path/number_check.h"
 
 namespace hmp::controllers::gait {
 namespace {
@@ -148,61 +147,6 @@ ControllerResult JudgeFinalHold(bool done, double held, double error, double hol
         reason::kTrackingError, what + " settled " + std::to_string(error) + " m from " + where);
   }
   return ControllerResult::Running();
-}
-
-namespace {
-
-void ReadConfig(const std::string& path, const std::string& section, bool section_only,
-                const std::function<void(const YAML::Node&)>& read) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("cannot read " + section + " controller config " + path + ": " +
-                             e.what());
-  }
-  if (section_only && !root[section]) return;
-  const YAML::Node n = root[section] ? root[section] : root;
-  try {
-    read(n);
-  } catch (const NumberRangeError& e) {
-    throw std::runtime_error(path + ": " + section + "." + e.what());
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("bad value in " + section + " controller config " + path + ": " +
-                             e.what());
-  }
-}
-
-}  // namespace
-
-void ReadConfigFile(const std::string& path, const std::string& section,
-                    const std::function<void(const YAML::Node&)>& read) {
-  ReadConfig(path, section, /*section_only=*/false, read);
-}
-
-void ReadConfigSection(const std::string& path, const std::string& section,
-                       const std::function<void(const YAML::Node&)>& read) {
-  ReadConfig(path, section, /*section_only=*/true, read);
-}
-
-void ReadIfPresent(const YAML::Node& node, const char* key, double* value) {
-  if (node[key]) *value = CheckConfigNumber(key, node[key].as<double>());
-}
-
-void ReadIfPresent(const YAML::Node& node, const char* key, bool* value) {
-  if (node[key]) *value = node[key].as<bool>();
-}
-
-void ReadServoGains(const YAML::Node& node, const std::string& path, const std::string& section,
-                    std::array<double, kJointsPerLimb>* kp) {
-  if (!node["servo_kp"]) return;
-  const auto values = node["servo_kp"].as<std::vector<double>>();
-  for (const double v : values) CheckConfigNumber("servo_kp", v);
-  if (values.size() != kp->size()) {
-    throw std::runtime_error(path + ": " + section +
-                             ".servo_kp needs 7 values (one per limb joint)");
-  }
-  std::copy(values.begin(), values.end(), kp->begin());
 }
 
 }  // namespace hmp::controllers::gait

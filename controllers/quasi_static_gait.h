@@ -2,18 +2,15 @@
 // What the two quasi-static gaits (walking_controller, crawl_controller) share: the analytic
 // per-limb IK of a commanded torso and sole pose, the measured COM and soles (URDF FK of the
 // measured state), the clamped PI(D) balance correction, the servo-sag feedforward, the swing
-// profile of a sole, the segment checks of Accept and the YAML config reading. Each controller
-// keeps only its own gait logic (phases, targets, reachability).
+// profile of a sole and the segment checks of Accept (config files: controllers/config_schema.h).
+// Each controller keeps only its own gait logic (phases, targets, reachability).
 //
 // Frames: world z up; "torso frame" is the floating base as in planner/kinematics. Lengths in m,
 // angles in rad, forces in N, servo gains in N m/rad.
 
-#include <yaml-cpp/yaml.h>
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
-#include <functional>
 #include <string>
 
 #include "controllers/segment_controller.h"
@@ -170,22 +167,5 @@ ControllerResult CheckSegment(const planner::Segment& segment, const RobotState&
 ControllerResult JudgeFinalHold(bool done, double held, double error, double hold_time,
                                 double tolerance, const std::string& what,
                                 const std::string& where);
-
-// ---- Config files ----
-
-// Loads `path` and calls read(node) on its `section` map (or the top level). Throws
-// std::runtime_error "cannot read <section> controller config <path>: ..." or "bad value in
-// <section> controller config <path>: ...".
-void ReadConfigFile(const std::string& path, const std::string& section,
-                    const std::function<void(const YAML::Node&)>& read);
-// As ReadConfigFile, but a file without a `section` map is for other controllers only: read is
-// not called and the config keeps its defaults.
-void ReadConfigSection(const std::string& path, const std::string& section,
-                       const std::function<void(const YAML::Node&)>& read);
-void ReadIfPresent(const YAML::Node& node, const char* key, double* value);
-void ReadIfPresent(const YAML::Node& node, const char* key, bool* value);
-// `servo_kp`: 7 values, one per limb joint; throws naming `path` and `section` otherwise.
-void ReadServoGains(const YAML::Node& node, const std::string& path, const std::string& section,
-                    std::array<double, kJointsPerLimb>* kp);
 
 }  // namespace hmp::controllers::gait

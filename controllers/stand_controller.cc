@@ -1,44 +1,19 @@
 #include "controllers/stand_controller.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
-#include "planner/path/number_check.h"
+#include "controllers/config_schema.h"
 
 namespace hmp::controllers {
 namespace {
 
 constexpr int kHipRoll = 1, kHipPitch = 2, kAnklePitch = 4, kAnkleRoll = 5;
 
-void ReadIfPresent(const YAML::Node& node, const char* key, double* value) {
-  if (!node[key]) return;
-  try {
-    *value = CheckConfigNumber(key, node[key].as<double>());
-  } catch (const NumberRangeError& e) {
-    throw std::runtime_error(std::string("stand controller config: stand.") + e.what());
-  }
-}
-
 }  // namespace
 
 StandConfig StandConfig::FromYamlFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("cannot read stand controller config " + path + ": " + e.what());
-  }
-  const YAML::Node node = root["stand"] ? root["stand"] : root;
-  StandConfig c;
-  ReadIfPresent(node, "ankle_kp", &c.ankle_kp);
-  ReadIfPresent(node, "ankle_kd", &c.ankle_kd);
-  ReadIfPresent(node, "hip_kp", &c.hip_kp);
-  ReadIfPresent(node, "hip_kd", &c.hip_kd);
-  ReadIfPresent(node, "max_correction", &c.max_correction);
-  return c;
+  return LoadConfigFile(path).stand;
 }
 
 void StandController::SetNominal(const JointVector& nominal) {

@@ -18,7 +18,8 @@ struct StandConfig {
   double hip_kd = 0.04;
   double max_correction = 0.25;  // rad, clamp on each joint's correction
 
-  static StandConfig FromYamlFile(const std::string& path);  // missing keys keep defaults
+  // The `stand` section of a config file (controllers/config_schema.h, LoadConfigFile).
+  static StandConfig FromYamlFile(const std::string& path);
 };
 
 class StandController {

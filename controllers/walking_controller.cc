@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "controllers/config_schema.h"
 #include "controllers/quasi_static_gait.h"
 
 namespace hmp::controllers {
@@ -10,7 +11,6 @@ namespace {
 
 using gait::Blend;
 using gait::HeadingOf;
-using gait::ReadIfPresent;
 using gait::Rot2;
 using gait::Where;
 using gait::WrapAngle;
@@ -19,7 +19,6 @@ using planner::FootstepWaypoint;
 
 constexpr int kHipRoll = 1, kHipPitch = 2, kAnklePitch = 4, kAnkleRoll = 5;
 constexpr std::array<Limb, 2> kLegs = {Limb::kLeftLeg, Limb::kRightLeg};
-constexpr double kLegMass = 21.0;  // kg, one limb (models/mhi_humanoid.xml)
 constexpr double kGravity = 9.81;
 constexpr double kMaxHeightCorrection = 0.04;  // m, clamp of the torso height PI
 
@@ -30,54 +29,7 @@ bool Finite(const FootPose& f) {
 }  // namespace
 
 WalkingConfig WalkingConfig::FromYamlFile(const std::string& path) {
-  WalkingConfig c;
-  gait::ReadConfigFile(path, "walking", [&](const YAML::Node& n) {
-    ReadIfPresent(n, "torso_height", &c.torso_height);
-    ReadIfPresent(n, "lift_height", &c.lift_height);
-    ReadIfPresent(n, "lower_time", &c.lower_time);
-    ReadIfPresent(n, "shift_time", &c.shift_time);
-    ReadIfPresent(n, "hold_time", &c.hold_time);
-    ReadIfPresent(n, "swing_time", &c.swing_time);
-    ReadIfPresent(n, "land_time", &c.land_time);
-    ReadIfPresent(n, "final_time", &c.final_time);
-    ReadIfPresent(n, "final_hold_time", &c.final_hold_time);
-    ReadIfPresent(n, "com_inward_offset", &c.com_inward_offset);
-    ReadIfPresent(n, "com_kp", &c.com_kp);
-    ReadIfPresent(n, "com_ki", &c.com_ki);
-    ReadIfPresent(n, "com_kd", &c.com_kd);
-    ReadIfPresent(n, "max_com_correction", &c.max_com_correction);
-    ReadIfPresent(n, "ankle_kp", &c.ankle_kp);
-    ReadIfPresent(n, "ankle_kd", &c.ankle_kd);
-    ReadIfPresent(n, "hip_kp", &c.hip_kp);
-    ReadIfPresent(n, "hip_kd", &c.hip_kd);
-    ReadIfPresent(n, "max_tilt_correction", &c.max_tilt_correction);
-    ReadIfPresent(n, "sag_feedforward", &c.sag_feedforward);
-    gait::ReadServoGains(n, path, "walking", &c.servo_kp);
-    ReadIfPresent(n, "max_feedforward", &c.max_feedforward);
-    ReadIfPresent(n, "feedforward_scale", &c.feedforward_scale);
-    ReadIfPresent(n, "joint_damping_time", &c.joint_damping_time);
-    ReadIfPresent(n, "nominal_width", &c.nominal_width);
-    ReadIfPresent(n, "max_step_length", &c.max_step_length);
-    ReadIfPresent(n, "min_foot_separation", &c.min_foot_separation);
-    ReadIfPresent(n, "max_foot_separation", &c.max_foot_separation);
-    ReadIfPresent(n, "max_relative_yaw", &c.max_relative_yaw);
-    ReadIfPresent(n, "max_swing_yaw", &c.max_swing_yaw);
-    ReadIfPresent(n, "max_step_height", &c.max_step_height);
-    ReadIfPresent(n, "pivot_tolerance", &c.pivot_tolerance);
-    ReadIfPresent(n, "pivot_yaw_tolerance", &c.pivot_yaw_tolerance);
-    ReadIfPresent(n, "max_reanchor_shift", &c.max_reanchor_shift);
-    ReadIfPresent(n, "max_reanchor_yaw", &c.max_reanchor_yaw);
-    if (n["reanchor_fade_waypoints"]) {
-      c.reanchor_fade_waypoints = n["reanchor_fade_waypoints"].as<int>();
-    }
-    ReadIfPresent(n, "final_correction_distance", &c.final_correction_distance);
-    ReadIfPresent(n, "final_correction_yaw", &c.final_correction_yaw);
-    if (n["max_final_corrections"]) c.max_final_corrections = n["max_final_corrections"].as<int>();
-    ReadIfPresent(n, "goal_tolerance", &c.goal_tolerance);
-    ReadIfPresent(n, "timeout_factor", &c.timeout_factor);
-    ReadIfPresent(n, "timeout_margin", &c.timeout_margin);
-  });
-  return c;
+  return LoadConfigFile(path).walking;
 }
 
 WalkingController::WalkingController(WalkingConfig config, const planner::RobotModel& model)
@@ -505,7 +457,7 @@ JointVector WalkingController::ComputeCommand(const RobotState& s, double dt) {
       share[1] = 1.0 - share[0];
     }
     // The swing leg hangs from its own hip: the stance sole carries the rest.
-    const double weight = (model_.total_mass() - (swing_ >= 0 ? kLegMass : 0.0)) * kGravity;
+    const double weight = (model_.total_mass() - (swing_ >= 0 ? kLimbMass : 0.0)) * kGravity;
     const gait::ServoSag servo{config_.servo_kp, config_.max_feedforward,
                                config_.feedforward_scale};
     for (int i = 0; i < 2; ++i) {

@@ -55,6 +55,7 @@
 
 #include "controllers/quasi_static_gait.h"
 #include "controllers/segment_controller.h"
+#include "controllers/servo_model.h"
 #include "planner/kinematics/forward_kinematics.h"
 #include "planner/kinematics/robot_model.h"
 
@@ -84,7 +85,7 @@ struct WalkingConfig {
   double hip_kd = 0.04;
   double max_tilt_correction = 0.2;  // rad
   bool sag_feedforward = true;       // static load compensation from the planned load share
-  std::array<double, 7> servo_kp = {2000, 2500, 2500, 2500, 1500, 1500, 600};  // N m/rad per joint
+  std::array<double, 7> servo_kp = kModelServoKp;  // N m/rad; a file sets servo.kp
   double max_feedforward = 0.25;  // rad, clamp per joint
   // Fraction of the modelled sag that is fed forward. Over-compensating destabilises the stance
   // (measured: +10% servo-gain error falls, -10% walks), so stay below 1 for gain uncertainty.
@@ -120,8 +121,8 @@ struct WalkingConfig {
   double timeout_factor = 1.5;   // allowed time = factor * planned time + timeout_margin
   double timeout_margin = 10.0;  // s
 
-  // Reads the `walking:` map (or the top level) of a YAML file; missing keys keep the defaults.
-  // Throws std::runtime_error naming the file on a parse error.
+  // The `walking` section of a config file (controllers/config_schema.h, LoadConfigFile):
+  // missing keys keep their defaults; throws ConfigError naming the file and every bad key.
   static WalkingConfig FromYamlFile(const std::string& path);
 };
 

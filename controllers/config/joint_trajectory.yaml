@@ -5,7 +5,6 @@ joint_trajectory:
   velocity_fraction: 0.5       # of each joint's URDF velocity limit, at the min-jerk peak
   min_duration: 0.4            # s per waypoint when the path gives none
   error_gain: 2.0              # proportional correction of the measured tracking error (stairs need 2)
-  integral_gain: 0.0           # 1/s; off: winds up against the rocking mode of a standing robot
   max_correction: 0.15         # rad
   balance_ankle_kp: 0.8        # legs-only support: ankle correction per rad of torso tilt error
   balance_ankle_kd: 0.08

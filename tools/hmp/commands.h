@@ -21,5 +21,7 @@ Command AddBenchPlanCommand(CLI::App& app);
 // Subcommands under an existing one ("bench table1", "bench merge"): each appended as (its app,
 // its callback); main runs a parsed nested command instead of its parent's callback.
 void AddBenchTable1Commands(CLI::App& app, std::vector<std::pair<CLI::App*, Command>>* out);
+// "config dump", "config check" (controllers/config_schema.h).
+void AddConfigCommands(CLI::App& app, std::vector<std::pair<CLI::App*, Command>>* out);
 
 }  // namespace hmp::cli

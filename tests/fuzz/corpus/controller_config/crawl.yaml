@@ -1,5 +1,5 @@
 # Crawling (controllers/crawl_controller.h): statically stable creep on all fours. Missing keys
-# keep the defaults of CrawlConfig.
+# keep the defaults (`hmp config dump` lists every key with its unit, range and meaning).
 crawl:
   lift_height: 0.06           # m, swing clearance
   shift_time: 0.9             # s, COM to the centroid of the next support triangle
@@ -15,8 +15,10 @@ crawl:
   tilt_kp: 0.8
   max_tilt_correction: 0.15   # rad
   sag_feedforward: true
-  servo_kp: [2000, 2500, 2500, 2500, 1500, 1500, 600]  # the model's position-servo gains
   max_feedforward: 0.25
   max_translation: 0.15       # m between poses
   max_yaw: 0.87               # rad between poses (45 deg + margin)
   goal_tolerance: 0.05        # m
+# Shared by walking, crawl and joint_trajectory (controllers/servo_model.h).
+servo:
+  kp: [2000, 2500, 2500, 2500, 1500, 1500, 600]  # N m/rad, the model's position-servo gains

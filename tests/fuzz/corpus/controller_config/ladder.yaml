@@ -8,7 +8,6 @@ ladder:
   latch_timeout: 1.5
   torso_time: 1.5
   torso_speed: 0.15      # m/s, longer torso shifts take longer than torso_time
-  arm_shift: 0.0         # m, torso sideways before an arm lets go; off (measured no better)
   handover_time: 0.5     # s, an arrived limb goes over from the measured to the commanded torso
   across_rise: 0.06      # m, long sideways hook moves go this much higher (over bar ends)
   clearance: 0.06        # hook above the bar while it moves
@@ -17,10 +16,7 @@ ladder:
   torso_up: -0.15        # torso frame above the mean hook target
   reach_tolerance: 0.03
   max_limb_step: 0.75
-  integral_gain: 0.0     # off: integrators in the closed chains of latched limbs wind up
-  max_correction: 0.15
-  hook_gain: 0.0         # 1/s, moving hook error into its target while seating; off (3/6 vs 2/6 climbs)
-  max_hook_correction: 0.06  # m
+  max_hook_correction: 0.06  # m, clamp of a re-seat's move by the measured miss
   torso_gain: 1.0            # torso pose error into the holding limbs' torso command
   torso_integral_gain: 1.0   # 1/s
   torso_damping: 0.2         # s, torso velocity out of it

@@ -1,5 +1,5 @@
 # Walking (controllers/walking_controller.h): quasi-static weight shifting. Missing keys keep the
-# defaults of WalkingConfig.
+# defaults (`hmp config dump` lists every key with its unit, range and meaning).
 walking:
   torso_height: 0.86      # m, torso frame above the soles while walking
   lift_height: 0.05       # m, swing clearance
@@ -21,7 +21,6 @@ walking:
   hip_kd: 0.04
   max_tilt_correction: 0.2
   sag_feedforward: true
-  servo_kp: [2000, 2500, 2500, 2500, 1500, 1500, 600]  # the model's position-servo gains
   max_feedforward: 0.25
   feedforward_scale: 0.8  # fraction of the modelled sag fed forward (over-compensation tips it)
   joint_damping_time: 0.01  # s, extra leg joint damping through the servos
@@ -32,3 +31,6 @@ walking:
   max_reanchor_yaw: 0.1745  # rad (10 deg)
   reanchor_fade_waypoints: 6  # the start correction fades out over this many waypoints
   goal_tolerance: 0.05    # m
+# Shared by walking, crawl and joint_trajectory (controllers/servo_model.h).
+servo:
+  kp: [2000, 2500, 2500, 2500, 1500, 1500, 600]  # N m/rad, the model's position-servo gains
