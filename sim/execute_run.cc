@@ -221,6 +221,7 @@ nlohmann::json ExecuteResult::ToJson() const {
       {"wall_time", wall_time},
       {"realtime_factor", realtime_factor},
       {"max_latch_force", max_latch_force},
+      {"peak_joint_torque", peak_joint_torque},
       {"latch_model", latch_model},
       {"frames", frames},
       {"hold_duration", hold_duration},
@@ -508,6 +509,10 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
       break;
     }
     latch.CheckLoads();
+    for (int a = 0; a < sim.model()->nu; ++a) {  // hmp tune's torque term
+      result.peak_joint_torque =
+          std::max(result.peak_joint_torque, std::abs(sim.data()->actuator_force[a]));
+    }
     if (clearance && sim.time() >= next_clearance_sample) {
       clearance->Sample(sim.data(), mode);
       next_clearance_sample = sim.time() + options.clearance_period;

@@ -101,6 +101,7 @@ struct ExecuteResult {
   double wall_time = 0.0;
   double realtime_factor = 0.0;  // sim time / physics+control wall time (rendering excluded)
   double max_latch_force = 0.0;
+  double peak_joint_torque = 0.0;  // N m, largest |actuator force| of any servo over the run
   std::string latch_model = "hook";  // "hook" or the declared "pin" (sim/hook_latch.h)
   int frames = 0;
   std::vector<controllers::SegmentReport> segments;

@@ -57,3 +57,7 @@ set_tests_properties(cli_bench_table1 PROPERTIES LABELS sim)
 add_test(NAME slurm_table1_array
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_table1_array PROPERTIES LABELS slurm TIMEOUT 1800)
+# hmp tune on tiny budgets (records, best.yaml, sweep grid, resume) and hmp config dump/check.
+add_test(NAME cli_tune
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/tune_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_tune PROPERTIES LABELS sim)
