@@ -352,15 +352,19 @@ ConfigReport CheckConfigFile(const std::string& path) {
     return report;
   }
   const auto& sections = SectionNames();
-  for (const auto& kv : root) {
-    const std::string section = kv.first.as<std::string>();
-    if (std::find(sections.begin(), sections.end(), section) == sections.end()) {
-      report.problems.push_back(path + ": unknown section '" + section +
-                                "' (sections: walking, crawl, ladder, joint_trajectory, stand, "
-                                "servo)");
-      continue;
+  try {  // a key that is not a scalar (a map or list as a key) is a parse problem, not a crash
+    for (const auto& kv : root) {
+      const std::string section = kv.first.as<std::string>();
+      if (std::find(sections.begin(), sections.end(), section) == sections.end()) {
+        report.problems.push_back(path + ": unknown section '" + section +
+                                  "' (sections: walking, crawl, ladder, joint_trajectory, "
+                                  "stand, servo)");
+        continue;
+      }
+      ReadSection(section, kv.second, &report.configs, path, &report.problems);
     }
-    ReadSection(section, kv.second, &report.configs, path, &report.problems);
+  } catch (const YAML::Exception& e) {
+    report.problems.push_back(path + ": " + e.what());
   }
   ShareServoGains(&report.configs);
   return report;

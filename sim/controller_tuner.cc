@@ -78,7 +78,6 @@ class TuneRun {
     SortResumed();
     total_ = options.sweeps.empty() ? options.budget : 0;
     for (const SweepSpec& s : options.sweeps) total_ += s.points;
-    start_ = Clock::now();
   }
 
   const controllers::ControllerConfigSet& base() const { return base_; }
@@ -301,7 +300,6 @@ class TuneRun {
   int total_ = 0;
   int new_count_ = 0;
   double new_wall_ = 0.0;
-  Clock::time_point start_;
   Params best_params_;
   TuneResult result_;
 };

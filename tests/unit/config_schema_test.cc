@@ -101,6 +101,8 @@ TEST(ConfigSchema, UnreadableFilesAndNonMapsAreOneProblem) {
   EXPECT_EQ(CheckConfigFile("/nonexistent/x.yaml").problems.size(), 1u);
   const std::string list = WriteFile("list.yaml", "- 1\n- 2\n");
   EXPECT_TRUE(AnyContains(CheckConfigFile(list).problems, list, "map of sections"));
+  const std::string map_key = WriteFile("map_key.yaml", "walking:\n  {a: 1}: 2\n");
+  EXPECT_EQ(CheckConfigFile(map_key).problems.size(), 1u);
   const std::string empty = WriteFile("empty.yaml", "");
   EXPECT_TRUE(CheckConfigFile(empty).ok());
 }

@@ -6,7 +6,7 @@ Usage: /usr/bin/python3 tools/bench/plot_tune.py tune.jsonl [more.jsonl ...] --o
 
 Writes PREFIX_sweeps.png when the records hold sweeps (`hmp tune --sweep`): one panel per swept
 parameter, the objective (sim/tune_objective.h: failures + secondary, lower is better) and the
-success rate over the tuning seeds against the parameter's value, the base value marked.
+success rate over the tuning seeds against the parameter's value.
 Writes PREFIX_progress.png when they hold a search (`hmp tune --params`): the objective of every
 evaluation in order and the best so far. --params keeps only those sweeps; --rank prints the
 sweeps ordered by their objective's spread (max - min), the most sensitive first.
