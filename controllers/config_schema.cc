@@ -13,11 +13,11 @@ namespace {
 
 // One row of the schema: the member `KEY` of section `SECTION` of ControllerConfigSet. The default
 // is that member's initialiser; the type is the member's.
-#define HMP_PARAM(SECTION, KEY, LO, HI, UNIT, MEANING)                                    \
-  ParamInfo {                                                                             \
-    #SECTION, #KEY, LO, HI, UNIT, MEANING,                                                \
-        [](ControllerConfigSet& c) -> ParamRef { return &c.SECTION.KEY; }                 \
-  }
+// clang-format off
+#define HMP_PARAM(SECTION, KEY, LO, HI, UNIT, MEANING)                      \
+  ParamInfo{#SECTION, #KEY, LO, HI, UNIT, MEANING,                          \
+            [](ControllerConfigSet& c) -> ParamRef { return &c.SECTION.KEY; }}
+// clang-format on
 
 constexpr double kPi = 3.14159265358979;
 
@@ -44,7 +44,8 @@ std::vector<ParamInfo> MakeSchema() {
       HMP_PARAM(walking, hip_kp, 0, 5, "rad/rad", "hip correction per rad of torso tilt"),
       HMP_PARAM(walking, hip_kd, 0, 1, "s", "hip correction per rad/s of tilt rate"),
       HMP_PARAM(walking, max_tilt_correction, 0, 0.5, "rad", "clamp on the tilt corrections"),
-      HMP_PARAM(walking, sag_feedforward, 0, 0, "", "static servo-sag feedforward from the planned load"),
+      HMP_PARAM(walking, sag_feedforward, 0, 0, "",
+                "static servo-sag feedforward from the planned load"),
       HMP_PARAM(walking, max_feedforward, 0, 0.5, "rad", "clamp of the feedforward per joint"),
       HMP_PARAM(walking, feedforward_scale, 0, 1.5, "",
                 "fraction of the modelled sag fed forward (over 1 tips the stance)"),
@@ -86,7 +87,8 @@ std::vector<ParamInfo> MakeSchema() {
       HMP_PARAM(crawl, max_com_correction, 0, 0.2, "m", "clamp on the body correction"),
       HMP_PARAM(crawl, tilt_kp, 0, 5, "rad/rad", "body counter-rotation per rad of tilt"),
       HMP_PARAM(crawl, max_tilt_correction, 0, 0.5, "rad", "clamp on the counter-rotation"),
-      HMP_PARAM(crawl, sag_feedforward, 0, 0, "", "static servo-sag feedforward from the planned load"),
+      HMP_PARAM(crawl, sag_feedforward, 0, 0, "",
+                "static servo-sag feedforward from the planned load"),
       HMP_PARAM(crawl, max_feedforward, 0, 0.5, "rad", "clamp of the feedforward per joint"),
       HMP_PARAM(crawl, max_translation, 0, 0.5, "m", "between consecutive poses (reach check)"),
       HMP_PARAM(crawl, max_yaw, 0, kPi, "rad", "between consecutive poses"),
@@ -130,7 +132,8 @@ std::vector<ParamInfo> MakeSchema() {
       HMP_PARAM(joint_trajectory, balance_ankle_kp, 0, 5, "rad/rad",
                 "legs-only support: ankle correction per rad of tilt error"),
       HMP_PARAM(joint_trajectory, balance_ankle_kd, 0, 1, "s", "per rad/s of tilt rate"),
-      HMP_PARAM(joint_trajectory, balance_hip_kp, 0, 5, "rad/rad", "hip correction per rad of tilt"),
+      HMP_PARAM(joint_trajectory, balance_hip_kp, 0, 5, "rad/rad",
+                "hip correction per rad of tilt"),
       HMP_PARAM(joint_trajectory, balance_hip_kd, 0, 1, "s", "per rad/s of tilt rate"),
       HMP_PARAM(joint_trajectory, max_balance_correction, 0, 0.5, "rad", "clamp per joint"),
       HMP_PARAM(joint_trajectory, balance_com_gain, 0, 5, "",
@@ -300,7 +303,7 @@ const std::vector<ParamInfo>& ParamSchema() {
 }
 
 const std::vector<std::string>& SectionNames() {
-  static const std::vector<std::string> names = {"walking", "crawl",  "ladder",
+  static const std::vector<std::string> names = {"walking",          "crawl", "ladder",
                                                  "joint_trajectory", "stand", "servo"};
   return names;
 }
@@ -315,7 +318,8 @@ const ParamInfo* FindParam(const std::string& name) {
 double GetNumber(const ControllerConfigSet& configs, const std::string& name) {
   const ParamInfo* p = FindParam(name);
   if (p == nullptr) {
-    throw std::invalid_argument(name + " is not a controller parameter (`hmp config dump` lists "
+    throw std::invalid_argument(name +
+                                " is not a controller parameter (`hmp config dump` lists "
                                 "them as section.key)");
   }
   ControllerConfigSet copy = configs;  // ParamRef points into a mutable set
@@ -347,7 +351,8 @@ ConfigReport CheckConfigFile(const std::string& path) {
   }
   if (root.IsNull()) return report;
   if (!root.IsMap()) {
-    report.problems.push_back(path + ": a controller config is a map of sections (walking, "
+    report.problems.push_back(path +
+                              ": a controller config is a map of sections (walking, "
                               "crawl, ladder, joint_trajectory, stand, servo)");
     return report;
   }

@@ -162,6 +162,7 @@ class TuneRun {
     e.latch = o.latch;
     e.estimator = o.estimator;
     e.jobs = o.jobs;
+    e.on_run = o.on_run;
     return e;
   }
 
@@ -206,9 +207,10 @@ class TuneRun {
   void SortResumed() {
     for (const nlohmann::json& r : options_.done) {
       if (!r.contains("setup") || r["setup"] != setup_) {
-        throw InputError("--resume: a record was made by another tuning setup (same --fixtures, "
-                         "--params/--sweep, --seeds, --optimizer, --weights, --perturb?): " +
-                         r.value("setup", nlohmann::json()).dump().substr(0, 300));
+        throw InputError(
+            "--resume: a record was made by another tuning setup (same --fixtures, "
+            "--params/--sweep, --seeds, --optimizer, --weights, --perturb?): " +
+            r.value("setup", nlohmann::json()).dump().substr(0, 300));
       }
       const std::string kind = r.value("kind", std::string());
       if (kind == "validation") {
@@ -230,10 +232,9 @@ class TuneRun {
 
   void CheckReplay(const nlohmann::json& record, int index, const Params& params,
                    const std::string& sweep) const {
-    const nlohmann::json recorded_sweep =
-        sweep.empty() ? nlohmann::json() : nlohmann::json(sweep);
-    if (!SameParams(record["params"], params) || record.value("sweep", nlohmann::json()) !=
-                                                     recorded_sweep) {
+    const nlohmann::json recorded_sweep = sweep.empty() ? nlohmann::json() : nlohmann::json(sweep);
+    if (!SameParams(record["params"], params) ||
+        record.value("sweep", nlohmann::json()) != recorded_sweep) {
       throw InputError("--resume: evaluation " + std::to_string(index) + " was recorded at " +
                        record["params"].dump() + ", this run asks for " +
                        ParamsJson(params).dump() + " (the search is not the same one)");
@@ -285,6 +286,7 @@ class TuneRun {
     p.best_index = result_.best.value("index", -1);
     const double per_eval = new_count_ > 0 ? new_wall_ / new_count_ : 0.0;
     p.eta = per_eval * (p.total - p.done);
+    p.seconds_per_evaluation = per_eval;
     p.what = what;
     options_.on_progress(p);
   }
@@ -309,7 +311,8 @@ class TuneRun {
 TuneParam ParseTuneParam(const std::string& text) {
   const std::vector<std::string> parts = SplitColons(text);
   if (parts.size() != 3) {
-    throw InputError("'" + text + "': expected section.key:LO:HI, e.g. "
+    throw InputError("'" + text +
+                     "': expected section.key:LO:HI, e.g. "
                      "walking.feedforward_scale:0.5:1.0");
   }
   return ParamFromParts(parts, text, "section.key:LO:HI");
@@ -318,7 +321,8 @@ TuneParam ParseTuneParam(const std::string& text) {
 SweepSpec ParseSweep(const std::string& text) {
   const std::vector<std::string> parts = SplitColons(text);
   if (parts.size() != 4) {
-    throw InputError("--sweep '" + text + "': expected section.key:LO:HI:N, e.g. "
+    throw InputError("--sweep '" + text +
+                     "': expected section.key:LO:HI:N, e.g. "
                      "walking.feedforward_scale:0.5:1.0:6");
   }
   SweepSpec s;

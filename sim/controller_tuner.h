@@ -52,14 +52,15 @@ struct SweepSpec {
 SweepSpec ParseSweep(const std::string& text);
 
 struct TuneProgress {
-  int done = 0;       // evaluations finished (resumed ones included)
-  int total = 0;      // evaluations planned (an upper bound: an optimiser may stop earlier)
-  int resumed = 0;    // of `done`, read from the records
+  int done = 0;     // evaluations finished (resumed ones included)
+  int total = 0;    // evaluations planned (an upper bound: an optimiser may stop earlier)
+  int resumed = 0;  // of `done`, read from the records
   double objective = 0.0;
   double best = 0.0;  // best objective so far
   int best_index = -1;
-  double eta = 0.0;   // s, remaining evaluations at the mean wall time of the new ones
-  std::string what;   // "evaluation 3", "validation best"
+  double eta = 0.0;  // s, remaining evaluations at the mean wall time of the new ones
+  double seconds_per_evaluation = 0.0;  // mean wall time of the new ones
+  std::string what;                     // "evaluation 3", "validation best"
 };
 
 struct TuneOptions {
@@ -67,20 +68,23 @@ struct TuneOptions {
   std::vector<TuneParam> params;      // searched by `optimizer` (exclusive with sweeps)
   std::vector<SweepSpec> sweeps;      // one-parameter grids, run one after the other
   Optimizer optimizer = Optimizer::kBobyqa;
-  int budget = 60;                   // evaluations of the search (not of sweeps)
-  int seeds = 10;                    // tuning seeds: first_seed .. first_seed + seeds - 1
+  int budget = 60;  // evaluations of the search (not of sweeps)
+  int seeds = 10;   // tuning seeds: first_seed .. first_seed + seeds - 1
   std::uint64_t first_seed = 1001;
-  int validation_seeds = 20;         // validation seeds 1 .. V (0: no validation)
+  int validation_seeds = 20;  // validation seeds 1 .. V (0: no validation)
   ObjectiveWeights weights;
-  std::string base_config;           // YAML: the start and every parameter not tuned
+  std::string base_config;  // YAML: the start and every parameter not tuned
   int jobs = 2;
   std::string source_dir = ".";
   std::vector<std::string> perturb;  // perturbation classes of every run
   HookLatchConfig latch;
   EstimatorOptions estimator;
-  std::vector<nlohmann::json> done;  // records of a resumed run
+  std::vector<nlohmann::json> done;                      // records of a resumed run
   std::function<void(const nlohmann::json&)> on_record;  // each new record, as it finishes
-  std::function<void(const TuneProgress&)> on_progress;
+  std::function<void(const TuneProgress&)> on_progress;  // after each evaluation
+  // After each run of an evaluation or validation: its label ("eval_3", "validation_best"), runs
+  // done, runs in it.
+  std::function<void(const std::string& label, int done, int total)> on_run;
 };
 
 struct TuneResult {

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <thread>
 
 #include "planner/path/path_json.h"
@@ -65,6 +66,8 @@ std::vector<nlohmann::json> TuneEvaluator::Run(const controllers::ControllerConf
   const size_t n = paths_.size() * seeds.size();
   std::vector<nlohmann::json> runs(n);
   std::atomic<size_t> next{0};
+  int done = 0;
+  std::mutex mutex;
   auto worker = [&]() {
     for (size_t i = next.fetch_add(1); i < n; i = next.fetch_add(1)) {
       const size_t f = i / seeds.size();
@@ -87,6 +90,9 @@ std::vector<nlohmann::json> TuneEvaluator::Run(const controllers::ControllerConf
         result.message = e.what();
       }
       runs[i] = RunSummary(names_[f], seed, result);  // each worker writes its own slots
+      std::lock_guard<std::mutex> lock(mutex);
+      ++done;
+      if (options_.on_run) options_.on_run(label, done, static_cast<int>(n));
     }
   };
   std::vector<std::thread> threads;

@@ -6,6 +6,7 @@
 // does, so a tuned configuration is run exactly as `hmp execute` would run it.
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -25,6 +26,8 @@ struct EvaluatorOptions {
   EstimatorOptions estimator;
   int jobs = 2;             // worker threads, one Simulation each
   std::string scratch_dir;  // where the configuration files of evaluations are written
+  // Called after each run (serialised): the label of Run(), runs done, runs of that call.
+  std::function<void(const std::string& label, int done, int total)> on_run;
 };
 
 class TuneEvaluator {

@@ -28,9 +28,10 @@ ObjectiveWeights ParseWeights(const std::string& text) {
     if (item.empty()) continue;
     const size_t eq = item.find('=');
     const std::string name = item.substr(0, eq);
-    double* target = name == "time" ? &w.time : name == "torque" ? &w.torque
-                                              : name == "error"  ? &w.error
-                                                                 : nullptr;
+    double* target = name == "time"     ? &w.time
+                     : name == "torque" ? &w.torque
+                     : name == "error"  ? &w.error
+                                        : nullptr;
     if (eq == std::string::npos || target == nullptr) {
       throw InputError("--weights item '" + item +
                        "': expected time=W, torque=W or error=W (comma-separated)");

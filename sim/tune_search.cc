@@ -1,9 +1,8 @@
 #include "sim/tune_search.h"
 
-#include <nlopt.hpp>
-
 #include <cmath>
 #include <exception>
+#include <nlopt.hpp>
 
 #include "sim/mujoco_model.h"
 
@@ -83,10 +82,14 @@ Optimizer ParseOptimizer(const std::string& name) {
 
 const char* ToString(Optimizer optimizer) {
   switch (optimizer) {
-    case Optimizer::kBobyqa: return "bobyqa";
-    case Optimizer::kCobyla: return "cobyla";
-    case Optimizer::kNelderMead: return "neldermead";
-    case Optimizer::kGrid: return "grid";
+    case Optimizer::kBobyqa:
+      return "bobyqa";
+    case Optimizer::kCobyla:
+      return "cobyla";
+    case Optimizer::kNelderMead:
+      return "neldermead";
+    case Optimizer::kGrid:
+      return "grid";
   }
   return "?";
 }
@@ -102,15 +105,19 @@ void Minimise(Optimizer optimizer, const std::vector<double>& x0, int budget,
               const UnitObjective& f) {
   if (budget <= 0 || x0.empty()) return;
   switch (optimizer) {
-    case Optimizer::kGrid: return MinimiseGrid(x0.size(), budget, f);
+    case Optimizer::kGrid:
+      return MinimiseGrid(x0.size(), budget, f);
     case Optimizer::kBobyqa:
       if (x0.size() < 2) {
-        throw InputError("--optimizer bobyqa needs at least 2 --params (its quadratic model); "
-                         "use neldermead, cobyla or grid for one");
+        throw InputError(
+            "--optimizer bobyqa needs at least 2 --params (its quadratic model); "
+            "use neldermead, cobyla or grid for one");
       }
       return MinimiseNlopt(nlopt::LN_BOBYQA, x0, budget, f);
-    case Optimizer::kCobyla: return MinimiseNlopt(nlopt::LN_COBYLA, x0, budget, f);
-    case Optimizer::kNelderMead: return MinimiseNlopt(nlopt::LN_NELDERMEAD, x0, budget, f);
+    case Optimizer::kCobyla:
+      return MinimiseNlopt(nlopt::LN_COBYLA, x0, budget, f);
+    case Optimizer::kNelderMead:
+      return MinimiseNlopt(nlopt::LN_NELDERMEAD, x0, budget, f);
   }
 }
 

@@ -8,8 +8,10 @@
 //   grid        every point of a regular grid, budget^(1/n) (at least 2) values per axis,
 //               in lexicographic order, cut at the budget
 // The NLopt optimisers start at x0 with a step of a quarter of the box and stop after `budget`
-// evaluations or when a step shrinks below 1e-3 of the box. All are deterministic: the same
-// objective values give the same sequence of points, which is what lets `--resume` replay a run.
+// evaluations or when a step shrinks below 1e-3 of the box (BOBYQA moves a start coordinate that
+// lies within that first step of a bound onto bound + step: its first point may not be x0). All
+// are deterministic: the same objective values give the same sequence of points, which is what
+// lets `--resume` replay a run.
 
 #include <functional>
 #include <string>

@@ -1,6 +1,8 @@
 // The objective and the searches of hmp tune (sim/tune_objective.h, sim/tune_search.h,
 // sim/controller_tuner.h parsing); no physics here (tests/cli/tune_test.sh runs it).
 
+#include "sim/tune_search.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include "sim/controller_tuner.h"
 #include "sim/mujoco_model.h"
 #include "sim/tune_objective.h"
-#include "sim/tune_search.h"
 
 namespace hmp::sim {
 namespace {
@@ -23,7 +24,8 @@ nlohmann::json Record(bool success, double time, double torque = 200, double err
 
 TEST(TuneObjective, OneMoreSuccessBeatsAnySecondaryGain) {
   const ObjectiveWeights w;
-  const TuneScore slow_all = ScoreRuns({Record(true, 1000, 5000, 1), Record(true, 1000, 5000, 1)}, w);
+  const TuneScore slow_all =
+      ScoreRuns({Record(true, 1000, 5000, 1), Record(true, 1000, 5000, 1)}, w);
   const TuneScore fast_one = ScoreRuns({Record(true, 1, 1, 0), Record(false, 1)}, w);
   EXPECT_LT(slow_all.objective, fast_one.objective);
   EXPECT_LT(slow_all.objective, 1.0);
@@ -105,8 +107,7 @@ TEST(TuneSearch, AnObjectivesExceptionEndsTheSearchWithItsMessage) {
     EXPECT_STREQ(e.what(), "record 2 differs");
   }
   EXPECT_EQ(calls, 3);
-  EXPECT_THROW(Minimise(Optimizer::kBobyqa, {0.5}, 5, [](const auto&) { return 0.0; }),
-               InputError);
+  EXPECT_THROW(Minimise(Optimizer::kBobyqa, {0.5}, 5, [](const auto&) { return 0.0; }), InputError);
   EXPECT_THROW(ParseOptimizer("simplex"), InputError);
 }
 

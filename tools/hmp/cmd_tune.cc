@@ -40,8 +40,16 @@ std::string FixtureFile(const TuneArgs& a, const std::string& name) {
 }
 
 void PrintProgress(const sim::TuneProgress& p) {
-  std::fprintf(stderr, "[tune] %d/%d %s: objective %.4f (best %.4f at #%d), ETA %.0f s\n", p.done,
-               p.total, p.what.c_str(), p.objective, p.best, p.best_index, p.eta);
+  std::fprintf(
+      stderr, "[tune] %d/%d %s: objective %.4f (best %.4f at #%d), %.1f s/evaluation, ETA %.0f s\n",
+      p.done, p.total, p.what.c_str(), p.objective, p.best, p.best_index, p.seconds_per_evaluation,
+      p.eta);
+}
+
+// The validations are long (2 x fixtures x V runs): their runs are counted as they finish.
+void PrintRun(const std::string& label, int done, int total) {
+  if (label.rfind("validation", 0) != 0 || (done % 10 != 0 && done != total)) return;
+  std::fprintf(stderr, "[tune] %s: %d/%d runs\n", label.c_str(), done, total);
 }
 
 // The validation side by side: per fixture, base vs best success and mean execution time.
@@ -49,8 +57,7 @@ void PrintValidation(const std::vector<nlohmann::json>& validation) {
   if (validation.size() != 2) return;
   const nlohmann::json& base = validation[0]["fixtures"];
   const nlohmann::json& best = validation[1]["fixtures"];
-  std::printf("validation on seeds 1..%zu (not tuned on):\n",
-              validation[0]["seeds"].size());
+  std::printf("validation on seeds 1..%zu (not tuned on):\n", validation[0]["seeds"].size());
   std::printf("%-20s %14s %14s %12s %12s\n", "fixture", "base success", "best success",
               "base time s", "best time s");
   for (auto it = base.begin(); it != base.end(); ++it) {
@@ -127,7 +134,8 @@ Command AddTuneCommand(CLI::App& app) {
     o.budget = a->budget;
     o.seeds = a->seeds;
     o.first_seed = a->first_seed;
-    if (a->validation_seeds > 0 && a->first_seed <= static_cast<std::uint64_t>(a->validation_seeds)) {
+    if (a->validation_seeds > 0 &&
+        a->first_seed <= static_cast<std::uint64_t>(a->validation_seeds)) {
       throw sim::InputError("--first-seed " + std::to_string(a->first_seed) +
                             " overlaps the validation seeds 1.." +
                             std::to_string(a->validation_seeds) + ": tune and validate apart");
@@ -144,6 +152,7 @@ Command AddTuneCommand(CLI::App& app) {
     JsonlWriter writer(a->output, a->resume, "--output");
     o.on_record = [&writer](const nlohmann::json& record) { writer.Append(record); };
     o.on_progress = PrintProgress;
+    o.on_run = PrintRun;
     const sim::TuneResult result = sim::RunTune(o);
     if (!a->best.empty()) {
       std::ofstream out(a->best);
