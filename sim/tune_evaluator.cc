@@ -53,6 +53,11 @@ TuneEvaluator::TuneEvaluator(EvaluatorOptions options) : options_(std::move(opti
   fs::create_directories(options_.scratch_dir);
 }
 
+TuneEvaluator::~TuneEvaluator() {
+  std::error_code ignored;  // a folder someone else put files in stays
+  std::filesystem::remove(options_.scratch_dir, ignored);
+}
+
 std::vector<nlohmann::json> TuneEvaluator::Run(const controllers::ControllerConfigSet& configs,
                                                const std::vector<std::uint64_t>& seeds,
                                                const std::string& label) const {

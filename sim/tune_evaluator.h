@@ -34,6 +34,9 @@ class TuneEvaluator {
  public:
   // Loads the fixtures; throws InputError naming a fixture that cannot be loaded or has no world.
   explicit TuneEvaluator(EvaluatorOptions options);
+  ~TuneEvaluator();  // removes its scratch folder (each Run removes its own file)
+  TuneEvaluator(const TuneEvaluator&) = delete;
+  TuneEvaluator& operator=(const TuneEvaluator&) = delete;
 
   // Runs `configs` on every fixture over `seeds` (`jobs` at a time). Returns one summary per run,
   // fixture-major then seed order whatever order they finished in: "fixture", "seed", "success",
