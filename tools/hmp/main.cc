@@ -19,13 +19,15 @@ int main(int argc, char** argv) {
   std::map<CLI::App*, hmp::cli::Command> commands;
   for (auto add : {hmp::cli::AddInfoCommand, hmp::cli::AddRenderCommand, hmp::cli::AddSimCommand,
                    hmp::cli::AddExecuteCommand, hmp::cli::AddBenchControllersCommand,
-                   hmp::cli::AddPlanCommand, hmp::cli::AddBenchPlanCommand}) {
+                   hmp::cli::AddPlanCommand, hmp::cli::AddBenchPlanCommand,
+                   hmp::cli::AddTuneCommand}) {
     const size_t before = app.get_subcommands({}).size();
     hmp::cli::Command run = add(app);
     commands[app.get_subcommands({})[before]] = run;
   }
   std::vector<std::pair<CLI::App*, hmp::cli::Command>> nested;  // after their parents
   hmp::cli::AddBenchTable1Commands(app, &nested);
+  hmp::cli::AddConfigCommands(app, &nested);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
