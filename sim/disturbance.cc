@@ -14,11 +14,18 @@ nlohmann::json Push::ToJson() const {
   return {{"time", time}, {"duration", duration}, {"force", {force.x(), force.y(), force.z()}}};
 }
 
-Push ParsePush(const std::string& text) {
+Push ParsePush(const std::string& given) {
   const auto fail = [&](const std::string& why) {
-    return InputError("--push '" + text + "': " + why +
-                      "; expected T:FX,FY,FZ:D (s, N, s), e.g. 12.5:100,0,0:0.2");
+    return InputError("--push '" + given + "': " + why +
+                      "; expected T:FX,FY,FZ:D or T,FX,FY,FZ,D (s, N, s), e.g. 12.5:100,0,0:0.2");
   };
+  // `hmp run` writes all five with commas: the same fields.
+  std::string text = given;
+  if (text.find(':') == std::string::npos && std::count(text.begin(), text.end(), ',') == 4) {
+    const size_t first = text.find(','), last = text.rfind(',');
+    text[first] = ':';
+    text[last] = ':';
+  }
   // T:FX,FY,FZ:D, each number through the one checker (planner/path/number_check.h).
   std::vector<std::string> fields;
   std::string field;

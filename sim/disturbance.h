@@ -21,7 +21,8 @@ struct Push {
   nlohmann::json ToJson() const;
 };
 
-// Parses "T:FX,FY,FZ:D" (e.g. "12.5:100,0,0:0.2"). Throws InputError naming the text and the
+// Parses "T:FX,FY,FZ:D" (e.g. "12.5:100,0,0:0.2"), or the same five numbers all separated by
+// commas ("12.5,100,0,0,0.2"). Throws InputError naming the text and the
 // accepted form for anything else: missing fields, non-finite numbers, a negative time, a
 // duration outside (0, 10] s or a force above 5 kN.
 Push ParsePush(const std::string& text);

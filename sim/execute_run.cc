@@ -243,6 +243,12 @@ nlohmann::json ExecuteResult::ToJson() const {
     j["estimator"]["max_position_error"] = estimator_max_position_error;
     j["estimator"]["max_orientation_error"] = estimator_max_orientation_error;
   }
+  if (first_motion_time >= 0) {  // `hmp run` only
+    j["first_motion_time"] = first_motion_time;
+    j["idle_wall_time"] = idle_wall_time;
+    j["idle_sim_time"] = idle_sim_time;
+    j["pieces_appended"] = pieces_appended;
+  }
   j["seed"] = seed ? nlohmann::json(*seed) : nlohmann::json(nullptr);
   j["goal_distance"] = goal_distance ? nlohmann::json(*goal_distance) : nlohmann::json(nullptr);
   return j;
@@ -341,7 +347,10 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   result.keyframe = StartKeyframe(options, path);
   sim.ResetToKeyframe(result.keyframe);
   PlaceAtPathStart(path, &sim, &result.start_placement);
-  const double budget = options.max_sim_time > 0 ? options.max_sim_time : ExecuteBudget(path);
+  // With a feed the path grows (or is replaced): its budget counts from the time the current
+  // path started, and grows with it (see PathBudget below).
+  double path_start_time = 0.0;
+  double budget = options.max_sim_time > 0 ? options.max_sim_time : ExecuteBudget(path);
   std::vector<Push> pushes = options.pushes;
   int latency_ticks = 0;
   if (options.seed) {
@@ -456,8 +465,22 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   const auto start = Clock::now();
   record();
   ControllerResult status = ControllerResult::Running();
-  ExecutionJudge judge(sim, world, path, options.judge);
+  std::optional<ExecutionJudge> judge;
+  judge.emplace(sim, world, path, options.judge);
   bool finished = false;
+  // Feed state (`hmp run`): whether the planner may still give path, whether the robot waits for
+  // a replan, the reports of the paths replaced by replans, and when the last pace sleep ended.
+  bool more_coming = false;
+  bool awaiting_replan = false;
+  std::string plan_failure;
+  std::vector<controllers::SegmentReport> earlier_reports;
+  auto refresh_budget = [&]() {
+    if (options.max_sim_time <= 0) budget = path_start_time + ExecuteBudget(path);
+  };
+  if (options.feed || options.pace > 0) {
+    result.first_motion_time =
+        std::chrono::duration<double>(Clock::now() - options.clock_zero.value_or(start)).count();
+  }
   Representation mode = path.segments.front().representation();
   Eigen::Quaterniond reference = sim.TorsoOrientation();
   int ticks = 0;
@@ -472,7 +495,66 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   trajectory.Add(sim.data()->qpos, sim.model()->nq);
   while (true) {
     robot.Refresh();
-    if (!finished) {
+    if (options.feed && !finished) {
+      FeedUpdate update = options.feed->Poll();
+      more_coming = update.more_coming;
+      if (!update.failure.empty()) plan_failure = update.failure;
+      if (awaiting_replan && !update.replacement && !update.more_coming) {
+        result.reason = "replan_failed";
+        result.message = "the replan after " + status.reason + " gave no path: " + plan_failure;
+        break;
+      }
+      if (update.replacement) {
+        // A replan from where the robot stands: what was left of the old path is dropped.
+        earlier_reports.insert(earlier_reports.end(), meta.reports().begin(), meta.reports().end());
+        path = std::move(*update.replacement);
+        path_start_time = sim.time();
+        refresh_budget();
+        judge.emplace(sim, world, path, options.judge);
+        awaiting_replan = false;
+        plan_failure.clear();
+        const ControllerResult restarted = meta.Start(path);
+        if (restarted.status == ControllerStatus::kFailed) {
+          result.reason = restarted.reason;
+          result.message = "replanned path refused: " + restarted.message;
+          break;
+        }
+      }
+      bool refused = false;
+      for (const planner::Segment& piece : update.pieces) {
+        const ControllerResult appended = meta.Append(piece);
+        if (appended.status == ControllerStatus::kFailed) {
+          result.reason = appended.reason;
+          result.message = "interleaved piece refused: " + appended.message;
+          refused = true;
+          break;
+        }
+        path.AppendSegment(piece);
+        ++result.pieces_appended;
+      }
+      if (refused) break;
+      if (!update.pieces.empty()) refresh_budget();
+      // Out of path: the robot idles until the planner gives more (paced: it stands in physics;
+      // unpaced: physics waits, so the trajectory does not depend on the planner's speed).
+      const bool out_of_path =
+          awaiting_replan || (meta.status() == controllers::MetaStatus::kSucceeded && more_coming);
+      if (out_of_path) {
+        const auto t0 = Clock::now();
+        if (options.pace <= 0) {
+          options.feed->Wait(0.05);
+          result.idle_wall_time += std::chrono::duration<double>(Clock::now() - t0).count();
+          continue;
+        }
+        result.idle_sim_time += options.control_period;
+        result.idle_wall_time += options.control_period / options.pace;
+      } else if (meta.status() == controllers::MetaStatus::kSucceeded && !plan_failure.empty()) {
+        result.reason = "plan_failed";
+        result.message = "the robot executed the path it was given; the planner failed after: " +
+                         plan_failure;
+        break;
+      }
+    }
+    if (!finished && !awaiting_replan) {
       status = meta.Tick(robot);
       if (meta.current_index() >= 0) {
         mode = planner::ParseRepresentation(meta.reports().back().representation).value();
@@ -480,14 +562,37 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
       if (status.status == ControllerStatus::kFailed) {
         // Refused at the very first dispatch: nothing has moved yet.
         if (ticks == 0) result.rejected = true;
+        // Standing (the fall check below runs every tick, so a fallen robot never gets here):
+        // the feed may replan from the measured stance.
+        if (ticks > 0 && options.feed) {
+          ReplanRequest request;
+          const int ls = sim.robot().sole_site[LimbIndex(Limb::kLeftLeg)];
+          const int rs = sim.robot().sole_site[LimbIndex(Limb::kRightLeg)];
+          const mjData* d = sim.data();
+          request.x = 0.5 * (d->site_xpos[3 * ls] + d->site_xpos[3 * rs]);
+          request.y = 0.5 * (d->site_xpos[3 * ls + 1] + d->site_xpos[3 * rs + 1]);
+          request.yaw = std::atan2(d->site_xmat[9 * ls + 3] + d->site_xmat[9 * rs + 3],
+                                   d->site_xmat[9 * ls] + d->site_xmat[9 * rs]);
+          request.time = sim.time();
+          request.representation = planner::ToString(mode);
+          request.reason = status.reason;
+          request.message = status.message;
+          if (options.feed->Replan(request)) {
+            awaiting_replan = true;
+            plan_failure.clear();
+            continue;
+          }
+        }
         result.reason = status.reason;
         result.message = status.message;
         break;
       }
-      finished = status.status == ControllerStatus::kSucceeded;
+      // With a feed, the end of the path so far is the end only when nothing more is coming.
+      finished = status.status == ControllerStatus::kSucceeded &&
+                 (!options.feed || (!more_coming && !awaiting_replan));
     }
     if (finished) {
-      const HoldState hold = judge.UpdateHold();
+      const HoldState hold = judge->UpdateHold();
       if (hold == HoldState::kHeld) break;
       if (hold == HoldState::kNotSettled) {
         result.reason = "not_settled";
@@ -555,7 +660,12 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
           st.contacts[1].in_contact, st.contacts[2].in_contact, st.contacts[3].in_contact);
     }
     record();
-    if (sim.time() > budget) {
+    if (options.pace > 0) {  // paced: sim time runs `pace` times as fast as the wall clock
+      std::this_thread::sleep_until(
+          start + std::chrono::duration_cast<Clock::duration>(
+                      std::chrono::duration<double>(sim.time() / options.pace)));
+    }
+    if (sim.time() - result.idle_sim_time > budget) {
       result.reason = controllers::reason::kTimeout;
       result.message = "simulated-time budget of " + std::to_string(budget) + " s exhausted";
       break;
@@ -577,7 +687,8 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
     result.clearance_body = clearance->body();
     result.sweep = clearance->sweep();
   }
-  result.segments = meta.reports();
+  result.segments = earlier_reports;
+  result.segments.insert(result.segments.end(), meta.reports().begin(), meta.reports().end());
   result.estimator_max_position_error = robot.max_position_error();
   result.estimator_max_orientation_error = robot.max_orientation_error();
   result.latch_events = latch.events();
@@ -591,7 +702,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
     const double* r = sim.data()->site_xmat + 9 * site;
     result.final_soles[side] = {p[0], p[1], p[2], std::atan2(r[3], r[0])};
   }
-  const Verdict verdict = judge.Judge(latch.available() ? &latch : nullptr);
+  const Verdict verdict = judge->Judge(latch.available() ? &latch : nullptr);
   result.error_to_last_waypoint = verdict.error_to_last_waypoint;
   result.error_measure = verdict.error_measure;
   result.goal_distance = verdict.goal_distance;

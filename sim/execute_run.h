@@ -17,6 +17,7 @@
 // inertia (+-10% each), a command latency of 1 or 2 control ticks, torso pushes of 50/100/150 N.
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -40,6 +41,36 @@
 
 namespace hmp::sim {
 
+// Interleaved planning and replanning (`hmp run`, sim/run_session.h): where a run gets more path
+// while it executes. Called from the physics thread only; an implementation talks to its planner
+// thread itself and never hands MuJoCo state to it (only the numbers below).
+struct FeedUpdate {
+  std::vector<planner::Segment> pieces;  // continue the path (the meta-controller's Append)
+  // A new path from where the robot stands, after Replan(): replaces what was left.
+  std::optional<planner::HybridPath> replacement;
+  bool more_coming = false;  // the planner may still give pieces or a replacement
+  std::string failure;       // the planner gave up: the run fails once the robot runs out of path
+};
+// The robot as measured when a segment failed and it still stood (feet midpoint and heading of
+// the two sole sites, world frame): the start of a new plan.
+struct ReplanRequest {
+  double x = 0.0, y = 0.0, yaw = 0.0;  // m, m, rad
+  double time = 0.0;                    // s of simulated time
+  std::string representation;           // of the segment that failed
+  std::string reason, message;          // its failure
+};
+class PathFeed {
+ public:
+  virtual ~PathFeed() = default;
+  virtual FeedUpdate Poll() = 0;  // never blocks
+  // Blocks until the planner has news, at most `timeout` s (an unpaced run's physics waits here
+  // rather than stepping while the robot has no path).
+  virtual void Wait(double timeout) = 0;
+  // A segment failed and the robot still stands: true if a new path was asked for (it comes as a
+  // replacement); false (no replan left, or none possible) and the run fails as without a feed.
+  virtual bool Replan(const ReplanRequest& request) = 0;
+};
+
 struct ExecuteOptions {
   std::string world;      // MJCF world file
   std::string path_file;  // hybrid path JSON; ignored when `path` is set
@@ -59,6 +90,13 @@ struct ExecuteOptions {
   std::vector<std::string> perturb = DefaultPerturbClasses();
   // What the controllers see of the torso (sim/state_estimator.h): truth (default) or imu.
   EstimatorOptions estimator;
+  // Physics paced to the wall clock, `pace` times faster than it; 0: as fast as it runs.
+  double pace = 0.0;
+  // More path during the run (interleaving, replanning); null: `path` is all there is. With a
+  // feed the run ends when the path is done and the feed has nothing more coming.
+  PathFeed* feed = nullptr;
+  // Zero of ExecuteResult::first_motion_time (wall clock); default: the call.
+  std::optional<std::chrono::steady_clock::time_point> clock_zero;
 };
 
 struct Perturbation {
@@ -112,6 +150,13 @@ struct ExecuteResult {
   EstimatorOptions estimator;          // declared: what the controllers saw
   double estimator_max_position_error = 0.0;     // m, imu estimate vs truth over the run
   double estimator_max_orientation_error = 0.0;  // rad
+  // With a feed or pacing (`hmp run`):
+  double first_motion_time = -1.0;  // s of wall clock from clock_zero to the first control tick
+  // s of wall clock the robot had no path to execute (waiting for the planner, or for a replan);
+  // paced, the robot stood that long (times the pace in its own time); unpaced, physics waited.
+  double idle_wall_time = 0.0;
+  double idle_sim_time = 0.0;  // s of simulated time stepped while idle (0 unpaced)
+  int pieces_appended = 0;     // path pieces the feed gave after the start
 
   nlohmann::json ToJson() const;
 };

@@ -84,101 +84,142 @@ class Tracker {
         options_(options),
         start_(std::chrono::steady_clock::now()) {}
 
-  TrackingResult Run(const HybridPath& in) {
-    TrackingResult result;
-    result.path.metadata = in.metadata;
-    std::optional<FootstepWaypoint> stance;  // the robot's last biped state, while standing
-    Representation previous = Representation::kBiped;
-    for (std::size_t i = 0; i < in.segments.size(); ++i) {
-      const Segment& s = in.segments[i];
-      const std::string where = "segments[" + std::to_string(i) + "] (" +
-                                ToString(s.representation()) + ")";
-      if (OutOfTime()) return Fail(&result, TrackingStatus::kTimeLimit, where + ": out of time");
-      switch (s.representation()) {
-        case Representation::kBiped: {
-          const auto& steps = s.As<FootstepWaypoint>();
-          if (i > 0 && previous == Representation::kCrawl) {
-            if (!s.executable) {
-              return Fail(&result, TrackingStatus::kFailed,
-                          where + ": standing up straight onto stairs is not supported");
-            }
-            std::optional<BodyMotion> up = Generate<KneelParameters>(
-                KneelCandidates(), std::nullopt, LimbContacts::AllFours(),
-                [&](const KneelParameters& p, std::string* why) {
-                  return StandUp(body_, SolePose(steps.front().left), SolePose(steps.front().right),
-                                 p, why);
-                },
-                where + ": standing up", &result);
-            if (!up) return result;
-            Emit(*up, &result);
-          } else if (i > 0 && previous == Representation::kLadder && !options_.pass_ladders) {
-            if (!Dismount(steps.front(), where, &result)) return result;
-          }
-          if (s.executable) {
-            std::vector<FootstepWaypoint> walk;
-            if (!WalkableSteps(steps, where, &walk, &result)) return result;
-            result.path.AppendWaypoints(walk, true);
-          } else {
-            if (!stance) {
-              return Fail(&result, TrackingStatus::kFailed,
-                          where + ": footsteps that need full-body motion must follow a stance");
-            }
-            std::optional<BodyMotion> flight = Stairs(*stance, steps, where, &result);
-            if (!flight) return result;
-            Emit(*flight, &result);
-          }
-          stance = steps.back();
-          break;
-        }
-        case Representation::kCrawl: {
-          if (i > 0 && previous == Representation::kBiped) {
-            if (!stance) return Fail(&result, TrackingStatus::kFailed, where + ": no stance to kneel from");
-            std::string why;
-            std::optional<BodyPose> standing =
-                StandPostureAt(body_, SolePose(stance->left), SolePose(stance->right), &why);
-            if (!standing) {
-              return Fail(&result, TrackingStatus::kFailed,
-                          where + ": no stand posture at the stance: " + why);
-            }
-            std::optional<BodyMotion> down = Generate<KneelParameters>(
-                KneelCandidates(), *standing, LimbContacts::Feet(),
-                [&](const KneelParameters& p, std::string* why) {
-                  return KneelDown(body_, SolePose(stance->left), SolePose(stance->right), p, why);
-                },
-                where + ": kneeling down", &result);
-            if (!down) return result;
-            if (!CheckCrawlStart(*down, s.As<CrawlPose>().front(), where, &result)) return result;
-            Emit(*down, &result);
-          } else if (i > 0 && previous == Representation::kLadder && !options_.pass_ladders) {
-            return Fail(&result, TrackingStatus::kLadderNotTracked,
-                        where + ": the ladder dismount has no full-body motion yet");
-          }
-          result.path.AppendSegment(s);
-          stance.reset();
-          break;
-        }
-        case Representation::kLadder:
-          if (options_.pass_ladders) {
-            result.path.AppendSegment(s);
-          } else if (!Ladder(s.As<LadderGrasp>(), i > 0 ? std::optional(previous) : std::nullopt,
-                             stance, where, &result)) {
-            return result;
-          }
-          stance.reset();
-          break;
-        case Representation::kFullBody:
-          result.path.AppendSegment(s);
-          stance.reset();
-          break;
-      }
-      previous = s.representation();
+  // Resumable at phase-1 segment boundaries: Begin() once, then TrackNext() until done().
+  void Begin(const HybridPath& in) {
+    in_ = &in;
+    next_ = 0;
+    done_ = in.segments.empty();
+    result_ = TrackingResult{};
+    result_.path.metadata = in.metadata;
+    stance_.reset();
+    previous_ = Representation::kBiped;
+    if (done_) Succeed();
+  }
+  bool done() const { return done_; }
+  int next_segment() const { return static_cast<int>(next_); }
+  const TrackingResult& result() const { return result_; }
+
+  // Tracks phase-1 segment next_segment(), appending its executable motion to result().path.
+  // On failure result() says why and done() becomes true.
+  void TrackNext() {
+    if (done_) return;
+    const std::size_t i = next_++;
+    if (!TrackSegment(i)) {
+      done_ = true;
+      return;
     }
-    result.status = TrackingStatus::kSuccess;
-    result.time = Elapsed();
-    return result;
+    previous_ = in_->segments[i].representation();
+    if (next_ == in_->segments.size()) Succeed();
+  }
+
+  TrackingResult Run(const HybridPath& in) {
+    Begin(in);
+    while (!done_) TrackNext();
+    return result_;
   }
 
  private:
+  void Succeed() {
+    done_ = true;
+    result_.status = TrackingStatus::kSuccess;
+    result_.time = Elapsed();
+  }
+
+  // One phase-1 segment; false (result_ failed) when it cannot be tracked.
+  bool TrackSegment(std::size_t i) {
+    TrackingResult& result = result_;
+    std::optional<FootstepWaypoint>& stance = stance_;
+    const Representation previous = previous_;
+    const HybridPath& in = *in_;
+    const Segment& s = in.segments[i];
+    const std::string where = "segments[" + std::to_string(i) + "] (" +
+                              ToString(s.representation()) + ")";
+    if (OutOfTime()) return Failed(&result, TrackingStatus::kTimeLimit, where + ": out of time");
+    switch (s.representation()) {
+      case Representation::kBiped: {
+        const auto& steps = s.As<FootstepWaypoint>();
+        if (i > 0 && previous == Representation::kCrawl) {
+          if (!s.executable) {
+            return Failed(&result, TrackingStatus::kFailed,
+                        where + ": standing up straight onto stairs is not supported");
+          }
+          std::optional<BodyMotion> up = Generate<KneelParameters>(
+              KneelCandidates(), std::nullopt, LimbContacts::AllFours(),
+              [&](const KneelParameters& p, std::string* why) {
+                return StandUp(body_, SolePose(steps.front().left), SolePose(steps.front().right),
+                               p, why);
+              },
+              where + ": standing up", &result);
+          if (!up) return false;
+          Emit(*up, &result);
+        } else if (i > 0 && previous == Representation::kLadder && !options_.pass_ladders) {
+          if (!Dismount(steps.front(), where, &result)) return false;
+        }
+        if (s.executable) {
+          std::vector<FootstepWaypoint> walk;
+          if (!WalkableSteps(steps, where, &walk, &result)) return false;
+          result.path.AppendWaypoints(walk, true);
+        } else {
+          if (!stance) {
+            return Failed(&result, TrackingStatus::kFailed,
+                        where + ": footsteps that need full-body motion must follow a stance");
+          }
+          std::optional<BodyMotion> flight = Stairs(*stance, steps, where, &result);
+          if (!flight) return false;
+          Emit(*flight, &result);
+        }
+        stance = steps.back();
+        break;
+      }
+      case Representation::kCrawl: {
+        if (i > 0 && previous == Representation::kBiped) {
+          if (!stance) return Failed(&result, TrackingStatus::kFailed, where + ": no stance to kneel from");
+          std::string why;
+          std::optional<BodyPose> standing =
+              StandPostureAt(body_, SolePose(stance->left), SolePose(stance->right), &why);
+          if (!standing) {
+            return Failed(&result, TrackingStatus::kFailed,
+                        where + ": no stand posture at the stance: " + why);
+          }
+          std::optional<BodyMotion> down = Generate<KneelParameters>(
+              KneelCandidates(), *standing, LimbContacts::Feet(),
+              [&](const KneelParameters& p, std::string* why) {
+                return KneelDown(body_, SolePose(stance->left), SolePose(stance->right), p, why);
+              },
+              where + ": kneeling down", &result);
+          if (!down) return false;
+          if (!CheckCrawlStart(*down, s.As<CrawlPose>().front(), where, &result)) return false;
+          Emit(*down, &result);
+        } else if (i > 0 && previous == Representation::kLadder && !options_.pass_ladders) {
+          return Failed(&result, TrackingStatus::kLadderNotTracked,
+                      where + ": the ladder dismount has no full-body motion yet");
+        }
+        result.path.AppendSegment(s);
+        stance.reset();
+        break;
+      }
+      case Representation::kLadder:
+        if (options_.pass_ladders) {
+          result.path.AppendSegment(s);
+        } else if (!Ladder(s.As<LadderGrasp>(), i > 0 ? std::optional(previous) : std::nullopt,
+                           stance, where, &result)) {
+          return false;
+        }
+        stance.reset();
+        break;
+      case Representation::kFullBody:
+        result.path.AppendSegment(s);
+        stance.reset();
+        break;
+    }
+    return true;
+  }
+
+  bool Failed(TrackingResult* r, TrackingStatus status, const std::string& message) {
+    Fail(r, status, message);
+    return false;
+  }
+
   double Elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
@@ -502,6 +543,13 @@ class Tracker {
   LadderMounting ladder_;
   std::optional<LadderGrasp> ladder_holding_;
   TrackingOptions options_;
+  // Resumable state between TrackNext() calls.
+  const HybridPath* in_ = nullptr;
+  std::size_t next_ = 0;
+  bool done_ = true;
+  TrackingResult result_;
+  std::optional<FootstepWaypoint> stance_;  // the robot's last biped state, while standing
+  Representation previous_ = Representation::kBiped;
   std::chrono::steady_clock::time_point start_;
 };
 
@@ -512,5 +560,27 @@ TrackingResult TrackPath(const HybridPath& phase1, const WorldModel& world, cons
   Tracker tracker(world, robot, options);
   return tracker.Run(phase1);
 }
+
+struct IncrementalTracker::Impl {
+  Impl(HybridPath in, const WorldModel& world, const RobotModel& robot,
+       const TrackingOptions& options)
+      : phase1(std::move(in)), tracker(world, robot, options) {
+    tracker.Begin(phase1);
+  }
+  HybridPath phase1;  // the tracker points into it
+  Tracker tracker;
+};
+
+IncrementalTracker::IncrementalTracker(HybridPath phase1, const WorldModel& world,
+                                       const RobotModel& robot, const TrackingOptions& options)
+    : impl_(std::make_unique<Impl>(std::move(phase1), world, robot, options)) {}
+IncrementalTracker::~IncrementalTracker() = default;
+bool IncrementalTracker::done() const { return impl_->tracker.done(); }
+void IncrementalTracker::TrackNext() { impl_->tracker.TrackNext(); }
+int IncrementalTracker::next_segment() const { return impl_->tracker.next_segment(); }
+int IncrementalTracker::num_segments() const {
+  return static_cast<int>(impl_->phase1.segments.size());
+}
+const TrackingResult& IncrementalTracker::result() const { return impl_->tracker.result(); }
 
 }  // namespace hmp::planner

@@ -18,6 +18,7 @@
 // dismount motions: ladder segments pass through as phase 1 made them, and a path that mounts or
 // dismounts a ladder fails tracking with `ladder_not_tracked` unless `pass_ladders` is set.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,5 +51,30 @@ struct TrackingResult {
 
 TrackingResult TrackPath(const HybridPath& phase1, const WorldModel& world, const RobotModel& robot,
                          const TrackingOptions& options = {});
+
+// The same tracking, resumable at the boundaries of phase-1 segments (interleaved planning,
+// planner/interleave): each TrackNext() tracks one more phase-1 segment and appends its executable
+// motion to result().path, so a caller can hand that prefix on while tracking goes on. Running
+// TrackNext() until done() gives exactly TrackPath()'s result. The time limit counts from
+// construction. World and robot must outlive the tracker.
+class IncrementalTracker {
+ public:
+  IncrementalTracker(HybridPath phase1, const WorldModel& world, const RobotModel& robot,
+                     const TrackingOptions& options = {});
+  ~IncrementalTracker();
+  IncrementalTracker(const IncrementalTracker&) = delete;
+  IncrementalTracker& operator=(const IncrementalTracker&) = delete;
+
+  bool done() const;  // every segment tracked, or tracking failed (result().status says which)
+  void TrackNext();   // no-op once done()
+  int next_segment() const;  // index of the phase-1 segment TrackNext() tracks next
+  int num_segments() const;
+  // The path tracked so far; status kSuccess only once every segment is tracked.
+  const TrackingResult& result() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace hmp::planner

@@ -6,7 +6,9 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "planner/path/number_check.h"
 #include "sim/disturbance.h"
@@ -118,6 +120,23 @@ inline sim::EstimatorOptions EstimatorFromArgs(const RunConditionArgs& r) {
   e.kind = sim::ParseEstimatorKind(r.estimator);
   e.noise_scale = r.sensor_noise;
   return e;
+}
+
+// "1.5,-2,0.3" -> exactly `count` numbers; false for anything else (`hmp plan`, `hmp run`).
+inline bool ParseNumbers(const std::string& text, int count, std::vector<double>* values) {
+  std::stringstream in(text);
+  std::string item;
+  values->clear();
+  while (std::getline(in, item, ',')) {
+    try {
+      size_t used = 0;
+      values->push_back(std::stod(item, &used));
+      if (used != item.size()) return false;
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+  return static_cast<int>(values->size()) == count;
 }
 
 // Writes metrics to `path` (if given) and stdout.

@@ -32,22 +32,6 @@ struct PlanArgs {
   bool pass_ladders = false;
 };
 
-bool ParseNumbers(const std::string& text, int count, std::vector<double>* values) {
-  std::stringstream in(text);
-  std::string item;
-  values->clear();
-  while (std::getline(in, item, ',')) {
-    try {
-      size_t used = 0;
-      values->push_back(std::stod(item, &used));
-      if (used != item.size()) return false;
-    } catch (const std::exception&) {
-      return false;
-    }
-  }
-  return static_cast<int>(values->size()) == count;
-}
-
 int Report(const PlanArgs& a, const nlohmann::json& j, int code) {
   if (a.json) {
     std::cout << j.dump(2) << "\n";

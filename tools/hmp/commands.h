@@ -18,6 +18,7 @@ Command AddExecuteCommand(CLI::App& app);
 Command AddBenchControllersCommand(CLI::App& app);
 Command AddPlanCommand(CLI::App& app);
 Command AddBenchPlanCommand(CLI::App& app);
+Command AddRunCommand(CLI::App& app);
 // Subcommands under an existing one ("bench table1", "bench merge"): each appended as (its app,
 // its callback); main runs a parsed nested command instead of its parent's callback.
 void AddBenchTable1Commands(CLI::App& app, std::vector<std::pair<CLI::App*, Command>>* out);

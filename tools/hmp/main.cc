@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
   std::map<CLI::App*, hmp::cli::Command> commands;
   for (auto add : {hmp::cli::AddInfoCommand, hmp::cli::AddRenderCommand, hmp::cli::AddSimCommand,
                    hmp::cli::AddExecuteCommand, hmp::cli::AddBenchControllersCommand,
-                   hmp::cli::AddPlanCommand, hmp::cli::AddBenchPlanCommand}) {
+                   hmp::cli::AddPlanCommand, hmp::cli::AddBenchPlanCommand,
+                   hmp::cli::AddRunCommand}) {
     const size_t before = app.get_subcommands({}).size();
     hmp::cli::Command run = add(app);
     commands[app.get_subcommands({})[before]] = run;
