@@ -51,6 +51,10 @@ set_tests_properties(cli_determinism_resume PROPERTIES LABELS sim)
 add_test(NAME cli_bench_table1
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/table1_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_bench_table1 PROPERTIES LABELS sim)
+# hmp run: bad input, a sequential and an interleaved flat run, a fall that is not replanned.
+add_test(NAME cli_run
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_test.sh $<TARGET_FILE:hmp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_run PROPERTIES LABELS sim)
 # Opt-in (./tools/test -L slurm; excluded otherwise): a private single-node Slurm on localhost
 # runs tools/slurm/table1.sbatch over 4 queries (2 array tasks + the dependent merge). Installs
 # slurm-wlm and munge when missing.
