@@ -316,9 +316,12 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   using Clock = std::chrono::steady_clock;
   namespace fs = std::filesystem;
   planner::HybridPath path;
+  // With a feed and no path, the path comes from the feed (interleaved planning): the world is
+  // loaded while the planner still plans, and the run starts with the first tracked prefix.
+  const bool path_from_feed = !options.path && options.feed != nullptr;
   if (options.path) {
     path = *options.path;
-  } else {
+  } else if (!path_from_feed) {
     try {
       path = planner::LoadPathFile(options.path_file);
     } catch (const std::exception& e) {
@@ -337,11 +340,25 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   } catch (const std::exception& e) {
     throw InputError(options.world + ": " + e.what());
   }
-  CheckPathInWorld(path, world, options.path ? std::string("path") : options.path_file);
   const planner::RobotModel robot_model =
       planner::RobotModel::LoadUrdf((root / "models/mhi_humanoid.urdf").string());
 
   ExecuteResult result;
+  while (path_from_feed) {
+    FeedUpdate first = options.feed->Poll();
+    if (first.replacement) {
+      path = std::move(*first.replacement);
+      break;
+    }
+    if (!first.more_coming) {  // the planner failed before anything could move
+      result.reason = "plan_failed";
+      result.message = first.failure;
+      return result;
+    }
+    options.feed->Wait(0.05);
+  }
+  CheckPathInWorld(path, world, options.path || path_from_feed ? std::string("path")
+                                                                : options.path_file);
   result.seed = options.seed;
   result.latch_model = options.latch.hook_shape ? "hook" : "pin";
   result.keyframe = StartKeyframe(options, path);

@@ -93,7 +93,9 @@ struct ExecuteOptions {
   // Physics paced to the wall clock, `pace` times faster than it; 0: as fast as it runs.
   double pace = 0.0;
   // More path during the run (interleaving, replanning); null: `path` is all there is. With a
-  // feed the run ends when the path is done and the feed has nothing more coming.
+  // feed the run ends when the path is done and the feed has nothing more coming. With a feed and
+  // no `path`, the world is loaded first and the run starts with the feed's first replacement
+  // (reason "plan_failed", nothing moved, if the feed ends without one).
   PathFeed* feed = nullptr;
   // Zero of ExecuteResult::first_motion_time (wall clock); default: the call.
   std::optional<std::chrono::steady_clock::time_point> clock_zero;

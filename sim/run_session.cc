@@ -33,7 +33,12 @@ class RunFeed : public PathFeed {
   ~RunFeed() override { StopAll(); }
 
   // The interleaved first plan: its handover feeds the run after the first pieces.
-  void Adopt(std::unique_ptr<planner::InterleavedPlanner> first) { current_ = std::move(first); }
+  // The interleaved first plan: its first pieces are the path the run starts with (as a
+  // replan's are the path that replaces the old one), later ones continue it.
+  void Adopt(std::unique_ptr<planner::InterleavedPlanner> first) {
+    current_ = std::move(first);
+    awaiting_ = true;
+  }
 
   FeedUpdate Poll() override {
     FeedUpdate update;
@@ -41,9 +46,11 @@ class RunFeed : public PathFeed {
     planner::PathHandover& h = current_->handover();
     const bool finished = h.finished();  // before Take: nothing given after it is missed
     planner::PathHandover::Delivery d = h.Take();
+    // A plan's metadata (its goal, which the judge needs) may come before its first pieces.
+    if (d.metadata) metadata_ = *d.metadata;
     if (awaiting_ && !d.pieces.empty()) {
       planner::HybridPath path;
-      if (d.metadata) path.metadata = *d.metadata;
+      path.metadata = metadata_;
       for (planner::Segment& s : d.pieces) path.AppendSegment(std::move(s));
       path.metadata.world_file = options_.world;
       update.replacement = std::move(path);
@@ -103,6 +110,7 @@ class RunFeed : public PathFeed {
     o.lookahead = options_.interleave ? options_.lookahead : std::numeric_limits<double>::infinity();
     current_ = std::make_unique<planner::InterleavedPlanner>(planner_, robot_, world_, o);
     current_->Start(query);
+    metadata_ = {};
     serving_ = replans_.size() - 1;
     awaiting_ = true;
     return true;
@@ -142,6 +150,7 @@ class RunFeed : public PathFeed {
   std::unique_ptr<planner::InterleavedPlanner> current_;
   std::optional<std::size_t> serving_;  // the replan (index in replans_) current_ plans for
   bool awaiting_ = false;  // a replan's first pieces are the replacement path
+  planner::PathMetadata metadata_;  // of the plan being received
   std::vector<ReplanRecord> replans_;
   double planner_time_ = 0.0;
   std::optional<planner::InterleaveStats> first_stats_;
@@ -231,29 +240,13 @@ RunResult RunPlanAndExecute(const RunOptions& options) {
     out.plan_message = plan.message;
     path = plan.path;
   } else {
+    // The physics side loads its world while the planner plans; it starts with the first
+    // tracked prefix (RunExecute without a path takes it from the feed).
     planner::InterleaveOptions o;
     o.planner = plan_options;
     o.lookahead = options.lookahead;
     auto first = std::make_unique<planner::InterleavedPlanner>(planner, *world.robot, world.world, o);
     first->Start(options.query);
-    // The physics starts with the first executable prefix (placing the robot needs it).
-    while (path.segments.empty()) {
-      planner::PathHandover& h = first->handover();
-      const bool finished = h.finished();
-      planner::PathHandover::Delivery d = h.Take();
-      if (d.metadata) path.metadata = *d.metadata;
-      for (planner::Segment& s : d.pieces) path.AppendSegment(std::move(s));
-      if (!path.segments.empty()) break;
-      if (finished) {
-        first->Join();
-        const planner::InterleaveStats& st = first->stats();
-        out.planner_time = st.planner_time;
-        out.phase1_time = st.phase1_time;
-        out.tracking_time = st.tracking_time;
-        return plan_failed(st.status, st.message);
-      }
-      h.Wait(0.1);
-    }
     feed.Adopt(std::move(first));
   }
   path.metadata.world_file = options.world;
@@ -261,7 +254,7 @@ RunResult RunPlanAndExecute(const RunOptions& options) {
   ExecuteOptions exec = options.execute;
   exec.world = options.world;
   exec.source_dir = options.source_dir;
-  exec.path = path;
+  if (!options.interleave) exec.path = path;
   exec.pace = options.pace;
   exec.feed = &feed;
   exec.clock_zero = zero;
@@ -277,6 +270,10 @@ RunResult RunPlanAndExecute(const RunOptions& options) {
     out.plan_message = st->message;
   }
   out.replans = feed.replans();
+  if (options.interleave && run.first_motion_time < 0 && run.reason == "plan_failed") {
+    const planner::InterleaveStats& st = *feed.first_stats();  // the first plan never delivered
+    return plan_failed(st.status, st.message);
+  }
   out.time_to_first_motion = run.first_motion_time;
   out.robot_idle_time = run.idle_wall_time;
   out.success = run.success;
