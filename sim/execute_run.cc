@@ -121,6 +121,25 @@ void PlaceAtPathStart(const planner::HybridPath& path, Simulation* sim, Eigen::V
   *moved = {shift.x(), shift.y(), dyaw, rise};
 }
 
+// Where a new plan starts after a failure: the feet midpoint and heading of the two sole sites
+// as they are in the physics state (the planner's standing start).
+ReplanRequest MeasuredReplanRequest(const Simulation& sim, Representation mode,
+                                    const ControllerResult& failure) {
+  ReplanRequest request;
+  const int ls = sim.robot().sole_site[LimbIndex(Limb::kLeftLeg)];
+  const int rs = sim.robot().sole_site[LimbIndex(Limb::kRightLeg)];
+  const mjData* d = sim.data();
+  request.x = 0.5 * (d->site_xpos[3 * ls] + d->site_xpos[3 * rs]);
+  request.y = 0.5 * (d->site_xpos[3 * ls + 1] + d->site_xpos[3 * rs + 1]);
+  request.yaw = std::atan2(d->site_xmat[9 * ls + 3] + d->site_xmat[9 * rs + 3],
+                           d->site_xmat[9 * ls] + d->site_xmat[9 * rs]);
+  request.time = sim.time();
+  request.representation = planner::ToString(mode);
+  request.reason = failure.reason;
+  request.message = failure.message;
+  return request;
+}
+
 // Every position a path gives must lie inside the world (its bounds grown by 2 m in x and y, 3 m
 // in z): a path from another world, or numbers no world holds, are bad input, refused before
 // anything moves with a message naming the field (planner/path/number_check.h).
@@ -582,19 +601,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
         // Standing (the fall check below runs every tick, so a fallen robot never gets here):
         // the feed may replan from the measured stance.
         if (ticks > 0 && options.feed) {
-          ReplanRequest request;
-          const int ls = sim.robot().sole_site[LimbIndex(Limb::kLeftLeg)];
-          const int rs = sim.robot().sole_site[LimbIndex(Limb::kRightLeg)];
-          const mjData* d = sim.data();
-          request.x = 0.5 * (d->site_xpos[3 * ls] + d->site_xpos[3 * rs]);
-          request.y = 0.5 * (d->site_xpos[3 * ls + 1] + d->site_xpos[3 * rs + 1]);
-          request.yaw = std::atan2(d->site_xmat[9 * ls + 3] + d->site_xmat[9 * rs + 3],
-                                   d->site_xmat[9 * ls] + d->site_xmat[9 * rs]);
-          request.time = sim.time();
-          request.representation = planner::ToString(mode);
-          request.reason = status.reason;
-          request.message = status.message;
-          if (options.feed->Replan(request)) {
+          if (options.feed->Replan(MeasuredReplanRequest(sim, mode, status))) {
             awaiting_replan = true;
             plan_failure.clear();
             continue;

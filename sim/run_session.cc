@@ -28,7 +28,10 @@ class RunFeed : public PathFeed {
  public:
   RunFeed(const planner::AdaptivePlanner& planner, const planner::RobotModel& robot,
           const planner::WorldModel& world, const RunOptions& options)
-      : planner_(planner), robot_(robot), world_(world), options_(options),
+      : planner_(planner),
+        robot_(robot),
+        world_(world),
+        options_(options),
         replans_left_(options.replan) {}
   ~RunFeed() override { StopAll(); }
 
@@ -80,12 +83,12 @@ class RunFeed : public PathFeed {
     record.y = request.y;
     record.yaw = request.yaw;
     if (replans_left_ <= 0) {
-      record.refused = options_.replan > 0 ? "no replan left (--replan " +
-                                                 std::to_string(options_.replan) + ")"
-                                           : "replanning is off (--replan 0)";
+      record.refused = options_.replan > 0
+                           ? "no replan left (--replan " + std::to_string(options_.replan) + ")"
+                           : "replanning is off (--replan 0)";
     } else if (request.representation != kReplannableMode) {
-      record.refused = "the planner starts from standing; the robot failed while in " +
-                       request.representation;
+      record.refused =
+          "the planner starts from standing; the robot failed while in " + request.representation;
     }
     if (!record.refused.empty()) {
       replans_.push_back(record);
@@ -107,7 +110,8 @@ class RunFeed : public PathFeed {
     o.planner = options_.planner;
     o.planner.phase = planner::PlanPhase::kFull;
     // Sequential runs replan sequentially: the whole new path comes at once.
-    o.lookahead = options_.interleave ? options_.lookahead : std::numeric_limits<double>::infinity();
+    o.lookahead =
+        options_.interleave ? options_.lookahead : std::numeric_limits<double>::infinity();
     current_ = std::make_unique<planner::InterleavedPlanner>(planner_, robot_, world_, o);
     current_->Start(query);
     metadata_ = {};
@@ -149,8 +153,8 @@ class RunFeed : public PathFeed {
   int replans_left_;
   std::unique_ptr<planner::InterleavedPlanner> current_;
   std::optional<std::size_t> serving_;  // the replan (index in replans_) current_ plans for
-  bool awaiting_ = false;  // a replan's first pieces are the replacement path
-  planner::PathMetadata metadata_;  // of the plan being received
+  bool awaiting_ = false;               // a replan's first pieces are the replacement path
+  planner::PathMetadata metadata_;      // of the plan being received
   std::vector<ReplanRecord> replans_;
   double planner_time_ = 0.0;
   std::optional<planner::InterleaveStats> first_stats_;
@@ -159,12 +163,9 @@ class RunFeed : public PathFeed {
 }  // namespace
 
 nlohmann::json ReplanRecord::ToJson() const {
-  nlohmann::json j = {{"time", time},
-                      {"representation", representation},
-                      {"reason", reason},
-                      {"message", message},
-                      {"from", {x, y, yaw}},
-                      {"started", started}};
+  nlohmann::json j = {{"time", time},        {"representation", representation},
+                      {"reason", reason},    {"message", message},
+                      {"from", {x, y, yaw}}, {"started", started}};
   if (!refused.empty()) j["refused"] = refused;
   if (started) {
     j["plan_status"] = plan_status;
@@ -245,7 +246,8 @@ RunResult RunPlanAndExecute(const RunOptions& options) {
     planner::InterleaveOptions o;
     o.planner = plan_options;
     o.lookahead = options.lookahead;
-    auto first = std::make_unique<planner::InterleavedPlanner>(planner, *world.robot, world.world, o);
+    auto first =
+        std::make_unique<planner::InterleavedPlanner>(planner, *world.robot, world.world, o);
     first->Start(options.query);
     feed.Adopt(std::move(first));
   }

@@ -45,15 +45,15 @@ struct RunOptions {
 
 // One replan, or one failure that was not replanned (started = false, `refused` says why).
 struct ReplanRecord {
-  double time = 0.0;            // s of simulated time of the failure
-  std::string representation;   // of the failed segment
-  std::string reason, message;  // the failure
+  double time = 0.0;                   // s of simulated time of the failure
+  std::string representation;          // of the failed segment
+  std::string reason, message;         // the failure
   double x = 0.0, y = 0.0, yaw = 0.0;  // measured start of the new plan
   bool started = false;
-  std::string refused;                 // why no replan was started
-  std::string plan_status;             // the replan's outcome, once known
+  std::string refused;      // why no replan was started
+  std::string plan_status;  // the replan's outcome, once known
   std::string plan_message;
-  double planner_time = 0.0;           // s
+  double planner_time = 0.0;  // s
   nlohmann::json ToJson() const;
 };
 
@@ -64,9 +64,9 @@ struct RunResult {
   std::string mode = "sequential";  // or "interleaved"
   planner::PlanStatus plan_status = planner::PlanStatus::kSuccess;
   std::string plan_message;
-  double planner_time = 0.0;  // s
-  double phase1_time = 0.0;   // s, of the first plan
-  double tracking_time = 0.0; // s, of the first plan
+  double planner_time = 0.0;           // s
+  double phase1_time = 0.0;            // s, of the first plan
+  double tracking_time = 0.0;          // s, of the first plan
   std::vector<double> handover_times;  // s from the call, first plan (interleaved)
   double time_to_first_motion = -1.0;  // s; -1: the robot never moved
   double robot_idle_time = 0.0;        // s

@@ -76,13 +76,13 @@ struct InterleaveOptions {
 
 // What the planner thread did, read after Join().
 struct InterleaveStats {
-  PlanResult phase1;              // phase 1's result (its path is the phase-1 path)
+  PlanResult phase1;  // phase 1's result (its path is the phase-1 path)
   PlanStatus status = PlanStatus::kSuccess;
   std::string message;
-  HybridPath path;                // everything handed over, merged
-  double phase1_time = 0.0;       // s, wall clock in the planner thread
-  double tracking_time = 0.0;     // s, wall clock in the planner thread
-  double planner_time = 0.0;      // s, phase 1 + tracking
+  HybridPath path;                     // everything handed over, merged
+  double phase1_time = 0.0;            // s, wall clock in the planner thread
+  double tracking_time = 0.0;          // s, wall clock in the planner thread
+  double planner_time = 0.0;           // s, phase 1 + tracking
   std::vector<double> handover_times;  // s since Start(), one per handover
   int tracked_segments = 0;
   bool ok() const { return status == PlanStatus::kSuccess; }

@@ -4,6 +4,8 @@
 // planner instead of running against the wall clock, so every run here is bounded by planner
 // expansions and simulated time and its trajectory does not depend on the machine's speed.
 
+#include "sim/run_session.h"
+
 #include <gtest/gtest.h>
 
 #include <optional>
@@ -11,7 +13,6 @@
 
 #include "planner/adaptive/adaptive_planner.h"
 #include "sim/plan_query.h"
-#include "sim/run_session.h"
 #include "tests/support/test_paths.h"
 
 namespace hmp::sim {
