@@ -847,6 +847,12 @@ std::vector<BenchFixtureResult> RunBenchControllers(const BenchOptions& options,
   for (size_t i = 0; i < all_jobs.size(); ++i) {
     if (records[i].is_null()) jobs.push_back(static_cast<int>(i));
   }
+  ExecuteOptions base;
+  base.source_dir = options.source_dir;
+  base.controller_config = options.controller_config;
+  base.latch = options.latch;
+  base.perturb = options.perturb;
+  base.estimator = options.estimator;
   std::atomic<int> next{0};
   std::atomic<int> done{0};
   std::mutex mutex;
@@ -856,24 +862,9 @@ std::vector<BenchFixtureResult> RunBenchControllers(const BenchOptions& options,
       if (k >= static_cast<int>(jobs.size())) return;
       const int i = jobs[k];
       const Job& job = all_jobs[i];
-      ExecuteOptions o;
-      o.world = (fs::path(options.source_dir) / results[job.fixture].world).string();
-      o.path = paths[job.fixture];
-      o.seed = job.seed;
-      o.source_dir = options.source_dir;
-      o.controller_config = options.controller_config;
-      o.latch = options.latch;
-      o.perturb = options.perturb;
-      o.estimator = options.estimator;
-      ExecuteResult run;
-      try {
-        run = RunExecute(o);
-      } catch (const std::exception& e) {
-        run = ExecuteResult{};
-        run.seed = job.seed;
-        run.reason = "error";
-        run.message = e.what();
-      }
+      const ExecuteResult run = RunBatchExecute(
+          base, (fs::path(options.source_dir) / results[job.fixture].world).string(),
+          paths[job.fixture], job.seed);
       nlohmann::json record =
           BenchRecord(results[job.fixture].name, results[job.fixture].world, run);
       const int n = done.fetch_add(1) + 1;
@@ -911,6 +902,22 @@ std::vector<BenchFixtureResult> RunBenchControllers(const BenchOptions& options,
     r.error_to_last_waypoint /= r.runs;
   }
   return results;
+}
+
+ExecuteResult RunBatchExecute(ExecuteOptions base, const std::string& world,
+                              const planner::HybridPath& path, std::uint64_t seed) {
+  base.world = world;
+  base.path = path;
+  base.seed = seed;
+  try {
+    return RunExecute(base);
+  } catch (const std::exception& e) {
+    ExecuteResult run;
+    run.seed = seed;
+    run.reason = "error";
+    run.message = e.what();
+    return run;
+  }
 }
 
 }  // namespace hmp::sim

@@ -182,6 +182,12 @@ double ExecuteBudget(const planner::HybridPath& path);
 // field). A path the controllers refuse before anything moves is a result with rejected = true.
 ExecuteResult RunExecute(const ExecuteOptions& options);
 
+// One seeded run of a batch (hmp bench-controllers, hmp tune): RunExecute on `base` with `world`,
+// `path` and `seed`; an exception is a failed run with reason "error" and its message, so one bad
+// run does not end the batch.
+ExecuteResult RunBatchExecute(ExecuteOptions base, const std::string& world,
+                              const planner::HybridPath& path, std::uint64_t seed);
+
 // Draws a run's perturbation from its seed (deterministic).
 Perturbation DrawPerturbation(std::uint64_t seed, int num_actuators,
                               std::vector<double>* gain_scales);

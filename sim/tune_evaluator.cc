@@ -68,6 +68,12 @@ std::vector<nlohmann::json> TuneEvaluator::Run(const controllers::ControllerConf
     out << controllers::DumpConfigYaml(configs, /*with_schema=*/false);
     if (!out) throw InputError("cannot write the evaluation's config file " + config_file);
   }
+  ExecuteOptions base;
+  base.source_dir = options_.source_dir;
+  base.controller_config = config_file;
+  base.latch = options_.latch;
+  base.perturb = options_.perturb;
+  base.estimator = options_.estimator;
   const size_t n = paths_.size() * seeds.size();
   std::vector<nlohmann::json> runs(n);
   std::atomic<size_t> next{0};
@@ -77,23 +83,9 @@ std::vector<nlohmann::json> TuneEvaluator::Run(const controllers::ControllerConf
     for (size_t i = next.fetch_add(1); i < n; i = next.fetch_add(1)) {
       const size_t f = i / seeds.size();
       const std::uint64_t seed = seeds[i % seeds.size()];
-      ExecuteOptions o;
-      o.world = (fs::path(options_.source_dir) / paths_[f].metadata.world_file).string();
-      o.path = paths_[f];
-      o.seed = seed;
-      o.source_dir = options_.source_dir;
-      o.controller_config = config_file;
-      o.latch = options_.latch;
-      o.perturb = options_.perturb;
-      o.estimator = options_.estimator;
-      ExecuteResult result;
-      try {
-        result = RunExecute(o);
-      } catch (const std::exception& e) {  // as hmp bench-controllers: a failed run, recorded
-        result = ExecuteResult{};
-        result.reason = "error";
-        result.message = e.what();
-      }
+      const ExecuteResult result = RunBatchExecute(
+          base, (fs::path(options_.source_dir) / paths_[f].metadata.world_file).string(),
+          paths_[f], seed);
       runs[i] = RunSummary(names_[f], seed, result);  // each worker writes its own slots
       std::lock_guard<std::mutex> lock(mutex);
       ++done;
