@@ -422,9 +422,34 @@ class Tracker {
     };
     const Eigen::Vector2d m0 = mid(from), m1 = mid(to);
     const double h0 = heading(from), turn = Wrap(heading(to) - h0);
-    const double width = std::hypot(to.left.x - to.right.x, to.left.y - to.right.y);
-    const int n = std::max({1, static_cast<int>(std::ceil(std::abs(turn) / kShuffleTurn)),
-                            static_cast<int>(std::ceil((m1 - m0).norm() / kShuffleShift))});
+    // The stance's width changes in equal parts too: jumping to the last width in the first
+    // part can ask for a step narrower or wider than the walking controller takes.
+    const auto width_of = [](const FootstepWaypoint& w) {
+      return std::hypot(w.left.x - w.right.x, w.left.y - w.right.y);
+    };
+    const double w0 = width_of(from), w1 = width_of(to);
+    const int fewest = std::max({1, static_cast<int>(std::ceil(std::abs(turn) / kShuffleTurn)),
+                                 static_cast<int>(std::ceil((m1 - m0).norm() / kShuffleShift))});
+    // More, smaller parts where the fewest do not fit the walking controller's reach (a stance
+    // moved sideways while it narrows).
+    for (int n = fewest; n <= 3 * fewest; ++n) {
+      std::vector<FootstepWaypoint> parts;
+      why->clear();
+      if (ShuffleIn(n, from, to, m0, m1, h0, turn, w0, w1, &parts, why)) {
+        out->insert(out->end(), parts.begin(), parts.end());
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // The shuffle of `Shuffle` in `n` equal parts.
+  bool ShuffleIn(int n, const FootstepWaypoint& from, const FootstepWaypoint& to,
+                 const Eigen::Vector2d& m0, const Eigen::Vector2d& m1, double h0, double turn,
+                 double w0, double w1, std::vector<FootstepWaypoint>* out, std::string* why) {
+    const auto mid = [](const FootstepWaypoint& w) {
+      return Eigen::Vector2d(0.5 * (w.left.x + w.right.x), 0.5 * (w.left.y + w.right.y));
+    };
     FootstepWaypoint now = from;
     for (int k = 1; k <= n; ++k) {
       FootstepWaypoint goal = to;
@@ -433,6 +458,7 @@ class Tracker {
         const Eigen::Vector2d m = m0 + t * (m1 - m0);
         const double h = h0 + t * turn;
         const Eigen::Vector2d side(-std::sin(h), std::cos(h));
+        const double width = w0 + t * (w1 - w0);
         goal.left = {m.x() + 0.5 * width * side.x(), m.y() + 0.5 * width * side.y(), to.left.z, h};
         goal.right = {m.x() - 0.5 * width * side.x(), m.y() - 0.5 * width * side.y(), to.right.z,
                       h};
