@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/kinematics/forward_kinematics.h"
+
 namespace hmp::sim {
 
 SimRobotInterface::SimRobotInterface(Simulation* sim, double control_period)
@@ -71,15 +73,36 @@ void SimRobotInterface::Refresh() {
     last_velocity_ = v;
     has_last_velocity_ = true;
     imu.specific_force = q.conjugate() * (a + Eigen::Vector3d(0, 0, 9.81));
-    std::array<Eigen::Vector3d, kNumLimbs> effector;
-    std::array<bool, kNumLimbs> stance;
+    // Per limb: the effector body's pose and where it holds (the centre of pressure of its
+    // contacts, or the hook site while latched), in the torso frame.
+    std::array<Eigen::Vector3d, kNumLimbs> pressure_sum;
+    std::array<double, kNumLimbs> normal_sum{};
+    pressure_sum.fill(Eigen::Vector3d::Zero());
+    for (const RobotContact& c : sim_->RobotContacts()) {
+      if (c.effector_limb < 0) continue;
+      const double f = c.force_world.norm();
+      pressure_sum[c.effector_limb] += f * c.position;
+      normal_sum[c.effector_limb] += f;
+    }
+    const Eigen::Isometry3d world_to_torso = planner::MakePose(p, q).inverse();
+    std::array<ImuLegOdometry::EffectorSense, kNumLimbs> limbs;
     for (int l = 0; l < kNumLimbs; ++l) {
       const int b = index.effector_body[l];
-      effector[l] = q.conjugate() * (Eigen::Vector3d(d->xpos[3 * b], d->xpos[3 * b + 1],
-                                                     d->xpos[3 * b + 2]) - p);
-      stance[l] = state_.latched[l] || state_.contacts[l].force_world.norm() > stance_force_;
+      Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
+      body.translation() = Eigen::Vector3d(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+      body.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * b);
+      ImuLegOdometry::EffectorSense& e = limbs[l];
+      e.pose = world_to_torso * body;
+      const int h = index.hook_site[l];
+      const Eigen::Vector3d hook(d->site_xpos[3 * h], d->site_xpos[3 * h + 1], d->site_xpos[3 * h + 2]);
+      const Eigen::Vector3d held = state_.latched[l] || normal_sum[l] <= 0.0
+                                       ? hook
+                                       : Eigen::Vector3d(pressure_sum[l] / normal_sum[l]);
+      e.contact_point = world_to_torso * held;
+      // A latched hook holds its bar whatever the sensed force: counted as fully loaded.
+      e.load = state_.latched[l] ? std::max(kLatchedLoad, normal_sum[l]) : normal_sum[l];
     }
-    estimator_->Update(imu, effector, stance, control_period_);
+    estimator_->Update(imu, limbs, control_period_);
     const TorsoEstimate& e = estimator_->estimate();
     max_position_error_ = std::max(max_position_error_, (e.position - p).norm());
     max_orientation_error_ = std::max(max_orientation_error_, e.orientation.angularDistance(q));

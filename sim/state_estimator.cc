@@ -48,12 +48,11 @@ void ImuLegOdometry::Reset(const Eigen::Vector3d& position, const Eigen::Quatern
   estimate_.position = position;
   estimate_.orientation = orientation.normalized();
   started_ = false;
-  last_stance_.fill(false);
+  last_load_.fill(0.0);
 }
 
 void ImuLegOdometry::Update(const ImuTruth& truth,
-                            const std::array<Eigen::Vector3d, kNumLimbs>& effector,
-                            const std::array<bool, kNumLimbs>& stance, double dt) {
+                            const std::array<EffectorSense, kNumLimbs>& limbs, double dt) {
   // Sensor readings.
   Eigen::Vector3d gyro = truth.angular_velocity + gyro_bias_;
   Eigen::Vector3d accel = truth.specific_force + accel_bias_;
@@ -78,31 +77,40 @@ void ImuLegOdometry::Update(const ImuTruth& truth,
   }
   estimate_.angular_velocity = gyro;
 
-  // Position: leg odometry over the limbs in stance now and at the last tick.
-  std::array<Eigen::Vector3d, kNumLimbs> rotated;
-  for (int l = 0; l < kNumLimbs; ++l) rotated[l] = q * effector[l];
+  // Position: leg odometry over the limbs in stance now and at the last tick, each weighted by
+  // the smaller of its two loads: a limb that is being unloaded (about to swing) may slide while
+  // it still touches, and must not carry the estimate.
+  std::array<Eigen::Vector3d, kNumLimbs> point;
+  for (int l = 0; l < kNumLimbs; ++l) {
+    const EffectorSense& e = limbs[l];
+    const bool onset = e.load >= options_.stance_force && last_load_[l] < options_.stance_force;
+    if (!started_ || onset) anchor_[l] = e.pose.inverse() * e.contact_point;
+    point[l] = q * (e.pose * anchor_[l]);
+  }
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();
-  int n = 0;
+  double weight = 0.0;
   if (started_) {
     for (int l = 0; l < kNumLimbs; ++l) {
-      if (stance[l] && last_stance_[l]) {
-        shift -= rotated[l] - last_effector_[l];
-        ++n;
+      const double w = std::min(limbs[l].load, last_load_[l]);
+      if (w >= options_.stance_force) {
+        shift -= w * (point[l] - last_point_[l]);
+        weight += w;
       }
     }
   }
+  const bool supported = weight > 0.0;
   const Eigen::Vector3d previous = estimate_.position;
-  if (n > 0) {
-    estimate_.position += shift / n;
+  if (supported) {
+    estimate_.position += shift / weight;
   } else if (started_) {
     estimate_.position += estimate_.linear_velocity * dt;
   }
-  if (started_ && n > 0 && dt > 0) {
+  if (started_ && supported && dt > 0) {
     const double a = dt / (options_.velocity_time + dt);
     estimate_.linear_velocity += a * ((estimate_.position - previous) / dt - estimate_.linear_velocity);
   }
-  last_effector_ = rotated;
-  last_stance_ = stance;
+  last_point_ = point;
+  for (int l = 0; l < kNumLimbs; ++l) last_load_[l] = limbs[l].load;
   started_ = true;
 }
 

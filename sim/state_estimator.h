@@ -8,9 +8,10 @@
 //   and leg odometry: orientation by a complementary (Mahony) filter, gyro integration corrected
 //   towards the accelerometer's gravity direction (roll and pitch observable, yaw drifts with the
 //   gyro bias); position by leg odometry over the stance contacts (every limb whose effector is
-//   in contact or latched is assumed not to move in the world: the torso moves by minus the
-//   change of the effector's position seen from the torso, averaged over such limbs; none: the
-//   last velocity carries it); linear velocity by low-passed differences of that position.
+//   loaded or latched is assumed to hold the point where it came into stance still in the
+//   world: the torso moves by minus the change of that point seen from the torso, averaged over
+//   such limbs weighted by their loads; none: the last velocity carries it); linear velocity by
+//   low-passed differences of that position.
 // Joint angles and velocities and contact forces stay as measured (encoders and foot/hook load
 // cells are taken as exact). The noise figures and their sources: models/README.md, "IMU model".
 
@@ -40,6 +41,10 @@ struct ImuNoise {
   double accel_bias = 0.01;    // m/s^2, constant per run, per axis
   nlohmann::json ToJson() const;
 };
+
+// N, the load a latched hook counts with in the leg odometry (at least; a robot's weight is
+// about 1.5 kN): a hook holds its bar whatever the sensed force.
+constexpr double kLatchedLoad = 1000.0;
 
 struct EstimatorOptions {
   EstimatorKind kind = EstimatorKind::kTruth;
@@ -74,11 +79,24 @@ class ImuLegOdometry {
   // Starts from the robot's known start pose (it is placed there; IMUs are aligned at rest).
   void Reset(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation);
 
-  // One control tick: the true IMU quantities (noise is added here), each limb's effector point
-  // in the torso frame (forward kinematics of the measured joints) and whether it is a stance
-  // contact (loaded or latched); dt in s.
-  void Update(const ImuTruth& truth, const std::array<Eigen::Vector3d, kNumLimbs>& effector,
-              const std::array<bool, kNumLimbs>& stance, double dt);
+  // What the leg odometry senses of one limb in a tick.
+  struct EffectorSense {
+    // The effector body (the limb's last link) in the torso frame: forward kinematics of the
+    // measured joints (the encoders are exact).
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    // Where it holds, in the torso frame: the centre of pressure of its contacts (a foot's
+    // force/torque sensor), or the hook site when latched (the latch holds that point).
+    Eigen::Vector3d contact_point = Eigen::Vector3d::Zero();
+    // N: the contact force's magnitude, a latched hook at least kLatchedLoad. At least
+    // `stance_force` in this tick and the last one makes it a stance contact.
+    double load = 0.0;
+  };
+
+  // One control tick: the true IMU quantities (noise is added here) and each limb's sensing; dt
+  // in s. A limb in stance holds the point of its effector where it came into stance (its
+  // contact point then, in the effector's frame): a foot that rolls onto its toe or edge pivots
+  // about that point, and the effector's origin would move with the roll.
+  void Update(const ImuTruth& truth, const std::array<EffectorSense, kNumLimbs>& limbs, double dt);
 
   const TorsoEstimate& estimate() const { return estimate_; }
   const Eigen::Vector3d& gyro_bias() const { return gyro_bias_; }
@@ -93,8 +111,11 @@ class ImuLegOdometry {
   Eigen::Vector3d accel_bias_ = Eigen::Vector3d::Zero();
   TorsoEstimate estimate_;
   bool started_ = false;
-  std::array<Eigen::Vector3d, kNumLimbs> last_effector_{};  // world-rotated, torso-relative
-  std::array<bool, kNumLimbs> last_stance_{};
+  // Per limb: the held point in the effector's frame (set when the limb came into stance), where
+  // it was at the last tick (world-rotated, torso-relative) and the last load.
+  std::array<Eigen::Vector3d, kNumLimbs> anchor_{};
+  std::array<Eigen::Vector3d, kNumLimbs> last_point_{};
+  std::array<double, kNumLimbs> last_load_{};
 };
 
 }  // namespace hmp::sim

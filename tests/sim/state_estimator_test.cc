@@ -72,15 +72,49 @@ TEST(StateEstimatorTest, TiltIsCorrectedByTheAccelerometer) {
             Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX())));
   ImuTruth truth;
   truth.specific_force = Eigen::Vector3d(0, 0, 9.81);
-  std::array<Eigen::Vector3d, kNumLimbs> feet;
-  feet.fill(Eigen::Vector3d(0, 0, -0.9));
-  std::array<bool, kNumLimbs> stance{true, true, false, false};
-  for (int i = 0; i < 2500; ++i) est.Update(truth, feet, stance, 0.002);  // 5 s, gain 1/s
+  std::array<ImuLegOdometry::EffectorSense, kNumLimbs> limbs;
+  for (int l = 0; l < kNumLimbs; ++l) {
+    limbs[l].pose.translation() = Eigen::Vector3d(0, 0, -0.9);
+    limbs[l].contact_point = Eigen::Vector3d(0, 0, -0.95);
+    limbs[l].load = l < 2 ? 700.0 : 0.0;
+  }
+  for (int i = 0; i < 2500; ++i) est.Update(truth, limbs, 0.002);  // 5 s, gain 1/s
   EXPECT_LT(est.estimate().orientation.angularDistance(Eigen::Quaterniond::Identity()), 0.002);
 }
 
-// Kneel, crawl and stand up on the estimate (bench, 20 seeds: stand_crawl_stand 19/20, stairs_up
-// 20/20 on it; walk_3m falls and crawl_2m misses its goal on it, README Reliability).
+// A foot that rolls onto its toe pivots about the point where it came into stance: the
+// estimate holds that point, not the foot's origin (which rises and moves forward with the roll).
+TEST(StateEstimatorTest, AFootRollingOntoItsToeDoesNotMoveTheEstimate) {
+  EstimatorOptions e;
+  e.kind = EstimatorKind::kImu;
+  e.noise_scale = 0.0;
+  ImuLegOdometry est(e, 1);
+  est.Reset(Eigen::Vector3d(1, 2, 0.9), Eigen::Quaterniond::Identity());
+  ImuTruth truth;
+  truth.specific_force = Eigen::Vector3d(0, 0, 9.81);
+  const Eigen::Vector3d toe(0.12, 0.0, -0.08);  // in the foot's frame
+  std::array<ImuLegOdometry::EffectorSense, kNumLimbs> limbs;
+  for (int i = 0; i <= 200; ++i) {
+    // The left foot turns 0.3 rad about its toe; it is the only stance limb.
+    const double pitch = 0.3 * i / 200.0;
+    Eigen::Isometry3d foot = Eigen::Isometry3d::Identity();
+    foot.translation() = Eigen::Vector3d(0.0, 0.1, -0.85);
+    foot.translate(toe);
+    foot.rotate(Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()));
+    foot.translate(-toe);
+    limbs[0].pose = foot;
+    limbs[0].contact_point = foot * toe;
+    limbs[0].load = 1400.0;
+    // The right foot swings forward 0.3 m, touching the floor lightly (below the stance force).
+    limbs[1].pose.translation() = Eigen::Vector3d(0.3 * i / 200.0, -0.1, -0.85);
+    limbs[1].contact_point = limbs[1].pose.translation() - Eigen::Vector3d(0, 0, 0.08);
+    limbs[1].load = 20.0;
+    est.Update(truth, limbs, 0.002);
+  }
+  EXPECT_LT((est.estimate().position - Eigen::Vector3d(1, 2, 0.9)).norm(), 1e-9);
+}
+
+// Kneel, crawl and stand up on the estimate (README Reliability has the bench figures).
 TEST(StateEstimatorTest, ExecuteDeclaresTheEstimatorAndRunsOnIt) {
   ExecuteOptions o;
   o.path_file = test::SourcePath("tests/data/paths/stand_crawl_stand.json");
@@ -95,6 +129,22 @@ TEST(StateEstimatorTest, ExecuteDeclaresTheEstimatorAndRunsOnIt) {
   EXPECT_EQ(j["sensor_noise"], 1.0);
   EXPECT_GT(j["max_orientation_error"].get<double>(), 0.0);
   EXPECT_LT(j["max_position_error"].get<double>(), 0.2);
+}
+
+// Walking 3 m on the noiseless estimate: the leg odometry holds each stance foot's contact
+// point. While it held the foot's origin (which moves as the foot rolls) the estimate drifted
+// 0.135 m and the robot fell at 20 s.
+TEST(StateEstimatorTest, WalksThreeMetresOnTheNoiselessEstimate) {
+  ExecuteOptions o;
+  o.path_file = test::SourcePath("tests/data/paths/walk_3m.json");
+  o.world = test::SourcePath("worlds/flat.xml");
+  o.source_dir = test::SourcePath("");
+  o.seed = 1;
+  o.estimator.kind = EstimatorKind::kImu;
+  o.estimator.noise_scale = 0.0;
+  const ExecuteResult r = RunExecute(o);
+  EXPECT_TRUE(r.success) << r.reason << ": " << r.message;
+  EXPECT_LT(r.ToJson()["estimator"]["max_position_error"].get<double>(), 0.03);
 }
 
 }  // namespace
