@@ -95,13 +95,17 @@ bool QuasiStaticStepper::Settle() {
     failure_ = "stand posture: " + failure_;
     return false;
   }
-  if (p_.carry_arms) {  // down the way the arms came up: swung forward, then hanging
+  // Down the way the arms came up (swung forward, then hanging) and as slowly: lowered in 1.5 s,
+  // the arms lagged their servos and an elbow swung 15 cm further out than planned, onto the
+  // stair handrail's top end beside the landing (Table I start 1).
+  const double arms_time = p_.carry_arms ? p_.shift_time : p_.settle_time;
+  if (p_.carry_arms) {
     pose_ = *stand;
     SwingArmsForward(&pose_);
-    motion_.Add(pose_, LimbContacts::Feet(), p_.settle_time);
+    motion_.Add(pose_, LimbContacts::Feet(), arms_time);
   }
   pose_ = *stand;
-  motion_.Add(pose_, LimbContacts::Feet(), p_.settle_time);
+  motion_.Add(pose_, LimbContacts::Feet(), arms_time);
   return true;
 }
 
