@@ -44,19 +44,34 @@ QuasiStaticStepper::QuasiStaticStepper(WholeBody& body, const BodyPose& start,
 void QuasiStaticStepper::CarryArms() {
   SwingArmsForward(&pose_);
   motion_.Add(pose_, LimbContacts::Feet(), p_.shift_time);
+  for (double side : CarrySides()) {
+    if (!CarryPosture(side, &pose_)) return;
+    motion_.Add(pose_, LimbContacts::Feet(), p_.shift_time);
+  }
+}
+
+// Hands carried closer together than kWideCarry go there from kWideCarry, and come back out the
+// same way: moved straight in or out, the plates met half way (hands 0.08 m from the middle).
+std::vector<double> QuasiStaticStepper::CarrySides() const {
+  constexpr double kWideCarry = 0.12;  // m
+  if (p_.carry_side < kWideCarry) return {kWideCarry, p_.carry_side};
+  return {p_.carry_side};
+}
+
+bool QuasiStaticStepper::CarryPosture(double side, BodyPose* pose) {
   for (Limb arm : {Limb::kLeftArm, Limb::kRightArm}) {
-    const double side = arm == Limb::kLeftArm ? 1.0 : -1.0;
+    const double s = arm == Limb::kLeftArm ? 1.0 : -1.0;
     Isometry3d hook = Isometry3d::Identity();  // level, facing forward
-    hook.translation() = Vector3d(p_.carry_forward, side * p_.carry_side, p_.carry_up);
+    hook.translation() = Vector3d(p_.carry_forward, s * side, p_.carry_up);
     const IkResult ik =
-        SolveLimbPose(body_.model(), arm, hook, LimbSegment(pose_.q, arm), {}, EndFrame::kHook);
+        SolveLimbPose(body_.model(), arm, hook, LimbSegment(pose->q, arm), {}, EndFrame::kHook);
     if (!ik.ok()) {
       no_carry_ = "carrying posture: " + ik.message;
-      return;
+      return false;
     }
-    LimbSegment(pose_.q, arm) = ik.q;
+    LimbSegment(pose->q, arm) = ik.q;
   }
-  motion_.Add(pose_, LimbContacts::Feet(), p_.shift_time);
+  return true;
 }
 
 bool QuasiStaticStepper::Step(int leg, const Isometry3d& target) {
@@ -100,6 +115,14 @@ bool QuasiStaticStepper::Settle() {
   // stair handrail's top end beside the landing (Table I start 1).
   const double arms_time = p_.carry_arms ? p_.shift_time : p_.settle_time;
   if (p_.carry_arms) {
+    const std::vector<double> sides = CarrySides();
+    for (std::size_t k = sides.size() - 1; k-- > 0;) {  // back out, the last side first
+      if (!CarryPosture(sides[k], &pose_)) {
+        failure_ = no_carry_;
+        return false;
+      }
+      motion_.Add(pose_, LimbContacts::Feet(), arms_time);
+    }
     pose_ = *stand;
     SwingArmsForward(&pose_);
     motion_.Add(pose_, LimbContacts::Feet(), arms_time);

@@ -10,6 +10,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "planner/fullbody/kneeling.h"
 
@@ -62,6 +63,12 @@ class QuasiStaticStepper {
 
  private:
   void CarryArms();
+  // The hands' distances from the middle on the way into the carrying posture (the last one is
+  // carry_side).
+  std::vector<double> CarrySides() const;
+  // The arms of `pose` in the carrying posture with the hands `side` from the middle; false (and
+  // no_carry_) without an IK solution.
+  bool CarryPosture(double side, BodyPose* pose);
   // One waypoint holding `contacts` once reached (the swing foot has landed after "lower").
   bool Pose(int stance, const Eigen::Isometry3d& swing, const LimbContacts& contacts,
             double duration, const char* what);

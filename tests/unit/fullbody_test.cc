@@ -172,44 +172,53 @@ TEST(QuasiStaticStepping, StepsUpOntoAFaceAtAnyHeading) {
 // With carry_arms, the hands are carried in front of the chest while stepping (hook sites where the
 // parameters put them in the torso frame, both inside the shoulders), swung there and back down
 // without touching the body, and the motion still ends in the stand posture.
+// Hands 0.17 m from the middle (the dismount's) and 0.08 m (the closest stair candidate: moved
+// straight in from swinging forward, its plates met half way; it comes in from 0.12 m now).
 TEST(QuasiStaticStepping, CarriesTheHandsInFrontOfTheChestWhileStepping) {
-  WholeBody body(Robot());
-  const double yaw = -2.0;
-  const auto [l, r] = Stance({1.0, -0.5}, yaw);
-  const auto stand = StandPostureAt(body, l, r);
-  ASSERT_TRUE(stand);
-  SteppingParameters p;
-  p.carry_arms = true;
-  QuasiStaticStepper stepper(body, *stand, l, r, p);
-  const auto [target_l, target_r] = OneStepUp(l, r, yaw);
-  ASSERT_TRUE(stepper.Step(0, target_l)) << stepper.failure();
-  ASSERT_TRUE(stepper.Step(1, target_r)) << stepper.failure();
-  ASSERT_TRUE(stepper.Settle()) << stepper.failure();
-  const BodyMotion& m = stepper.motion();
-  KinematicsData fk(Robot());
-  // Waypoint 0 swings the arms forward; from waypoint 1 to the settle the hands are carried.
-  for (std::size_t k = 1; k + 2 < m.poses.size(); ++k) {
-    ForwardKinematics(Robot(), m.poses[k].root, m.poses[k].q, &fk);
-    for (Limb arm : {Limb::kLeftArm, Limb::kRightArm}) {
-      const Vector3d local = m.poses[k].root.inverse() * fk.HookPose(arm).translation();
-      const double side = arm == Limb::kLeftArm ? 1.0 : -1.0;
-      EXPECT_LT((local - Vector3d(p.carry_forward, side * p.carry_side, p.carry_up)).norm(), 1e-6)
-          << "waypoint " << k;
+  for (double carry_side : {0.17, 0.08}) {
+    SCOPED_TRACE("carry_side " + std::to_string(carry_side));
+    WholeBody body(Robot());
+    const double yaw = -2.0;
+    const auto [l, r] = Stance({1.0, -0.5}, yaw);
+    const auto stand = StandPostureAt(body, l, r);
+    ASSERT_TRUE(stand);
+    SteppingParameters p;
+    p.carry_arms = true;
+    p.carry_side = carry_side;
+    QuasiStaticStepper stepper(body, *stand, l, r, p);
+    const auto [target_l, target_r] = OneStepUp(l, r, yaw);
+    ASSERT_TRUE(stepper.Step(0, target_l)) << stepper.failure();
+    ASSERT_TRUE(stepper.Step(1, target_r)) << stepper.failure();
+    ASSERT_TRUE(stepper.Settle()) << stepper.failure();
+    const BodyMotion& m = stepper.motion();
+    KinematicsData fk(Robot());
+    // Waypoint 0 swings the arms forward (then, close hands, 1 carries them 0.12 m from the
+    // middle); from there to the settle the hands are carried; then (close hands, out to 0.12 m
+    // first) swung forward and hanging.
+    const std::size_t wide = carry_side < 0.12 ? 1 : 0;
+    for (std::size_t k = 1 + wide; k + 2 + wide < m.poses.size(); ++k) {
+      ForwardKinematics(Robot(), m.poses[k].root, m.poses[k].q, &fk);
+      for (Limb arm : {Limb::kLeftArm, Limb::kRightArm}) {
+        const Vector3d local = m.poses[k].root.inverse() * fk.HookPose(arm).translation();
+        const double side = arm == Limb::kLeftArm ? 1.0 : -1.0;
+        EXPECT_LT((local - Vector3d(p.carry_forward, side * p.carry_side, p.carry_up)).norm(), 1e-6)
+            << "waypoint " << k;
+      }
     }
-  }
-  EXPECT_LT((m.poses.back().q - StandPostureAt(body, target_l, target_r)->q).norm(), 1e-9);
-  const WorldModel world = testing::FlatWorld(-5, 5, -5, 5);
-  FullBodyValidity validity(Robot(), world);
-  BodyPose before = *stand;
-  LimbContacts before_contacts = LimbContacts::Feet();
-  for (std::size_t k = 0; k < m.poses.size(); ++k) {
-    LimbContacts held;  // what the move into waypoint k holds throughout: both ends' contacts
-    for (int l = 0; l < kNumLimbs; ++l) held.sole[l] = before_contacts.sole[l] && m.contacts[k].sole[l];
-    ValidityReport v = validity.Check(m.poses[k], m.contacts[k]);
-    if (v.ok) v = validity.CheckMotion(before, m.poses[k], held);
-    EXPECT_TRUE(v.ok) << "waypoint " << k << ": " << v.message;
-    before = m.poses[k];
-    before_contacts = m.contacts[k];
+    EXPECT_LT((m.poses.back().q - StandPostureAt(body, target_l, target_r)->q).norm(), 1e-9);
+    const WorldModel world = testing::FlatWorld(-5, 5, -5, 5);
+    FullBodyValidity validity(Robot(), world);
+    BodyPose before = *stand;
+    LimbContacts before_contacts = LimbContacts::Feet();
+    for (std::size_t k = 0; k < m.poses.size(); ++k) {
+      LimbContacts held;  // what the move into waypoint k holds throughout: both ends' contacts
+      for (int l = 0; l < kNumLimbs; ++l) held.sole[l] = before_contacts.sole[l] && m.contacts[k].sole[l];
+      ValidityReport v = validity.Check(m.poses[k], m.contacts[k]);
+      if (v.ok) v = validity.CheckMotion(before, m.poses[k], held);
+      EXPECT_TRUE(v.ok) << "waypoint " << k << ": " << v.message;
+      before = m.poses[k];
+      before_contacts = m.contacts[k];
+    }
   }
 }
 
