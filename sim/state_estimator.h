@@ -51,8 +51,11 @@ struct EstimatorOptions {
   double noise_scale = 1.0;  // --sensor-noise: every figure of `noise` times this (0: none)
   ImuNoise noise;
   // 1/s, accelerometer correction of roll and pitch (Mahony kp). 1/s (the first choice) let the
-  // torso's own accelerations tilt the estimate by 0.07 rad while crawling, noiseless.
-  double tilt_gain = 0.1;
+  // torso's own accelerations tilt the estimate by 0.07 rad while crawling, noiseless; at 0.1 the
+  // walking body's accelerations still tilted it 0.01-0.016 rad, and the walking controller's
+  // final correction steps fell on it (walk_turn_90 16/20, walk_3m 9/20 on 20 seeds); at 0.03
+  // (gyro bias 1e-4 rad/s then leaves 0.003 rad) 20/20 and 15/20.
+  double tilt_gain = 0.03;
   double stance_force = 60.0;       // N, an effector loaded above this is a stance contact
   double velocity_time = 0.02;      // s, low-pass time constant of the velocity estimate
   nlohmann::json ToJson() const;
