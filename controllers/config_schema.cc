@@ -118,6 +118,15 @@ std::vector<ParamInfo> MakeSchema() {
       HMP_PARAM(ladder, max_hook_correction, 0, 0.2, "m",
                 "clamp of a re-seat's move by the measured miss"),
       HMP_PARAM(ladder, torso_gain, 0, 5, "m/m", "torso pose error into the holding limbs"),
+      HMP_PARAM(ladder, hold_load, 0, 2000, "N", "each holding hook's load into it, at least"),
+      HMP_PARAM(ladder, hold_friction_angle, 0, 0.46, "rad",
+                "holding hook's load sector widened by this much (friction)"),
+      HMP_PARAM(ladder, hold_axial, 0, 1, "", "holding hook's load along its bar / across it"),
+      HMP_PARAM(ladder, hold_gain, 0, 0.01, "m/(N s)",
+                "hold target moved by its load's error (0: hooks held where latched)"),
+      HMP_PARAM(ladder, max_hold_offset, 0, 0.3, "m", "hold target from where the hook latched"),
+      HMP_PARAM(ladder, unload_time, 0, 5, "s", "a limb's load to zero before it lets go"),
+      HMP_PARAM(ladder, sole_friction, 0, 2, "", "standing sole's load, horizontal / vertical"),
       HMP_PARAM(ladder, torso_integral_gain, 0, 10, "1/s", "integral of the torso pose error"),
       HMP_PARAM(ladder, torso_damping, 0, 2, "s", "torso velocity out of the torso command"),
       HMP_PARAM(ladder, max_torso_correction, 0, 0.5, "m", "clamp on the torso integral (m, rad)"),
@@ -274,6 +283,7 @@ void ShareServoGains(ControllerConfigSet* c) {
   c->walking.servo_kp = c->servo.kp;
   c->crawl.servo_kp = c->servo.kp;
   c->joint_trajectory.servo_kp = c->servo.kp;
+  c->ladder.servo_kp = c->servo.kp;
 }
 
 std::string ValueText(const ParamRef& ref) {

@@ -46,6 +46,173 @@ Eigen::Isometry3d LadderController::TorsoPoseFor(const LadderGrasp& grasp) const
   return pose;
 }
 
+Eigen::Vector3d LadderController::EstimateLoad(Limb limb, const RobotState& s,
+                                               const Eigen::Vector3d& point) const {
+  const int base = LimbIndex(limb) * kJointsPerLimb;
+  const planner::LimbJoints q = planner::LimbSegment(s.q, limb);
+  std::array<Eigen::Isometry3d, kJointsPerLimb> frames;
+  planner::LimbFrames(model_, limb, q, &frames);
+  const planner::LimbChain& chain = model_.limb(limb);
+  const Eigen::Matrix3d r = s.torso_orientation.normalized().toRotationMatrix();
+  const Eigen::Vector3d gravity = r.transpose() * Eigen::Vector3d(0.0, 0.0, -9.81);  // torso frame
+  const Eigen::Vector3d hook = frames.back() * point;
+  Eigen::Matrix<double, kJointsPerLimb, 3> jt;
+  Eigen::Matrix<double, kJointsPerLimb, 1> rhs;
+  double mass = 0.0;                                  // of the links beyond joint j
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();   // their mass times COM (torso frame)
+  for (int j = kJointsPerLimb - 1; j >= 0; --j) {
+    const planner::LinkInfo& link = model_.links()[chain.links[j]];
+    mass += link.mass;
+    moment += link.mass * (frames[j] * link.com);
+    const Eigen::Vector3d axis = frames[j].linear() * link.axis;
+    const Eigen::Vector3d origin = frames[j].translation();
+    jt.row(j) = axis.cross(hook - origin).transpose();
+    const double tau_gravity = axis.dot((moment - mass * origin).cross(gravity));
+    const double command =
+        std::clamp(q_cmd_[base + j], limits_.lower[base + j], limits_.upper[base + j]);
+    const double tau_servo = std::clamp(config_.servo_kp[j] * (command - q[j]),
+                                        -limits_.effort[base + j], limits_.effort[base + j]);
+    rhs[j] = -(tau_servo + tau_gravity);
+  }
+  const Eigen::Vector3d load = (jt.transpose() * jt).ldlt().solve(jt.transpose() * rhs);
+  return r * load;
+}
+
+Eigen::Vector3d LadderController::HookSectorLoad(const Eigen::Vector3d& f) const {
+  // In the hook's plane: the angle from the tip's normal towards the bar's.
+  const double widen = config_.hold_friction_angle;
+  Eigen::Vector2d in_plane(f.x(), f.z());
+  const double angle = std::atan2(in_plane.y(), in_plane.x());
+  const double lo = -widen, hi = 0.5 * M_PI + widen;
+  const double mid = 0.25 * M_PI;
+  if (std::abs(std::remainder(angle - mid, 2 * M_PI)) > 0.75 * M_PI || in_plane.norm() < 1e-9) {
+    in_plane.setZero();  // pulling straight out of the mouth: ask for the middle
+  } else if (angle < lo || angle > hi) {
+    const double edge = angle < lo && angle > mid - M_PI ? lo : hi;
+    const Eigen::Vector2d e(std::cos(edge), std::sin(edge));
+    in_plane = std::max(0.0, in_plane.dot(e)) * e;  // nearest load on the sector's edge
+  }
+  const Eigen::Vector2d middle(std::cos(mid), std::sin(mid));
+  const double along_middle = in_plane.dot(middle);
+  if (along_middle < config_.hold_load) in_plane += (config_.hold_load - along_middle) * middle;
+  const double n = in_plane.norm();
+  const double axial = std::clamp(f.y(), -config_.hold_axial * n, config_.hold_axial * n);
+  return Eigen::Vector3d(in_plane.x(), axial, in_plane.y());
+}
+
+int LadderController::UnloadingLimb() const {
+  if (phase_ != Phase::kUnload || moves_.empty() || moves_.front().torso_only) return -1;
+  return LimbIndex(moves_.front().limb);
+}
+
+void LadderController::UpdateHoldOffsets(const RobotState& s, double dt) {
+  if (config_.hold_gain <= 0.0) {  // hooks held where they latched; the loads only for the log
+    for (auto& o : hold_offset_) o.setZero();
+    if (!spdlog::should_log(spdlog::level::debug)) return;
+  }
+  gait::MeasureBody(model_, s, &fk_);
+  // The supports: latched hooks and standing soles of the limbs not moving.
+  enum class Kind { kNone, kHook, kSole };
+  std::array<Kind, kNumLimbs> kind{};
+  std::array<Eigen::Vector3d, kNumLimbs> point, load, desired;
+  std::array<Eigen::Matrix3d, kNumLimbs> frame;
+  for (int l = 0; l < kNumLimbs; ++l) {
+    point[l] = load[l] = desired[l] = Eigen::Vector3d::Zero();
+    frame[l] = Eigen::Matrix3d::Identity();
+  }
+  const int unloading = UnloadingLimb();
+  int n = 0;
+  for (int l = 0; l < kNumLimbs; ++l) {
+    const Limb limb = static_cast<Limb>(l);
+    if (MovingLimb() == l) continue;
+    const planner::LimbChain& chain = model_.limb(limb);
+    if (current_.hooked[l] && s.latched[l]) {
+      kind[l] = Kind::kHook;
+      point[l] = fk_.HookPose(limb).translation();
+      frame[l] = fk_.HookPose(limb).linear();
+      load[l] = EstimateLoad(limb, s, chain.hook_offset);
+    } else if (s.contacts[l].in_contact) {
+      kind[l] = Kind::kSole;
+      point[l] = fk_.SolePose(limb).translation();
+      frame[l] = fk_.SolePose(limb).linear();
+      load[l] = EstimateLoad(limb, s, chain.sole_offset);
+    } else {
+      continue;
+    }
+    desired[l] = load[l];
+    ++n;
+  }
+  // Redistribution: alternate between each support's own set (a hook's sector, the unloading
+  // limb's ramp; a sole takes any load) and the loads with the measured net force and moment
+  // (about the torso): the least change that restores them.
+  Eigen::Matrix<double, 6, 1> net = Eigen::Matrix<double, 6, 1>::Zero();
+  const Eigen::Vector3d c = s.torso_position;
+  for (int l = 0; l < kNumLimbs; ++l) {
+    if (kind[l] == Kind::kNone) continue;
+    net.head<3>() += load[l];
+    net.tail<3>() += (point[l] - c).cross(load[l]);
+  }
+  const double ramp =
+      unloading >= 0 ? std::clamp((s.time - phase_start_) / config_.unload_time, 0.0, 1.0) : 0.0;
+  if (n >= 2) {
+    Eigen::Matrix<double, 6, 6> aat = Eigen::Matrix<double, 6, 6>::Zero();
+    for (int l = 0; l < kNumLimbs; ++l) {
+      if (kind[l] == Kind::kNone) continue;
+      Eigen::Matrix3d cross;
+      const Eigen::Vector3d r = point[l] - c;
+      cross << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+      Eigen::Matrix<double, 6, 3> a;
+      a.topRows<3>().setIdentity();
+      a.bottomRows<3>() = cross;
+      aat += a * a.transpose();
+    }
+    aat += 1e-6 * Eigen::Matrix<double, 6, 6>::Identity();
+    const auto solver = aat.ldlt();
+    for (int iter = 0; iter < 20; ++iter) {
+      for (int l = 0; l < kNumLimbs; ++l) {
+        if (kind[l] == Kind::kNone) continue;
+        if (l == unloading) {
+          desired[l] = (1.0 - gait::Blend(ramp)) * unload_from_;
+        } else if (kind[l] == Kind::kHook) {
+          desired[l] = frame[l] * HookSectorLoad(frame[l].transpose() * desired[l]);
+        } else {
+          Eigen::Vector3d f = desired[l];
+          f.z() = std::max(f.z(), 0.0);
+          const double h = f.head<2>().norm(), limit = config_.sole_friction * f.z();
+          if (h > limit) f.head<2>() *= limit / h;
+          desired[l] = f;
+        }
+      }
+      Eigen::Matrix<double, 6, 1> now = Eigen::Matrix<double, 6, 1>::Zero();
+      for (int l = 0; l < kNumLimbs; ++l) {
+        if (kind[l] == Kind::kNone) continue;
+        now.head<3>() += desired[l];
+        now.tail<3>() += (point[l] - c).cross(desired[l]);
+      }
+      const Eigen::Matrix<double, 6, 1> lambda = solver.solve(net - now);
+      for (int l = 0; l < kNumLimbs; ++l) {
+        if (kind[l] == Kind::kNone) continue;
+        desired[l] += lambda.head<3>() + lambda.tail<3>().cross(point[l] - c);
+      }
+    }
+  }
+  for (int l = 0; l < kNumLimbs; ++l) {
+    // Hooks move their hold targets; so does a sole bringing its load to zero. Other soles stand.
+    const bool adjust = config_.hold_gain > 0.0 && n >= 2 &&
+                        (kind[l] == Kind::kHook || (kind[l] == Kind::kSole && l == unloading));
+    if (!adjust) {
+      if (kind[l] == Kind::kNone || config_.hold_gain <= 0.0) hold_offset_[l].setZero();
+      continue;
+    }
+    // The support's load grows along u as the limb pushes it along -u.
+    hold_offset_[l] -= config_.hold_gain * dt * (desired[l] - load[l]);
+    const double norm = hold_offset_[l].norm();
+    if (norm > config_.max_hold_offset) hold_offset_[l] *= config_.max_hold_offset / norm;
+  }
+  est_load_ = load;
+  desired_load_ = desired;
+}
+
 ControllerResult LadderController::CheckGrasp(const LadderGrasp& g,
                                               const std::string& where) const {
   for (int l = 0; l < kNumLimbs; ++l) {
@@ -140,6 +307,7 @@ ControllerResult LadderController::Accept(const planner::Segment& segment,
   }
   planned_ = current_;
   handover_limb_ = -1;
+  for (auto& o : hold_offset_) o.setZero();
   torso_integral_.setZero();
   seat_offset_.setZero();
   retries_ = 0;
@@ -274,6 +442,19 @@ void LadderController::LogTick(const RobotState& s, const Eigen::Isometry3d& tor
     m << " " << (s.latched[l] ? "L" : "-") << "("
       << fk_.HookPose(static_cast<Limb>(l)).translation().transpose() << ")";
   }
+  m << " com " << fk_.com.transpose();
+  m.precision(0);
+  m << " load/desired";
+  for (int l = 0; l < kNumLimbs; ++l) {
+    const Eigen::Matrix3d r = fk_.HookPose(static_cast<Limb>(l)).linear().transpose();
+    m << " (" << (r * est_load_[l]).transpose() << " / " << (r * desired_load_[l]).transpose()
+      << ")";
+  }
+  m << " contact";
+  for (int l = 0; l < kNumLimbs; ++l) m << " (" << s.contacts[l].force_world.transpose() << ")";
+  m.precision(3);
+  m << " offsets";
+  for (int l = 0; l < kNumLimbs; ++l) m << " (" << hold_offset_[l].transpose() << ")";
   spdlog::debug("{}", m.str());
 }
 
@@ -285,7 +466,7 @@ bool LadderController::TorsoHeld(const RobotState& s) const {
 
 int LadderController::MovingLimb() const {
   if (moves_.empty() || moves_.front().torso_only) return -1;
-  if (phase_ == Phase::kTorso || phase_ == Phase::kDone) return -1;
+  if (phase_ == Phase::kTorso || phase_ == Phase::kUnload || phase_ == Phase::kDone) return -1;
   return LimbIndex(moves_.front().limb);
 }
 
@@ -381,6 +562,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
     StartTorsoMove(s, now);
   }
 
+  UpdateHoldOffsets(s, robot.ControlPeriod());
   // Phase transitions.
   const double t = now - phase_start_;
   switch (phase_) {
@@ -396,21 +578,35 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
         } else {
           const Limb limb = moves_.front().limb;
           const int l = LimbIndex(limb);
-          move_from_ = current_.targets[l].position;
+          // From where its hold put it (a hook pulled onto its bar by hold_offset).
+          move_from_ = current_.targets[l].position + hold_offset_[l];
           // A hook already on its target (e.g. seated by the mount) only needs to latch.
           gait::MeasureBody(model_, s, &fk_);
           const Eigen::Vector3d target = grasps_[moves_.front().waypoint].targets[l].position;
           if ((fk_.HookPose(limb).translation() - target).norm() <= config_.reach_tolerance &&
               !s.latched[l]) {
                       StartPhase(Phase::kLatch, now);
+          } else if (config_.unload_time > 0.0 && (s.latched[l] || s.contacts[l].in_contact)) {
+            // Its load over to the others first (unload_time), then let go.
+            unload_from_ = est_load_[l];
+            StartPhase(Phase::kUnload, now);
           } else {
-                      if (s.latched[l]) robot.RequestRelease(limb);
+            if (s.latched[l]) robot.RequestRelease(limb);
             StartPhase(Phase::kRelease, now);
           }
         }
       }
       break;
     }
+    case Phase::kUnload:
+      if (t >= config_.unload_time) {
+        const Limb limb = moves_.front().limb;
+        const int l = LimbIndex(limb);
+        move_from_ = current_.targets[l].position + hold_offset_[l];
+        if (s.latched[l]) robot.RequestRelease(limb);
+        StartPhase(Phase::kRelease, now);
+      }
+      break;
     case Phase::kRelease:
       if (t >= config_.release_time) StartPhase(Phase::kLift, now);
       break;
@@ -514,7 +710,7 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
                             .slerp(u, g.orientation.normalized())
                             .toRotationMatrix();
     } else {
-      target.translation() = current_.targets[l].position;
+      target.translation() = current_.targets[l].position + hold_offset_[l];
       target.linear() = current_.targets[l].orientation.normalized().toRotationMatrix();
     }
     // The moving limb reaches from where the torso is; the holding ones move the torso. Standing

@@ -49,6 +49,7 @@
 #include <vector>
 
 #include "controllers/segment_controller.h"
+#include "controllers/servo_model.h"
 #include "planner/kinematics/forward_kinematics.h"
 #include "planner/kinematics/inverse_kinematics.h"
 #include "planner/kinematics/robot_model.h"
@@ -96,6 +97,26 @@ struct LadderConfig {
   // A hook that does not latch after seating is lifted out, moved by its measured error and
   // seated again, up to this many times, before the segment fails with latch_failed.
   double latch_retries = 2;
+  // Hook loads (README, "Hook latch"). A hook holds only the loads that press the bar into it:
+  // in its plane, between the contact normals of its tip (+x of the hook frame) and its top bar
+  // (+z), widened by friction; along the bar, friction. Each tick the controller estimates the
+  // load on every support (EstimateLoad: latched hooks, soles standing on a support) and
+  // redistributes the loads among them (the same net force and moment on the body, so only the
+  // internal forces of the closed chains change) so that each hook's load lies inside its sector
+  // widened by `hold_friction_angle` (rad, less than the hook's own atan(0.5)), at least
+  // `hold_load` along the sector's middle, along the bar at most `hold_axial` times the load
+  // across it. The hook's hold target then moves, by `hold_gain` m per N s of the load's error
+  // and at most `max_hold_offset` from where it latched, until its limb pulls the hook onto the
+  // bar with that load. Before a limb lets go, its load is brought to zero over `unload_time`
+  // (the others take it over inside their sectors), so that releasing it jolts nothing.
+  double hold_load = 100.0;          // N
+  double hold_friction_angle = 0.2;  // rad
+  double hold_axial = 0.3;
+  double hold_gain = 0.0;            // m/(N s); 0: hooks held where they latched
+  double max_hold_offset = 0.1;      // m
+  double unload_time = 0.0;          // s; 0: a limb lets go at once
+  double sole_friction = 0.4;        // a standing sole's load: horizontal / vertical at most
+  std::array<double, 7> servo_kp = kModelServoKp;  // N m/rad; a file sets servo.kp
 
   // The `ladder` section of a config file (controllers/config_schema.h, LoadConfigFile).
   static LadderConfig FromYamlFile(const std::string& path);
@@ -120,8 +141,18 @@ class LadderController : public SegmentController {
   // The torso pose the controller keeps for a grasp's targets.
   Eigen::Isometry3d TorsoPoseFor(const planner::LadderGrasp& grasp) const;
 
+  // The load the bar puts on the hook of `limb` (N, world frame), estimated from the servos: a
+  // position servo's torque is kp (q_cmd - q) (the last command, clamped to the joint limits and
+  // the servo's effort), and in static balance with the weight of the limb's links and the force
+  // F on its hook site, J^T F = -(tau_servo + tau_gravity) (least squares over the 7 joints).
+  // `point`: where the load acts, in the limb's last link frame (the hook site or the sole).
+  Eigen::Vector3d EstimateLoad(Limb limb, const RobotState& s, const Eigen::Vector3d& point) const;
+  Eigen::Vector3d EstimateHookLoad(Limb limb, const RobotState& s) const {
+    return EstimateLoad(limb, s, model_.limb(limb).hook_offset);
+  }
+
  private:
-  enum class Phase { kTorso, kRelease, kLift, kMove, kSeat, kSettle, kLatch, kDone };
+  enum class Phase { kTorso, kUnload, kRelease, kLift, kMove, kSeat, kSettle, kLatch, kDone };
   struct Move {
     int waypoint = 0;
     Limb limb = Limb::kLeftArm;
@@ -175,6 +206,18 @@ class LadderController : public SegmentController {
   int retries_ = 0;
   Eigen::Matrix<double, 6, 1> torso_integral_ = Eigen::Matrix<double, 6, 1>::Zero();
   std::string last_error_;
+  std::array<Eigen::Vector3d, kNumLimbs> est_load_{};      // N, world (UpdateHoldOffsets)
+  std::array<Eigen::Vector3d, kNumLimbs> desired_load_{};  // N, world
+  // World offsets of the holding hooks' targets from where they latched (hold_gain).
+  std::array<Eigen::Vector3d, kNumLimbs> hold_offset_{};
+  Eigen::Vector3d unload_from_ = Eigen::Vector3d::Zero();  // the unloading limb's load at start
+  // The load nearest `load` (N, hook frame: x tip, z top bar, y along the bar) that the hook
+  // holds with margin (hold_friction_angle, hold_load, hold_axial).
+  Eigen::Vector3d HookSectorLoad(const Eigen::Vector3d& load) const;
+  // Estimates the supports' loads, redistributes them and moves the hold targets (hold_gain).
+  void UpdateHoldOffsets(const RobotState& s, double dt);
+  // The limb bringing its load to zero before it lets go (Phase::kUnload), -1 if none.
+  int UnloadingLimb() const;
 };
 
 }  // namespace hmp::controllers
