@@ -127,6 +127,8 @@ std::vector<ParamInfo> MakeSchema() {
       HMP_PARAM(ladder, max_hold_offset, 0, 0.3, "m", "hold target from where the hook latched"),
       HMP_PARAM(ladder, unload_time, 0, 5, "s", "a limb's load to zero before it lets go"),
       HMP_PARAM(ladder, sole_friction, 0, 2, "", "standing sole's load, horizontal / vertical"),
+      HMP_PARAM(ladder, rehook_angle, 0, 3.2, "rad",
+                "a hook asked to turn by more than this where it is is re-hooked (0: never)"),
       HMP_PARAM(ladder, torso_integral_gain, 0, 10, "1/s", "integral of the torso pose error"),
       HMP_PARAM(ladder, torso_damping, 0, 2, "s", "torso velocity out of the torso command"),
       HMP_PARAM(ladder, max_torso_correction, 0, 0.5, "m", "clamp on the torso integral (m, rad)"),

@@ -287,7 +287,13 @@ void LadderController::PlanMoves(int waypoint) {
         (g.targets[l].position - planned_.targets[l].position).norm() > 0.01 &&
         (g.targets[l].position - current_.targets[l].position).norm() > config_.reach_tolerance;
     const bool hook_change = g.hooked[l] != current_.hooked[l];
-    if (moves || hook_change) moves_.push_back({waypoint, limb});
+    // A hook held where it latched but asked to sit on its bar turned by more than
+    // `rehook_angle` (a hook latched at the mount's steep tilt, which a hanging body's pull
+    // would slide off) is lifted off and seated again.
+    const bool turns = g.hooked[l] && config_.rehook_angle > 0.0 &&
+                       current_.targets[l].orientation.normalized().angularDistance(
+                           g.targets[l].orientation.normalized()) > config_.rehook_angle;
+    if (moves || hook_change || turns) moves_.push_back({waypoint, limb});
   }
   if (moves_.empty() && g.torso) moves_.push_back({waypoint, Limb::kLeftArm, true});
 }
@@ -760,9 +766,15 @@ ControllerResult LadderController::Tick(RobotInterface& robot) {
     const LadderGrasp& last = grasps_.back();
     double worst = 0.0;
     for (int l = 0; l < kNumLimbs; ++l) {
-      worst = std::max(
-          worst,
-          (fk_.HookPose(static_cast<Limb>(l)).translation() - last.targets[l].position).norm());
+      const Eigen::Isometry3d& hook = fk_.HookPose(static_cast<Limb>(l));
+      Eigen::Vector3d error = hook.translation() - last.targets[l].position;
+      // A latched hook may have slid along its bar (the hook's y axis) beyond friction: it holds
+      // where it is; only its error across the bar counts (the judge keeps its own 5 cm).
+      if (last.hooked[l] && s.latched[l]) {
+        const Eigen::Vector3d along = hook.linear().col(1);
+        error -= error.dot(along) * along;
+      }
+      worst = std::max(worst, error.norm());
     }
     // Reached means in place and holding: every hook the last grasp asks for is latched.
     std::string unlatched;

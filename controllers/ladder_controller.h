@@ -19,7 +19,9 @@
 //            to `latch_retries` times, then the segment fails `latch_failed`. Targets with
 //            hooked = false (a foot set flat on the platform) need no latch.
 // A hook already within `reach_tolerance` of its target only latches. A latched limb then holds
-// where it latched (its measured hook pose).
+// where it latched (its measured hook pose), moved by the hook-load feedback when `hold_gain` is
+// on (see LadderConfig, "Hook loads"); with `unload_time` a limb's load goes over to the others
+// before it lets go (unload), and with `rehook_angle` a hook asked to turn where it is re-hooks.
 // Before each limb move the torso is driven (at `torso_speed`, at least `torso_time`) to the
 // grasp's `torso` if it states one, else to the pose that keeps every limb in reach: the mean of
 // the four hook targets plus `torso_back` (away from the ladder) and `torso_up`, upright, facing
@@ -42,7 +44,8 @@
 // (task-space integral of the moving hook's error: 2/6 climbs with 3/s against 3/6 without).
 //
 // Success: every target of the last grasp reached (hook site within `reach_tolerance`, by FK of
-// the measured state) and latched where `hooked` says so.
+// the measured state; a latched hook by its error across its bar, along which it may have slid)
+// and latched where `hooked` says so.
 
 #include <optional>
 #include <string>
@@ -116,6 +119,9 @@ struct LadderConfig {
   double max_hold_offset = 0.1;      // m
   double unload_time = 0.0;          // s; 0: a limb lets go at once
   double sole_friction = 0.4;        // a standing sole's load: horizontal / vertical at most
+  // rad: a hooked limb whose target turns by more than this at the same place is re-hooked
+  // (0: never).
+  double rehook_angle = 0.0;
   std::array<double, 7> servo_kp = kModelServoKp;  // N m/rad; a file sets servo.kp
 
   // The `ladder` section of a config file (controllers/config_schema.h, LoadConfigFile).

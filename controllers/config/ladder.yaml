@@ -22,3 +22,12 @@ ladder:
   torso_damping: 0.2         # s, torso velocity out of it
   max_torso_correction: 0.1  # m / rad, on the integral
   latch_retries: 2           # re-seats of a hook that did not latch
+  # Hook loads (off here; controllers/config/ladder_hook.yaml turns them on for the hook latch)
+  hold_gain: 0.0             # m/(N s), hold target moved by its hook's load error; 0: off
+  hold_load: 100.0           # N, each holding hook's load into it, at least
+  hold_friction_angle: 0.2   # rad, the hook's load sector widened by this much
+  hold_axial: 0.3            # load along the bar / across it, at most
+  max_hold_offset: 0.1       # m, hold target from where the hook latched
+  unload_time: 0.0           # s, a limb's load to zero before it lets go; 0: at once
+  sole_friction: 0.4         # standing sole's load, horizontal / vertical, at most
+  rehook_angle: 0.0          # rad, a hook asked to turn more than this is re-hooked; 0: never

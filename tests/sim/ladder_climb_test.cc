@@ -45,6 +45,39 @@ TEST(LadderClimbTest, MountAndClimbReachTheTopRungOnTwoSeeds) {
   }
 }
 
+// The mount and climb on the hook latch. A hook holds only loads between its tip's and its top
+// bar's normals; the body hangs behind the ladder, so the feet push towards it, which a level
+// foot hook holds only by friction (README, Reliability). Here the climb's foot hooks sit toe up
+// by 0.5 rad (what the fixture generator's --foot-tilt -0.5 writes), and the controller keeps
+// each hook's load inside it (controllers/config/ladder_hook.yaml). Measured 19 of seeds 0-19.
+TEST(LadderClimbTest, MountAndClimbOnTheHookLatchWithToeUpFeet) {
+  for (std::uint64_t seed : {1u, 2u}) {
+    planner::HybridPath path = MountAndClimb();
+    auto& grasps = std::get<std::vector<planner::LadderGrasp>>(path.segments.back().waypoints);
+    const Eigen::Quaterniond toe_up(Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitY()));
+    for (auto& g : grasps) {
+      for (Limb leg : {Limb::kLeftLeg, Limb::kRightLeg}) {
+        if (g.hooked[LimbIndex(leg)]) g.targets[LimbIndex(leg)].orientation = toe_up;
+      }
+    }
+    ExecuteOptions o;
+    o.path = path;
+    o.world = test::SourcePath("worlds/ladder.xml");
+    o.source_dir = test::SourcePath("");
+    o.controller_config = test::SourcePath("controllers/config/ladder_hook.yaml");
+    o.seed = seed;
+    ASSERT_TRUE(o.latch.hook_shape);
+    const ExecuteResult r = RunExecute(o);
+    EXPECT_TRUE(r.success) << "seed " << seed << ": " << r.reason << " " << r.message;
+    EXPECT_FALSE(r.fallen) << "seed " << seed << ": " << r.fall_reason;
+    EXPECT_EQ(r.latch_model, "hook");
+    bool pulled_out = false;
+    for (const auto& e : r.latch_events) pulled_out |= e.event == "pulled_out";
+    EXPECT_FALSE(pulled_out) << "seed " << seed;
+    EXPECT_LT(r.error_to_last_waypoint, 0.05) << "seed " << seed;
+  }
+}
+
 TEST(LadderClimbTest, GraspTorsoRoundTripsThroughJson) {
   planner::HybridPath path =
       planner::LoadPathFile(test::SourcePath("tests/data/paths/ladder_climb.json"));

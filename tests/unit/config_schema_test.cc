@@ -56,7 +56,8 @@ TEST(ConfigSchema, DumpReadsBackToTheSameValues) {
 }
 
 TEST(ConfigSchema, TheShippedConfigFilesAreValid) {
-  for (const char* name : {"walking", "crawl", "ladder", "joint_trajectory", "stand"}) {
+  for (const char* name :
+       {"walking", "crawl", "ladder", "ladder_hook", "joint_trajectory", "stand"}) {
     const std::string path = std::string(HMP_SOURCE_DIR) + "/controllers/config/" + name + ".yaml";
     const ConfigReport report = CheckConfigFile(path);
     EXPECT_TRUE(report.ok()) << path << ": " << (report.ok() ? "" : report.problems.front());
