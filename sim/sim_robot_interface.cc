@@ -76,13 +76,13 @@ void SimRobotInterface::Refresh() {
     // Per limb: the effector body's pose and where it holds (the centre of pressure of its
     // contacts, or the hook site while latched), in the torso frame.
     std::array<Eigen::Vector3d, kNumLimbs> pressure_sum;
-    std::array<double, kNumLimbs> normal_sum{};
+    std::array<double, kNumLimbs> force_sum{};
     pressure_sum.fill(Eigen::Vector3d::Zero());
     for (const RobotContact& c : sim_->RobotContacts()) {
       if (c.effector_limb < 0) continue;
       const double f = c.force_world.norm();
       pressure_sum[c.effector_limb] += f * c.position;
-      normal_sum[c.effector_limb] += f;
+      force_sum[c.effector_limb] += f;
     }
     const Eigen::Isometry3d world_to_torso = planner::MakePose(p, q).inverse();
     std::array<ImuLegOdometry::EffectorSense, kNumLimbs> limbs;
@@ -95,12 +95,12 @@ void SimRobotInterface::Refresh() {
       e.pose = world_to_torso * body;
       const int h = index.hook_site[l];
       const Eigen::Vector3d hook(d->site_xpos[3 * h], d->site_xpos[3 * h + 1], d->site_xpos[3 * h + 2]);
-      const Eigen::Vector3d held = state_.latched[l] || normal_sum[l] <= 0.0
+      const Eigen::Vector3d held = state_.latched[l] || force_sum[l] <= 0.0
                                        ? hook
-                                       : Eigen::Vector3d(pressure_sum[l] / normal_sum[l]);
+                                       : Eigen::Vector3d(pressure_sum[l] / force_sum[l]);
       e.contact_point = world_to_torso * held;
       // A latched hook holds its bar whatever the sensed force: counted as fully loaded.
-      e.load = state_.latched[l] ? std::max(kLatchedLoad, normal_sum[l]) : normal_sum[l];
+      e.load = state_.latched[l] ? std::max(kLatchedLoad, force_sum[l]) : force_sum[l];
     }
     estimator_->Update(imu, limbs, control_period_);
     const TorsoEstimate& e = estimator_->estimate();
@@ -119,7 +119,6 @@ void SimRobotInterface::SetEstimator(const EstimatorOptions& options, std::uint6
   Refresh();  // the truth now: the robot's start pose
   estimator_ = std::make_unique<ImuLegOdometry>(options, seed);
   estimator_->Reset(state_.torso_position, state_.torso_orientation);
-  stance_force_ = options.stance_force;
   has_last_velocity_ = false;
   Refresh();
 }

@@ -62,7 +62,6 @@ class SimRobotInterface : public controllers::RobotInterface {
   Eigen::Vector3d last_velocity_ = Eigen::Vector3d::Zero();  // truth, for the accelerometer
   bool has_last_velocity_ = false;
   double max_position_error_ = 0.0, max_orientation_error_ = 0.0;
-  double stance_force_ = 60.0;
   bool has_pending_ = false;
   controllers::JointVector pending_ = controllers::JointVector::Zero();  // this tick's command
   std::deque<controllers::JointVector> delayed_;                          // latency > 0

@@ -114,15 +114,20 @@ TEST(StateEstimatorTest, AFootRollingOntoItsToeDoesNotMoveTheEstimate) {
   EXPECT_LT((est.estimate().position - Eigen::Vector3d(1, 2, 0.9)).norm(), 1e-9);
 }
 
-// Kneel, crawl and stand up on the estimate (README Reliability has the bench figures).
-TEST(StateEstimatorTest, ExecuteDeclaresTheEstimatorAndRunsOnIt) {
+// A fixture path on worlds/flat.xml, seed 1, on the IMU estimator.
+ExecuteOptions OnTheImuEstimator(const std::string& path) {
   ExecuteOptions o;
-  o.path_file = test::SourcePath("tests/data/paths/stand_crawl_stand.json");
+  o.path_file = test::SourcePath("tests/data/paths/" + path);
   o.world = test::SourcePath("worlds/flat.xml");
   o.source_dir = test::SourcePath("");
   o.seed = 1;
   o.estimator.kind = EstimatorKind::kImu;
-  const ExecuteResult r = RunExecute(o);
+  return o;
+}
+
+// Kneel, crawl and stand up on the estimate (README Reliability has the bench figures).
+TEST(StateEstimatorTest, ExecuteDeclaresTheEstimatorAndRunsOnIt) {
+  const ExecuteResult r = RunExecute(OnTheImuEstimator("stand_crawl_stand.json"));
   EXPECT_TRUE(r.success) << r.reason << ": " << r.message;
   const nlohmann::json j = r.ToJson()["estimator"];
   EXPECT_EQ(j["kind"], "imu");
@@ -135,12 +140,7 @@ TEST(StateEstimatorTest, ExecuteDeclaresTheEstimatorAndRunsOnIt) {
 // point. While it held the foot's origin (which moves as the foot rolls) the estimate drifted
 // 0.135 m and the robot fell at 20 s.
 TEST(StateEstimatorTest, WalksThreeMetresOnTheNoiselessEstimate) {
-  ExecuteOptions o;
-  o.path_file = test::SourcePath("tests/data/paths/walk_3m.json");
-  o.world = test::SourcePath("worlds/flat.xml");
-  o.source_dir = test::SourcePath("");
-  o.seed = 1;
-  o.estimator.kind = EstimatorKind::kImu;
+  ExecuteOptions o = OnTheImuEstimator("walk_3m.json");
   o.estimator.noise_scale = 0.0;
   const ExecuteResult r = RunExecute(o);
   EXPECT_TRUE(r.success) << r.reason << ": " << r.message;
