@@ -1,6 +1,6 @@
 // `hmp run --interleave` where tracking has several segments to do (the crawl world: walk, kneel
-// down, crawl, stand up, walk): the robot starts moving before the plan is complete and the later
-// pieces reach the running meta-controller by Append. Unpaced (the physics waits for the planner
+// down, crawl, stand up, walk): the planner hands the path over piece by piece, the first before
+// the plan is complete. Unpaced (the physics waits for the planner
 // if it runs out of path), so the trajectory equals the sequential run's. About 25 s of wall time.
 
 #include <gtest/gtest.h>
@@ -28,9 +28,12 @@ TEST(RunSessionSlow, InterleavedCrawlStartsBeforeThePlanIsCompleteAndMatchesSequ
   ASSERT_TRUE(inter.execution.has_value()) << inter.reason << ": " << inter.message;
   EXPECT_TRUE(inter.success) << inter.reason << ": " << inter.message;
   // One handover per tracked phase-1 segment (lookahead 0), the first before tracking ended.
+  // How many of them reach the physics as separate pieces depends on the threads' timing (it
+  // failed once with 0 right after a sanitizer build: the planner thread handed every piece over
+  // before the physics thread took the first), so it is not asserted here; a scripted feed checks
+  // Append deterministically (RunSession.SegmentRefusedWhileStandingIsReplannedFromTheMeasuredStance).
   ASSERT_GE(inter.handover_times.size(), 3u);
   EXPECT_LT(inter.handover_times.front(), inter.handover_times.back());
-  EXPECT_GE(inter.execution->pieces_appended, 2);
   const RunResult seq = RunPlanAndExecute(CrawlRun(false));
   ASSERT_TRUE(seq.execution.has_value());
   EXPECT_TRUE(seq.success) << seq.reason << ": " << seq.message;
