@@ -31,7 +31,8 @@ TEST(RunSessionSlow, InterleavedCrawlStartsBeforeThePlanIsCompleteAndMatchesSequ
   // How many of them reach the physics as separate pieces depends on the threads' timing (it
   // failed once with 0 right after a sanitizer build: the planner thread handed every piece over
   // before the physics thread took the first), so it is not asserted here; a scripted feed checks
-  // Append deterministically (RunSession.SegmentRefusedWhileStandingIsReplannedFromTheMeasuredStance).
+  // Append deterministically
+  // (RunSession.SegmentRefusedWhileStandingIsReplannedFromTheMeasuredStance).
   ASSERT_GE(inter.handover_times.size(), 3u);
   EXPECT_LT(inter.handover_times.front(), inter.handover_times.back());
   const RunResult seq = RunPlanAndExecute(CrawlRun(false));
