@@ -413,29 +413,16 @@ class Tracker {
       *why = "the stance changes height";
       return false;
     }
-    const auto mid = [](const FootstepWaypoint& w) {
-      return Eigen::Vector2d(0.5 * (w.left.x + w.right.x), 0.5 * (w.left.y + w.right.y));
-    };
-    const auto heading = [](const FootstepWaypoint& w) {
-      return std::atan2(std::sin(w.left.yaw) + std::sin(w.right.yaw),
-                        std::cos(w.left.yaw) + std::cos(w.right.yaw));
-    };
-    const Eigen::Vector2d m0 = mid(from), m1 = mid(to);
-    const double h0 = heading(from), turn = Wrap(heading(to) - h0);
-    // The stance's width changes in equal parts too: jumping to the last width in the first
-    // part can ask for a step narrower or wider than the walking controller takes.
-    const auto width_of = [](const FootstepWaypoint& w) {
-      return std::hypot(w.left.x - w.right.x, w.left.y - w.right.y);
-    };
-    const double w0 = width_of(from), w1 = width_of(to);
+    const double turn = Wrap(StanceHeading(to) - StanceHeading(from));
+    const double shift = (StanceMid(to) - StanceMid(from)).norm();
     const int fewest = std::max({1, static_cast<int>(std::ceil(std::abs(turn) / kShuffleTurn)),
-                                 static_cast<int>(std::ceil((m1 - m0).norm() / kShuffleShift))});
+                                 static_cast<int>(std::ceil(shift / kShuffleShift))});
     // More, smaller parts where the fewest do not fit the walking controller's reach (a stance
     // moved sideways while it narrows).
     for (int n = fewest; n <= 3 * fewest; ++n) {
       std::vector<FootstepWaypoint> parts;
       why->clear();
-      if (ShuffleIn(n, from, to, m0, m1, h0, turn, w0, w1, &parts, why)) {
+      if (ShuffleIn(n, from, to, &parts, why)) {
         out->insert(out->end(), parts.begin(), parts.end());
         return true;
       }
@@ -443,13 +430,25 @@ class Tracker {
     return false;
   }
 
-  // The shuffle of `Shuffle` in `n` equal parts.
+  static Eigen::Vector2d StanceMid(const FootstepWaypoint& w) {
+    return Eigen::Vector2d(0.5 * (w.left.x + w.right.x), 0.5 * (w.left.y + w.right.y));
+  }
+  static double StanceHeading(const FootstepWaypoint& w) {
+    return std::atan2(std::sin(w.left.yaw) + std::sin(w.right.yaw),
+                      std::cos(w.left.yaw) + std::cos(w.right.yaw));
+  }
+  static double StanceWidth(const FootstepWaypoint& w) {
+    return std::hypot(w.left.x - w.right.x, w.left.y - w.right.y);
+  }
+
+  // The shuffle of `Shuffle` in `n` equal parts of the stance's midpoint, heading and width (the
+  // width too: jumping to the last width in the first part can ask for a step narrower or wider
+  // than the walking controller takes).
   bool ShuffleIn(int n, const FootstepWaypoint& from, const FootstepWaypoint& to,
-                 const Eigen::Vector2d& m0, const Eigen::Vector2d& m1, double h0, double turn,
-                 double w0, double w1, std::vector<FootstepWaypoint>* out, std::string* why) {
-    const auto mid = [](const FootstepWaypoint& w) {
-      return Eigen::Vector2d(0.5 * (w.left.x + w.right.x), 0.5 * (w.left.y + w.right.y));
-    };
+                 std::vector<FootstepWaypoint>* out, std::string* why) {
+    const Eigen::Vector2d m0 = StanceMid(from), m1 = StanceMid(to);
+    const double h0 = StanceHeading(from), turn = Wrap(StanceHeading(to) - h0);
+    const double w0 = StanceWidth(from), w1 = StanceWidth(to);
     FootstepWaypoint now = from;
     for (int k = 1; k <= n; ++k) {
       FootstepWaypoint goal = to;
@@ -465,7 +464,7 @@ class Tracker {
       }
       // The foot that opens the stance first: the right one turning right, else the one on the
       // side the stance moves to; the other order if that one does not reach.
-      const Eigen::Vector2d d = mid(goal) - mid(now);
+      const Eigen::Vector2d d = StanceMid(goal) - StanceMid(now);
       const Eigen::Vector2d left_dir(-std::sin(h0), std::cos(h0));
       bool left_first = std::abs(turn) > 1e-3 ? turn > 0 : d.dot(left_dir) >= 0;
       bool placed = false;
