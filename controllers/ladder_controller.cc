@@ -350,40 +350,17 @@ void LadderController::StartPhase(Phase phase, double now) {
 }
 
 Eigen::Vector3d LadderController::HookTargetNow(double now) const {
-  // The hook's way from its bar to the next: up out of the bar (the bar sits under the hook's top
-  // and behind its tip), back clear of the ladder, along to behind-above the target, forward over
-  // it, down onto it. Lift covers the first two legs, move the middle one, seat the last two.
+  // The hook's way from its bar to the next (planner/kinematics/hook_way.h, which the planner's
+  // ladder tracking checks too): lift covers the first two legs, move the middle ones, seat the
+  // last two.
   const Move& mv = moves_.front();
-  const Eigen::Vector3d target = MoveTarget();
-  // Away from a bar: against the way the hook on it faces (a rail along x is hooked sideways).
-  auto away = [&](const Eigen::Quaterniond& hook) -> Eigen::Vector3d {
-    Eigen::Vector3d facing = hook * Eigen::Vector3d::UnitX();
-    facing.z() = 0.0;
-    if (facing.norm() < 1e-6) facing = Forward(grasps_[mv.waypoint]);
-    return -facing.normalized() * config_.standoff;
-  };
   const int l = LimbIndex(mv.limb);
   // A re-seat lifts the hook off the bar it was meant for, in that hook's frame.
   const Eigen::Quaterniond& from_hook =
       retries_ > 0 ? grasps_[mv.waypoint].targets[l].orientation : planned_.targets[l].orientation;
-  // A foot stepping on past its rung onto a support (a flat target ahead) only lifts off the
-  // rung: backing away from it first folded the leg beyond its ankle's range, and the knee swung
-  // out against the stile.
-  const Eigen::Vector3d back_off = away(from_hook);
-  const double ahead = -back_off.normalized().dot(target - move_from_);  // along its facing
-  const bool onward =
-      retries_ == 0 && !grasps_[mv.waypoint].hooked[l] && ahead > config_.standoff;
-  const Eigen::Vector3d back_from = onward ? Eigen::Vector3d::Zero() : back_off;
-  const Eigen::Vector3d back = away(grasps_[mv.waypoint].targets[l].orientation);
-  // Clear of a bar: towards the hook's top bar. That is up for rungs and rails; for an upright
-  // bar (a stile, hooked with the hook turned on its side) it is sideways, off the bar.
-  auto clear = [&](const Eigen::Quaterniond& hook) -> Eigen::Vector3d {
-    const Eigen::Vector3d bar_side = hook * Eigen::Vector3d::UnitZ();
-    if (std::abs(bar_side.z()) >= 0.5) return config_.clearance * Eigen::Vector3d::UnitZ();
-    return config_.clearance * Eigen::Vector3d(bar_side.x(), bar_side.y(), 0.0).normalized();
-  };
-  const Eigen::Vector3d up_from = clear(from_hook);
-  const Eigen::Vector3d up = clear(grasps_[mv.waypoint].targets[l].orientation);
+  const planner::HookWay way = planner::PlanHookWay(
+      move_from_, from_hook, MoveTarget(), grasps_[mv.waypoint].targets[l].orientation,
+      grasps_[mv.waypoint].hooked[l], Forward(grasps_[mv.waypoint]), retries_ == 0, WayParams());
   const double t = now - phase_start_;
   auto along = [](const std::vector<Eigen::Vector3d>& points, double u) {
     u = gait::Blend(u) * (points.size() - 1);
@@ -405,33 +382,24 @@ Eigen::Vector3d LadderController::HookTargetNow(double now) const {
   };
   switch (phase_) {
     case Phase::kLift:
-      return along({move_from_, move_from_ + up_from, move_from_ + up_from + back_from},
-                   t / config_.lift_time);
-    case Phase::kMove: {
-      // Up first, across at the higher of the two heights, then down: a foot stepping over the
-      // top rung onto the platform rises behind the ladder before it goes forward over the rung.
-      const Eigen::Vector3d a = move_from_ + up_from + back_from, b = target + up + back;
-      // A move across (from the stiles to the rails, a foot onto the platform) passes over bar
-      // ends and the top rung: `across_rise` above the higher end.
-      const bool across = (a - b).head<2>().norm() > 0.2 && std::abs(b.z() - a.z()) < 0.2;
-      const double top = std::max(a.z(), b.z()) + (across ? config_.across_rise : 0.0);
-      const Eigen::Vector3d a_top(a.x(), a.y(), top), b_top(b.x(), b.y(), top);
-      if (!across) return along_length({a, a_top, b_top, b}, t / config_.move_time);
-      // Across: sideways (along the rungs) to the target's offset first, then forward: a hand
-      // from a stile to the grab bar, or a foot from the top rung to the platform, crosses the
-      // ladder's plane inside the stiles.
-      const Eigen::Vector3d forward = Forward(grasps_[mv.waypoint]);
-      Eigen::Vector3d lateral = b_top - a_top;
-      lateral -= forward * forward.dot(lateral);
-      return along_length({a, a_top, a_top + lateral, b_top, b}, t / config_.move_time);
-    }
+      return along(way.lift, t / config_.lift_time);
+    case Phase::kMove:
+      return along_length(way.move, t / config_.move_time);
     case Phase::kSeat:
-      return along({target + up + back, target + up, target}, t / config_.seat_time);
+      return along(way.seat, t / config_.seat_time);
     case Phase::kRelease:
       return move_from_;
     default:
-      return target;
+      return MoveTarget();
   }
+}
+
+planner::HookWayParams LadderController::WayParams() const {
+  planner::HookWayParams p;
+  p.clearance = config_.clearance;
+  p.standoff = config_.standoff;
+  p.across_rise = config_.across_rise;
+  return p;
 }
 
 void LadderController::LogTick(const RobotState& s, const Eigen::Isometry3d& torso) const {

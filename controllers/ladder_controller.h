@@ -54,6 +54,7 @@
 #include "controllers/segment_controller.h"
 #include "controllers/servo_model.h"
 #include "planner/kinematics/forward_kinematics.h"
+#include "planner/kinematics/hook_way.h"
 #include "planner/kinematics/inverse_kinematics.h"
 #include "planner/kinematics/robot_model.h"
 
@@ -178,6 +179,7 @@ class LadderController : public SegmentController {
   Eigen::Isometry3d TorsoTarget(const planner::LadderGrasp& grasp,
                                 const Eigen::Isometry3d& now) const;
   Eigen::Vector3d HookTargetNow(double now) const;
+  planner::HookWayParams WayParams() const;  // the hook way's clearances from the config
   Eigen::Vector3d MoveTarget() const;
   // The torso pose the holding limbs are commanded to: `desired` plus the torso feedback.
   Eigen::Isometry3d TorsoCommand(const Eigen::Isometry3d& desired, const RobotState& s, double dt);

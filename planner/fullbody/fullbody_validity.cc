@@ -143,6 +143,7 @@ ValidityReport FullBodyValidity::Check(const BodyPose& pose, const LimbContacts&
   ForwardKinematics(model_, pose.root, pose.q, &fk_);
   CollisionQuery query;
   query.penetration_tolerance = options_.penetration_tolerance;
+  query.check_self = options_.check_self;
   for (int l = 0; l < kNumLimbs; ++l) {
     if (contacts.sole[l] && sole_plate_[l] >= 0) query.allowed_world_geometries.push_back(sole_plate_[l]);
     if (contacts.hook[l]) {

@@ -41,6 +41,8 @@ struct ValidityOptions {
   double body_clearance = 0.03;  // m
   // Straight motions are checked at this spacing of root travel / joint change.
   double motion_step = 0.03;  // m (root) and rad (largest joint change)
+  // Links against each other (MuJoCo's model does not collide them: only this check does).
+  bool check_self = true;
 };
 
 struct ValidityReport {

@@ -7,6 +7,8 @@
 #include <limits>
 #include <sstream>
 
+#include "planner/kinematics/hook_way.h"
+
 namespace hmp::planner {
 
 using Eigen::Isometry3d;
@@ -201,9 +203,13 @@ class LadderMounting::Builder {
     std::optional<RootPose> nominal = search.nominal;
     if (!nominal) {
       const Isometry3d rule = m_.TorsoPoseFor(g);
-      if (ReachesAll(rule, g, o.torso_margin) && Valid(g, rule).ok) {
-        Push(label, g);
-        return true;
+      if (ReachesAll(rule, g, o.torso_margin)) {
+        const ValidityReport v = Valid(g, rule);
+        if (v.ok) {
+          Push(label, g);
+          return true;
+        }
+        spdlog::debug("ladder tracking: {}: the controller's torso rule: {}", label, v.message);
       }
       nominal = ToRootPose(rule);
     }
@@ -316,34 +322,65 @@ class LadderMounting::Builder {
     return true;
   }
 
-  // The ladder controller seats a moving hook from before-above its target: `standoff` back
-  // against the way the hook faces and `clearance` towards its top bar (up, or sideways for a
-  // hook on its side), then above the target, then onto it (controllers/ladder_controller.h).
-  // Each limb that moves must reach those two points from the torso with the body clear: seen
-  // in physics, a hand reaching for a rail over the platform with a valid end pose had its
-  // forearm along the rail and the elbow on it on the way there.
+  // Each limb that moves must be clear along the way the ladder controller takes its hook
+  // (planner/kinematics/hook_way.h: lift off the old bar, move, seat from before-above the
+  // target), reached from the torso, the hook's orientation turning as the controller turns it.
+  // Seen in physics: a hand reaching for a rail over the platform with a valid end pose had its
+  // forearm along the rail and the elbow on it on the way there; a hand hooking a stile from its
+  // outside swept through the stile.
   ValidityReport SeatApproachValid(const LadderGrasp& g, const Isometry3d& torso) const {
     const LadderMountingOptions& o = m_.options_;
+    HookWayParams params;
+    params.clearance = o.clearance;
+    params.standoff = o.standoff;
+    params.across_rise = o.across_rise;
     for (int l = 0; l < kNumLimbs; ++l) {
       if ((last_.targets[l].position - g.targets[l].position).norm() < 1e-9) continue;
-      const Quaterniond hook = g.targets[l].orientation.normalized();
-      Vector3d facing = hook * Vector3d::UnitX();
-      facing.z() = 0.0;
-      if (facing.norm() < 1e-6) facing = frame_.forward;
-      const Vector3d back = -o.standoff * facing.normalized();
-      const Vector3d bar_side = hook * Vector3d::UnitZ();
-      const Vector3d up = std::abs(bar_side.z()) >= 0.5
-                              ? Vector3d(o.clearance * Vector3d::UnitZ())
-                              : Vector3d(o.clearance *
-                                         Vector3d(bar_side.x(), bar_side.y(), 0.0).normalized());
-      for (const Vector3d& via : {Vector3d(up + back), up}) {
-        LadderGrasp approach = g;
-        approach.targets[l].position += via;
-        approach.hooked[l] = false;
-        ValidityReport r = m_.Check(approach, torso);
-        if (!r.ok) {
-          r.message = std::string("seating ") + kLimbNames[l] + ": " + r.message;
-          return r;
+      // The other limbs at their new targets, this one where it leaves from.
+      LadderGrasp start = g;
+      start.targets[l] = last_.targets[l];
+      std::optional<BodyPose> pose = m_.PoseFor(start, torso);
+      if (!pose) return {false, std::string("moving ") + kLimbNames[l] +
+                                    ": a limb does not reach from the torso pose"};
+      const Quaterniond from = last_.targets[l].orientation.normalized();
+      const Quaterniond to = g.targets[l].orientation.normalized();
+      const HookWay way = PlanHookWay(last_.targets[l].position, from, g.targets[l].position, to,
+                                      g.hooked[l], Forward(g), true, params);
+      // The controller turns the hook by a fifth over the lift, the rest over the move.
+      struct Leg {
+        const char* name;
+        std::vector<Vector3d> points;
+        double u0, u1;
+      };
+      const std::array<Leg, 3> legs = {{{"lift", way.lift, 0.0, 0.2},
+                                        {"move", way.move, 0.2, 1.0},
+                                        {"seat", way.seat, 1.0, 1.0}}};
+      for (std::size_t k = 0; k < legs.size(); ++k) {
+        const std::vector<Vector3d> samples = SamplePolyline(legs[k].points, o.way_step);
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+          if ((k == 0 && i == 0) || (k == 2 && i + 1 == samples.size())) continue;  // the ends
+          const Vector3d& p = samples[i];
+          const double s = samples.size() > 1 ? static_cast<double>(i) / (samples.size() - 1) : 1;
+          const Quaterniond turn = from.slerp(legs[k].u0 + s * (legs[k].u1 - legs[k].u0), to);
+          // Seeded from the last sample, as the controller seeds from its last command; out of
+          // reach, the limb stays (the hook lags its way).
+          const auto q = m_.SolveHook(l, torso, MakePose(p, turn),
+                                      LimbSegment(pose->q, static_cast<Limb>(l)));
+          if (q) LimbSegment(pose->q, static_cast<Limb>(l)) = *q;
+          // Still in its old bar (the lift's first leg) or in the new one (the seat's last): the
+          // hook may touch that bar.
+          std::array<bool, kNumLimbs> hooked = g.hooked;
+          hooked[l] = (k == 0 && last_.hooked[l] && (p - way.lift.front()).norm() < o.clearance - 1e-6) ||
+                      (k == 2 && g.hooked[l] && (p - way.seat.back()).norm() < o.clearance - 1e-6);
+          ValidityReport r = m_.CheckPose(*pose, hooked, /*self=*/false);
+          if (!r.ok) {
+            std::ostringstream m;
+            m.precision(3);
+            m << std::fixed << "on its way (" << legs[k].name << ", at " << p.x() << " " << p.y()
+              << " " << p.z() << ") " << kLimbNames[l] << ": " << r.message;
+            r.message = m.str();
+            return r;
+          }
         }
       }
     }
@@ -410,6 +447,8 @@ class LadderMounting::Builder {
     for (const Candidate& c : candidates) {
       const ValidityReport v = Valid(g, PoseOf(c.pose));
       if (v.ok) return c.pose;
+      spdlog::trace("ladder tracking: torso ({:.3f} {:.3f} {:.3f}): {}", c.pose.x, c.pose.y,
+                    c.pose.z, v.message);
       if (first.empty()) first = v.message;
       if (++checked >= 40) break;
     }
@@ -455,6 +494,8 @@ LadderMounting::LadderMounting(const RobotModel& robot, const WorldModel& world,
   hanging.body_clearance = options.body_clearance;
   hanging.stability_margin = -std::numeric_limits<double>::infinity();
   hanging_ = std::make_unique<FullBodyValidity>(robot, world, hanging);
+  hanging.check_self = false;
+  hook_way_ = std::make_unique<FullBodyValidity>(robot, world, hanging);
 }
 
 LadderMounting::~LadderMounting() = default;
@@ -491,6 +532,22 @@ std::optional<BodyPose> LadderMounting::PoseFor(const LadderGrasp& grasp,
   return pose;
 }
 
+std::optional<LimbJoints> LadderMounting::SolveHook(int l, const Isometry3d& torso,
+                                                    const Isometry3d& target,
+                                                    const LimbJoints& seed) const {
+  const Limb limb = static_cast<Limb>(l);
+  const Isometry3d local = torso.inverse() * target;
+  IkResult ik;
+  if (IsLeg(l)) {
+    IkOptions knee_ahead;
+    knee_ahead.swivel = 0.0;
+    ik = SolveLimbPose(robot_, limb, local, seed, knee_ahead, EndFrame::kHook);
+  }
+  if (!ik.ok()) ik = SolveLimbPose(robot_, limb, local, seed, {}, EndFrame::kHook);
+  if (ik.status == IkStatus::kSuccess || ik.status == IkStatus::kJointLimits) return ik.q;
+  return std::nullopt;
+}
+
 bool LadderMounting::Reaches(const LadderGrasp& grasp, const Isometry3d& torso) const {
   return PoseFor(grasp, torso).has_value();
 }
@@ -498,15 +555,22 @@ bool LadderMounting::Reaches(const LadderGrasp& grasp, const Isometry3d& torso) 
 ValidityReport LadderMounting::Check(const LadderGrasp& grasp, const Isometry3d& torso) const {
   const auto pose = PoseFor(grasp, torso);
   if (!pose) return {false, "a limb does not reach its target from the torso pose"};
+  return CheckPose(*pose, grasp.hooked);
+}
+
+ValidityReport LadderMounting::CheckPose(const BodyPose& pose,
+                                         const std::array<bool, kNumLimbs>& hooked,
+                                         bool self) const {
   LimbContacts contacts;
   bool any_hook = false;
   for (int l = 0; l < kNumLimbs; ++l) {
-    contacts.hook[l] = grasp.hooked[l];
+    contacts.hook[l] = hooked[l];
     // Feet touch the world on purpose: standing, on a rung, flat on the platform.
     contacts.sole[l] = IsLeg(l);
-    any_hook = any_hook || grasp.hooked[l];
+    any_hook = any_hook || hooked[l];
   }
-  return (any_hook ? hanging_ : standing_)->Check(*pose, contacts);
+  if (!self && any_hook) return hook_way_->Check(pose, contacts);
+  return (any_hook ? hanging_ : standing_)->Check(pose, contacts);
 }
 
 std::optional<LadderMotion> LadderMounting::Mount(const Isometry3d& left, const Isometry3d& right,

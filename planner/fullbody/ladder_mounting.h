@@ -53,6 +53,8 @@ struct LadderMountingOptions {
   double torso_up = -0.15;      // m, torso above the mean hook target
   double clearance = 0.06;      // m, hook above its bar while moving (pre-seat point)
   double standoff = 0.08;       // m, hook away from the ladder while moving (pre-seat point)
+  double across_rise = 0.06;    // m, long sideways hook moves over the higher end
+  double way_step = 0.03;       // m, the hook's way checked at points this far apart
   double max_limb_step = 0.75;  // m, one limb's target change between grasps
   // Where on a rung (from the ladder's middle along it): measured with the fixture
   // (tools/fixtures/make_ladder_climb_fixture.cc, 20/20): hands at 0.2 let the body swing about
@@ -150,6 +152,15 @@ class LadderMounting {
   std::optional<BodyPose> PoseFor(const LadderGrasp& grasp, const Eigen::Isometry3d& torso) const;
   // Validity of that pose (hanging: no stability unless no hook holds).
   ValidityReport Check(const LadderGrasp& grasp, const Eigen::Isometry3d& torso) const;
+  // `self`: the links against each other too (not along a hook's way: see SeatApproachValid).
+  ValidityReport CheckPose(const BodyPose& pose, const std::array<bool, kNumLimbs>& hooked,
+                           bool self = true) const;
+  // One limb's joints for a hook target from the torso, as the ladder controller solves them
+  // (legs with the knee ahead where that reaches; a clamped solution at a joint limit taken);
+  // nullopt when the target is out of reach (the controller then keeps the limb where it was).
+  std::optional<LimbJoints> SolveHook(int limb, const Eigen::Isometry3d& torso,
+                                      const Eigen::Isometry3d& target,
+                                      const LimbJoints& seed) const;
 
   const LadderMountingOptions& options() const { return options_; }
 
@@ -164,7 +175,7 @@ class LadderMounting {
   const WorldModel& world_;
   LadderMountingOptions options_;
   mutable WholeBody body_;
-  std::unique_ptr<FullBodyValidity> standing_, reaching_, hanging_;
+  std::unique_ptr<FullBodyValidity> standing_, reaching_, hanging_, hook_way_;
 };
 
 }  // namespace hmp::planner

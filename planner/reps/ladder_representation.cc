@@ -64,6 +64,7 @@ std::vector<Ladder> FindLadders(const Terrain& terrain, const RobotGeometry& geo
     const Eigen::Vector2d normal(-ladder.along.y(), ladder.along.x());
     // Behind the ladder is the side with a platform at (about) the top rung's height.
     const Eigen::Vector3d top = ladder.rung_mid.back();
+    const double top_length = stack.back()->Length();
     ladder.behind = normal;
     for (const Eigen::Vector2d& n : {normal, Eigen::Vector2d(-normal)}) {
       const Eigen::Vector2d probe = top.head<2>() + 0.5 * n;
@@ -101,10 +102,14 @@ std::vector<Ladder> FindLadders(const Terrain& terrain, const RobotGeometry& geo
         if (j < ladder.num_rungs()) {
           target = ladder.rung_mid[j] + sign * geometry.ladder_hand_spread * along3;
         } else {
-          // Above the top rung the hands hold the stiles or grab rails at the rung pitch.
+          // Above the top rung the hands hold the stiles or grab rails at the rung pitch: near
+          // the hand spread, or (a ladder wider than the hands' spread) beside the rung's end.
+          const double z = top.z() + (j - (ladder.num_rungs() - 1)) * ladder.spacing;
           Eigen::Vector3d wanted = top + sign * geometry.ladder_hand_spread * along3;
-          wanted.z() = top.z() + (j - (ladder.num_rungs() - 1)) * ladder.spacing;
-          const auto rail = NearestRail(world, wanted, 0.1);
+          Eigen::Vector3d rung_end = top + sign * 0.5 * top_length * along3;
+          wanted.z() = rung_end.z() = z;
+          auto rail = NearestRail(world, wanted, 0.1);
+          if (!rail) rail = NearestRail(world, rung_end, 0.1);
           if (!rail) {
             ok = false;
             break;

@@ -335,6 +335,43 @@ TEST(LadderMounting, MountReachesBothHooksOntoTheHandRungWithTheFeetStanding) {
   for (Limb leg : {Limb::kLeftLeg, Limb::kRightLeg}) EXPECT_FALSE(seated.is_hooked(leg));
 }
 
+// Climbing one rung, the hands first: each hand goes the way the ladder controller takes it
+// (up out of its rung, back off the ladder, up, forward over the next rung, down onto it:
+// planner/kinematics/hook_way.h). A shelf behind the rungs across that way, clear of every grasp
+// the climb holds, makes the climb invalid; without it the same climb is tracked.
+TEST(LadderMounting, ClimbIsRefusedWhenAHooksWayToTheNextRungIsBlocked) {
+  // Hooks level on their rungs, facing the ladder (+y), as phase 1 gives them.
+  auto facing_ladder = [](LadderGrasp g) {
+    for (auto& t : g.targets) {
+      t.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()));
+    }
+    return g;
+  };
+  const LadderGrasp from = facing_ladder(FirstLadderGrasp(3));
+  LadderGrasp next = facing_ladder(FirstLadderGrasp(4));
+  for (int leg : {0, 1}) next.targets[leg].position.z() = 0.6;
+  const std::vector<LadderGrasp> phase1 = {next};
+  {
+    const WorldModel world = LadderWorld();
+    LadderMounting mounting(Robot(), world);
+    std::string why;
+    EXPECT_TRUE(mounting.Climb(from, phase1, &why)) << why;
+  }
+  WorldModel world = LadderWorld();
+  // 2-8 cm behind the rung plane (y = 1), 8-12 cm over the hand rung (z = 1.2): under the next
+  // rung's hooks, above the hand rung's, in front of the hanging body.
+  testing::AddObstacle(&world, "shelf", 0.0, 0.95, 1.30, 0.3, 0.03, 0.02);
+  LadderMounting mounting(Robot(), world);
+  for (const LadderGrasp& g : {from, next}) {
+    EXPECT_TRUE(mounting.Check(g, mounting.TorsoPoseFor(g)).ok)
+        << mounting.Check(g, mounting.TorsoPoseFor(g)).message;
+  }
+  std::string why;
+  EXPECT_FALSE(mounting.Climb(from, phase1, &why));
+  EXPECT_NE(why.find("on its way"), std::string::npos) << why;
+  EXPECT_NE(why.find("shelf"), std::string::npos) << why;
+}
+
 TEST(SegmentContract, TrackedSegmentsMeetAndPhaseOneJumpsAreRefused) {
   using controllers::CheckHandOver;
   using controllers::ControllerStatus;

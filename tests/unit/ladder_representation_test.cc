@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "planner/reps/multi_rep_graph.h"
 #include "tests/unit/planner_test_worlds.h"
 
@@ -77,6 +79,31 @@ TEST(LadderRepresentation, MountFromSpecialStanceAndDismountOnTop) {
     }
   }
   EXPECT_TRUE(dismounts);
+}
+
+// A ladder wider than the hands' spread on the rungs (1.0 m, a body 0.66 m wide passes between
+// its stiles): above the top rung the hands hold the stiles beside the rungs' ends, so the
+// grasps up to the dismount exist.
+TEST(LadderRepresentation, HandsHoldTheStilesOfAWideLadderAboveItsTopRung) {
+  WorldModel w = testing::FlatWorld(-2, 2, -2, 3);
+  testing::AddPlatform(&w, "top", 0.0, 2.0, 1.5, 1.0, 1.5);
+  testing::AddLadder(&w, -0.5, 0.5, 0.82, 0.3, 0.3, 5);
+  Terrain terrain(w);
+  LadderRepresentation rep(terrain, RobotGeometry{}, CostModel{});
+  ASSERT_EQ(rep.ladders().size(), 1u);
+  const Ladder& l = rep.ladders()[0];
+  ASSERT_EQ(l.num_rungs(), 5);
+  for (int k = 0; k < l.num_rungs(); ++k) {
+    ASSERT_TRUE(l.grasps[k].has_value()) << "feet on rung " << k;
+    for (Limb arm : {Limb::kLeftArm, Limb::kRightArm}) {
+      const Eigen::Vector3d& hand = l.grasps[k]->targets[LimbIndex(arm)].position;
+      if (k + RobotGeometry{}.hand_rung_offset < l.num_rungs()) {
+        EXPECT_NEAR(std::abs(hand.x()), RobotGeometry{}.ladder_hand_spread, 1e-9);
+      } else {
+        EXPECT_NEAR(std::abs(hand.x()), 0.52, 1e-9) << "on a stile, feet on rung " << k;
+      }
+    }
+  }
 }
 
 }  // namespace
