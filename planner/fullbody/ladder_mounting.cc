@@ -271,14 +271,14 @@ class LadderMounting::Builder {
                              Eigen::AngleAxisd(tilt, Vector3d::UnitY()).toRotationMatrix() *
                              Eigen::AngleAxisd(roll, Vector3d::UnitX()).toRotationMatrix();
           if (!LimbReaches(l, torso, MakePose(p, Quaterniond(r)))) continue;
-          // And clear of the world there (the hook's plate against its bar) and on the seat's
-          // approach: the other limbs as they were.
+          // And clear of the world there (the hook's plate against its bar) and along the hook's
+          // way there: the other limbs as they were.
           LadderGrasp probe = last_;
           probe.targets[l].position = p;
           probe.targets[l].orientation = Quaterniond(r);
           probe.hooked[l] = true;
           const ValidityReport end = m_.Check(probe, torso);
-          const ValidityReport way = end.ok ? SeatApproachValid(probe, torso) : end;
+          const ValidityReport way = end.ok ? HookWayValid(probe, torso) : end;
           if (end.ok && way.ok) return Quaterniond(r);
           const double rank = 100.0 * std::abs(turn) + 10.0 * std::abs(roll) + std::abs(tilt);
           if (rank < reachable_rank - 1e-9) {
@@ -328,7 +328,7 @@ class LadderMounting::Builder {
   // Seen in physics: a hand reaching for a rail over the platform with a valid end pose had its
   // forearm along the rail and the elbow on it on the way there; a hand hooking a stile from its
   // outside swept through the stile.
-  ValidityReport SeatApproachValid(const LadderGrasp& g, const Isometry3d& torso) const {
+  ValidityReport HookWayValid(const LadderGrasp& g, const Isometry3d& torso) const {
     const LadderMountingOptions& o = m_.options_;
     HookWayParams params;
     params.clearance = o.clearance;
@@ -393,7 +393,7 @@ class LadderMounting::Builder {
       r.message = "the new targets: " + r.message;
       return r;
     }
-    r = SeatApproachValid(g, torso);
+    r = HookWayValid(g, torso);
     if (!r.ok) return r;
     // The limbs that have not moved yet, from the new torso (hooked as they were). The
     // controller moves the torso first only once two hooks hold it.
@@ -508,6 +508,20 @@ Isometry3d LadderMounting::TorsoPoseFor(const LadderGrasp& grasp) const {
   return PoseOf(Upright(mean - options_.torso_back * f + options_.torso_up * Vector3d::UnitZ(), f));
 }
 
+IkResult LadderMounting::SolveAsController(int l, const Isometry3d& local,
+                                           const LimbJoints& seed) const {
+  const Limb limb = static_cast<Limb>(l);
+  IkResult ik;
+  // As the controller: legs with the knee ahead where that is in reach.
+  if (IsLeg(l)) {
+    IkOptions knee_ahead;
+    knee_ahead.swivel = 0.0;
+    ik = SolveLimbPose(robot_, limb, local, seed, knee_ahead, EndFrame::kHook);
+  }
+  if (!ik.ok()) ik = SolveLimbPose(robot_, limb, local, seed, {}, EndFrame::kHook);
+  return ik;
+}
+
 std::optional<BodyPose> LadderMounting::PoseFor(const LadderGrasp& grasp,
                                                 const Isometry3d& torso) const {
   BodyPose pose;
@@ -517,15 +531,7 @@ std::optional<BodyPose> LadderMounting::PoseFor(const LadderGrasp& grasp,
     const Limb limb = static_cast<Limb>(l);
     const Isometry3d target =
         torso.inverse() * MakePose(grasp.targets[l].position, grasp.targets[l].orientation.normalized());
-    const LimbJoints seed = LimbSegment(body_.stand().q, limb);
-    IkResult ik;
-    // As the controller: legs with the knee ahead where that is in reach.
-    if (IsLeg(l)) {
-      IkOptions knee_ahead;
-      knee_ahead.swivel = 0.0;
-      ik = SolveLimbPose(robot_, limb, target, seed, knee_ahead, EndFrame::kHook);
-    }
-    if (!ik.ok()) ik = SolveLimbPose(robot_, limb, target, seed, {}, EndFrame::kHook);
+    const IkResult ik = SolveAsController(l, target, LimbSegment(body_.stand().q, limb));
     if (!ik.ok()) return std::nullopt;
     LimbSegment(pose.q, limb) = ik.q;
   }
@@ -535,15 +541,7 @@ std::optional<BodyPose> LadderMounting::PoseFor(const LadderGrasp& grasp,
 std::optional<LimbJoints> LadderMounting::SolveHook(int l, const Isometry3d& torso,
                                                     const Isometry3d& target,
                                                     const LimbJoints& seed) const {
-  const Limb limb = static_cast<Limb>(l);
-  const Isometry3d local = torso.inverse() * target;
-  IkResult ik;
-  if (IsLeg(l)) {
-    IkOptions knee_ahead;
-    knee_ahead.swivel = 0.0;
-    ik = SolveLimbPose(robot_, limb, local, seed, knee_ahead, EndFrame::kHook);
-  }
-  if (!ik.ok()) ik = SolveLimbPose(robot_, limb, local, seed, {}, EndFrame::kHook);
+  const IkResult ik = SolveAsController(l, torso.inverse() * target, seed);
   if (ik.status == IkStatus::kSuccess || ik.status == IkStatus::kJointLimits) return ik.q;
   return std::nullopt;
 }

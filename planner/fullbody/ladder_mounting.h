@@ -166,6 +166,9 @@ class LadderMounting {
 
  private:
   class Builder;
+  // One limb's IK for a hook target in the torso frame, as the ladder controller solves it.
+  IkResult SolveAsController(int limb, const Eigen::Isometry3d& local,
+                             const LimbJoints& seed) const;
   std::optional<LadderMotion> MountOnto(const Eigen::Isometry3d& left,
                                         const Eigen::Isometry3d& right, const BodyPose& stand,
                                         const Frame& frame, const Bar& hand_rung,
