@@ -369,9 +369,12 @@ class LadderMounting::Builder {
           if (q) LimbSegment(pose->q, static_cast<Limb>(l)) = *q;
           // Still in its old bar (the lift's first leg) or in the new one (the seat's last): the
           // hook may touch that bar.
+          const bool in_old = k == 0 && last_.hooked[l] &&
+                              (p - way.lift.front()).norm() < o.clearance - 1e-6;
+          const bool in_new =
+              k == 2 && g.hooked[l] && (p - way.seat.back()).norm() < o.clearance - 1e-6;
           std::array<bool, kNumLimbs> hooked = g.hooked;
-          hooked[l] = (k == 0 && last_.hooked[l] && (p - way.lift.front()).norm() < o.clearance - 1e-6) ||
-                      (k == 2 && g.hooked[l] && (p - way.seat.back()).norm() < o.clearance - 1e-6);
+          hooked[l] = in_old || in_new;
           ValidityReport r = m_.CheckPose(*pose, hooked, /*self=*/false);
           if (!r.ok) {
             std::ostringstream m;
