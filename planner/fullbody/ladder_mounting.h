@@ -29,7 +29,9 @@
 //
 // Every generated pose is checked with FullBodyValidity: joint limits, collision of the real
 // link geometry and the 3 cm body clearance; static stability for the full-body waypoints and the
-// free-standing end (hooked poses hang from the ladder and have no support polygon).
+// free-standing end (hooked poses hang from the ladder and have no support polygon). Each limb
+// that moves between grasps is checked clear of the world along the way the ladder controller
+// takes its hook (planner/kinematics/hook_way.h).
 //
 // Not thread-safe (owns kinematics and collision scratch).
 
@@ -152,7 +154,7 @@ class LadderMounting {
   std::optional<BodyPose> PoseFor(const LadderGrasp& grasp, const Eigen::Isometry3d& torso) const;
   // Validity of that pose (hanging: no stability unless no hook holds).
   ValidityReport Check(const LadderGrasp& grasp, const Eigen::Isometry3d& torso) const;
-  // `self`: the links against each other too (not along a hook's way: see SeatApproachValid).
+  // `self`: the links against each other too (not along a hook's way: see HookWayValid).
   ValidityReport CheckPose(const BodyPose& pose, const std::array<bool, kNumLimbs>& hooked,
                            bool self = true) const;
   // One limb's joints for a hook target from the torso, as the ladder controller solves them
