@@ -7,8 +7,6 @@
 #include <limits>
 #include <sstream>
 
-#include "planner/kinematics/hook_way.h"
-
 namespace hmp::planner {
 
 using Eigen::Isometry3d;
@@ -330,10 +328,7 @@ class LadderMounting::Builder {
   // outside swept through the stile.
   ValidityReport HookWayValid(const LadderGrasp& g, const Isometry3d& torso) const {
     const LadderMountingOptions& o = m_.options_;
-    HookWayParams params;
-    params.clearance = o.clearance;
-    params.standoff = o.standoff;
-    params.across_rise = o.across_rise;
+    const double clearance = o.hook_way.clearance;
     for (int l = 0; l < kNumLimbs; ++l) {
       if ((last_.targets[l].position - g.targets[l].position).norm() < 1e-9) continue;
       // The other limbs at their new targets, this one where it leaves from.
@@ -345,7 +340,7 @@ class LadderMounting::Builder {
       const Quaterniond from = last_.targets[l].orientation.normalized();
       const Quaterniond to = g.targets[l].orientation.normalized();
       const HookWay way = PlanHookWay(last_.targets[l].position, from, g.targets[l].position, to,
-                                      g.hooked[l], Forward(g), true, params);
+                                      g.hooked[l], Forward(g), true, o.hook_way);
       // The controller turns the hook by a fifth over the lift, the rest over the move.
       struct Leg {
         const char* name;
@@ -370,9 +365,9 @@ class LadderMounting::Builder {
           // Still in its old bar (the lift's first leg) or in the new one (the seat's last): the
           // hook may touch that bar.
           const bool in_old = k == 0 && last_.hooked[l] &&
-                              (p - way.lift.front()).norm() < o.clearance - 1e-6;
+                              (p - way.lift.front()).norm() < clearance - 1e-6;
           const bool in_new =
-              k == 2 && g.hooked[l] && (p - way.seat.back()).norm() < o.clearance - 1e-6;
+              k == 2 && g.hooked[l] && (p - way.seat.back()).norm() < clearance - 1e-6;
           std::array<bool, kNumLimbs> hooked = g.hooked;
           hooked[l] = in_old || in_new;
           ValidityReport r = m_.CheckPose(*pose, hooked, /*self=*/false);
@@ -655,8 +650,8 @@ std::optional<LadderMotion> LadderMounting::MountOnto(const Isometry3d& left,
     auto solve = [&](const Isometry3d& r) -> std::optional<JointVector> {
       HookTargets hands;
       for (int a = 0; a < 2; ++a) {
-        const Vector3d goal =
-            hand_target[a] + options_.clearance * up - options_.standoff * frame.forward;
+        const HookWayParams& way = options_.hook_way;
+        const Vector3d goal = hand_target[a] + way.clearance * up - way.standoff * frame.forward;
         // Forward and up first, inwards (across the body's front) last: moved inwards at
         // once, the forearm went through the torso.
         const Vector3d d = goal - hooks0[a];

@@ -43,6 +43,7 @@
 #include "planner/fullbody/fullbody_validity.h"
 #include "planner/fullbody/kneeling.h"
 #include "planner/fullbody/whole_body_motion.h"
+#include "planner/kinematics/hook_way.h"
 #include "planner/path/hybrid_path.h"
 #include "planner/world/world_model.h"
 
@@ -53,9 +54,7 @@ struct LadderMountingOptions {
   // controllers/ladder_controller.h; the planner may not include controllers/). Change both.
   double torso_back = 0.6;      // m, torso behind the mean hook target (the controller's rule)
   double torso_up = -0.15;      // m, torso above the mean hook target
-  double clearance = 0.06;      // m, hook above its bar while moving (pre-seat point)
-  double standoff = 0.08;       // m, hook away from the ladder while moving (pre-seat point)
-  double across_rise = 0.06;    // m, long sideways hook moves over the higher end
+  HookWayParams hook_way;       // the controller's clearance, standoff and across rise
   double way_step = 0.03;       // m, the hook's way checked at points this far apart
   double max_limb_step = 0.75;  // m, one limb's target change between grasps
   // Where on a rung (from the ladder's middle along it): measured with the fixture

@@ -71,8 +71,8 @@ std::vector<Vector3d> SamplePolyline(const std::vector<Vector3d>& points, double
   out.push_back(points.front());
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
     const Vector3d d = points[i + 1] - points[i];
-    const int n = std::max(1, static_cast<int>(std::ceil(d.norm() / step)));
-    if (d.norm() < 1e-9) continue;
+    if (d.norm() < 1e-9) continue;  // a leg of no length (a corner repeated)
+    const int n = static_cast<int>(std::ceil(d.norm() / step));
     for (int k = 1; k <= n; ++k) out.push_back(points[i] + (static_cast<double>(k) / n) * d);
   }
   return out;
