@@ -14,6 +14,13 @@ namespace {
 // the 1 cm lattice's sums of primitive lengths, cannot be climbed (issue 8 item 5: the facility
 // turned by a non-multiple of 15 degrees solved none of 24 starts).
 constexpr double kTreadSnapYaw = 20.0 * M_PI / 180.0;
+// No foot lands on a tread turned from it by more than that, and no step that changes level or
+// lands on a tread leaves the feet's headings further apart than one turning primitive (15
+// degrees, 3 bins). The quasi-static stepper that makes stair steps lifts the thigh high: with
+// the feet 30 degrees apart on a tread (a stair approached at 30 degrees, the first foot
+// snapped onto the tread's heading) the thighs met, and a carried hand's plate met the lifted
+// thigh (Table I starts 4, 134 and 148 failed tracking so). The robot turns on the floor first.
+constexpr int kMaxStairFeetYawBins = 1;
 constexpr int kMaxSlideCells = 8;
 // Feet this much wider apart than nominal (in the staying foot's frame) are a step out's stance.
 constexpr double kWideTolerance = 0.02;
@@ -262,7 +269,7 @@ std::optional<BipedState> BipedRepresentation::Apply(const BipedState& s, int mo
   n.yaw[moving] = WrapYawBin(s.yaw[stay] + static_cast<int>(std::lround(p.yaw / kYawStep)));
   const Eigen::Vector2d target(x, y);
   Eigen::Vector2d slide;
-  AlignWithTread(target, &n.yaw[moving], &slide);
+  if (!AlignWithTread(target, &n.yaw[moving], &slide)) return std::nullopt;
   n.x[moving] = ToCell(target.x());
   n.y[moving] = ToCell(target.y());
   const CachedFoothold* h = &Foothold(n.x[moving], n.y[moving], n.yaw[moving]);
@@ -297,6 +304,12 @@ std::optional<BipedState> BipedRepresentation::Apply(const BipedState& s, int mo
   n.special = BipedSpecial::kNone;
   n.ladder = -1;
   if (FromCell(std::abs(n.z[moving] - n.z[stay])) > kMaxStepHeight) return std::nullopt;
+  if (n.z[moving] != s.z[moving] || n.z[moving] != n.z[stay] ||
+      terrain_.TreadAt(FromCell(n.x[moving]), FromCell(n.y[moving]))) {
+    int apart = WrapYawBin(n.yaw[moving] - n.yaw[stay]);
+    apart = std::min(apart, kNumYawBins - apart);
+    if (apart > kMaxStairFeetYawBins) return std::nullopt;
+  }
   const double separation = std::hypot(FromCell(n.x[0] - n.x[1]), FromCell(n.y[0] - n.y[1]));
   if (separation > kMaxFeetSeparation) return std::nullopt;
   // Every body box of this step lies within reach_ of the two midpoints or the staying sole.
@@ -325,17 +338,18 @@ std::optional<BipedState> BipedRepresentation::Apply(const BipedState& s, int mo
   return n;
 }
 
-void BipedRepresentation::AlignWithTread(const Eigen::Vector2d& p, int* yaw_bin,
+bool BipedRepresentation::AlignWithTread(const Eigen::Vector2d& p, int* yaw_bin,
                                          Eigen::Vector2d* slide) const {
   *slide = Eigen::Vector2d(std::cos(FromYawBin(*yaw_bin)), std::sin(FromYawBin(*yaw_bin)));
   const auto tread = terrain_.TreadAt(p.x(), p.y());
-  if (!tread) return;
+  if (!tread) return true;
   const double nominal = FromYawBin(*yaw_bin);
   double heading = std::atan2(tread->step.y(), tread->step.x());
   if (std::abs(WrapAngle(nominal - heading)) > M_PI / 2) heading += M_PI;
-  if (std::abs(WrapAngle(nominal - heading)) > kTreadSnapYaw) return;  // turning on the stairs
+  if (std::abs(WrapAngle(nominal - heading)) > kTreadSnapYaw) return false;
   *yaw_bin = ToYawBin(heading);
   *slide = Eigen::Vector2d(std::cos(heading), std::sin(heading));
+  return true;
 }
 
 bool BipedRepresentation::IsSquared(const BipedState& s) const {

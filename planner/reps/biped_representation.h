@@ -6,7 +6,8 @@
 // back, 10 cm out to the side, 6 cm in; after a step out only a step in), left-right
 // alternation. A step that lands on a stair
 // tread is aligned with the tread (its heading and depth), so stairs are climbable at any heading
-// and position.
+// and position; no foot lands on a tread turned away from it, and a step onto the stairs does
+// not turn the feet apart (what the quasi-static stair stepping can make: see the .cc).
 //
 // Clearance (RobotGeometry): every state's standing box and torso box over the feet midpoint,
 // every foothold's sole and hook (Terrain::Foothold), and for every footstep the area the walking body sweeps as the
@@ -153,9 +154,10 @@ class BipedRepresentation {
   bool SweepFree(const BipedState& s, const BipedState& n, int stay, bool include_bars,
                  const std::vector<int>* only = nullptr) const;
   // A footstep landing at p (sole centre, world frame) on a stair tread takes the tread's heading
-  // (yaw_bin, unless far from it: turning on the stairs); *slide is the unit direction along
-  // which a missed foothold is searched: across the tread, else the foot's heading.
-  void AlignWithTread(const Eigen::Vector2d& p, int* yaw_bin, Eigen::Vector2d* slide) const;
+  // (yaw_bin); false when yaw_bin is further than kTreadSnapYaw from it (no foot lands turned
+  // on a tread: see the .cc). *slide is the unit direction along which a missed foothold is
+  // searched: across the tread, else the foot's heading.
+  bool AlignWithTread(const Eigen::Vector2d& p, int* yaw_bin, Eigen::Vector2d* slide) const;
 
   const Terrain& terrain_;
   RobotGeometry geometry_;

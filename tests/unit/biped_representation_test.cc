@@ -292,6 +292,45 @@ TEST(BipedRepresentation, StairStepsAreNotExecutable) {
   EXPECT_FALSE(biped.Apply(*s, kRight, {0.12, 0.0, false}, &kind, &cost));
 }
 
+// A step onto a tread lands aligned with it and does not turn the feet apart: the quasi-static
+// stair stepping that phase 2 makes of it met the thighs (and a hand the lifted thigh) with the
+// feet 15-30 degrees apart (Table I starts 4, 134, 148).
+TEST(BipedRepresentation, StairStepsDoNotTurnTheFeetApart) {
+  WorldModel w = testing::FlatWorld(-1, 2, -1, 1);
+  Surface tread = testing::Box("step_1", 0.5, 0.0, 0.15, 0.6, 1.0 / 6.0);
+  w.stair_treads.push_back(tread);
+  w.collision_geometry.push_back({"step_1", SemanticClass::kStair, tread.shape});
+  Terrain terrain(w);
+  BipedRepresentation biped(terrain, RobotGeometry{}, CostModel{});
+  ActionKind kind;
+  double cost;
+  // Feet at 15 degrees to the stair: the first foot up would snap onto the tread's heading, 15
+  // degrees from the other foot: refused, straight or turning. On the floor it may turn.
+  const double yaw = 15.0 * M_PI / 180.0;
+  auto turned = biped.MakeState({0.09, 0.12, 0, yaw}, {0.15, -0.09, 0, yaw}, Foot::kLeft, true);
+  ASSERT_TRUE(turned);
+  for (const BipedPrimitive& p : BipedRepresentation::Primitives()) {
+    auto n = biped.Apply(*turned, kRight, p, &kind, &cost);
+    if (n) EXPECT_EQ(n->z[kRight], 0) << "forward " << p.forward << " yaw " << p.yaw;
+  }
+  // Aligned with the stair, the same step goes up.
+  auto square = biped.MakeState({0.15, 0.11, 0, 0}, {0.15, -0.11, 0, 0}, Foot::kLeft, true);
+  ASSERT_TRUE(square);
+  auto up = biped.Apply(*square, kRight, {0.30, 0.0, false}, &kind, &cost);
+  ASSERT_TRUE(up);
+  EXPECT_EQ(up->z[kRight], ToCell(1.0 / 6.0));
+  EXPECT_EQ(up->yaw[kRight], 0);
+  // Whatever the primitive (turning ones too), a foot that lands on the tread is aligned with it.
+  int ups = 0;
+  for (const BipedPrimitive& p : BipedRepresentation::Primitives()) {
+    auto n = biped.Apply(*square, kRight, p, &kind, &cost);
+    if (!n || n->z[kRight] == 0) continue;
+    ++ups;
+    EXPECT_EQ(n->yaw[kRight], 0) << "forward " << p.forward << " yaw " << p.yaw;
+  }
+  EXPECT_GT(ups, 0);
+}
+
 TEST(BipedRepresentation, StartInsideCrawlZoneMustKneel) {
   WorldModel w = testing::FlatWorld(-2, 3, -1.5, 1.5);
   testing::AddCrawlZone(&w, -0.5, 0.5, -1.5, 1.5);
