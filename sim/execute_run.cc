@@ -254,6 +254,7 @@ nlohmann::json ExecuteResult::ToJson() const {
        {{"obstacle", clearance_obstacle.ToJson()},
         {"body", clearance_body.ToJson()},
         {"sweep", sweep.ToJson()}}},
+      {"support_slip", support_slip.ToJson()},
       {"segments", segs},
       {"latch_events", latches},
       {"trajectory_hash", trajectory_hash},
@@ -499,6 +500,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
   std::optional<ClearanceMonitor> clearance;
   if (options.clearance_period > 0) clearance.emplace(sim.model(), sim.robot());
   double next_clearance_sample = 0.0;
+  SupportSlipMonitor slip(sim);
   const auto start = Clock::now();
   record();
   ControllerResult status = ControllerResult::Running();
@@ -638,6 +640,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
       break;
     }
     latch.CheckLoads();
+    slip.Sample(sim, mode);
     for (int a = 0; a < sim.model()->nu; ++a) {  // hmp tune's torque term
       result.peak_joint_torque =
           std::max(result.peak_joint_torque, std::abs(sim.data()->actuator_force[a]));
@@ -716,6 +719,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
     result.clearance_body = clearance->body();
     result.sweep = clearance->sweep();
   }
+  result.support_slip = slip.result();
   result.segments = earlier_reports;
   result.segments.insert(result.segments.end(), meta.reports().begin(), meta.reports().end());
   result.estimator_max_position_error = robot.max_position_error();

@@ -33,6 +33,7 @@
 #include "controllers/walking_controller.h"
 #include "planner/path/hybrid_path.h"
 #include "sim/clearance_monitor.h"
+#include "sim/support_slip.h"
 #include "sim/disturbance.h"
 #include "sim/execution_judge.h"
 #include "sim/frame_recorder.h"
@@ -134,6 +135,7 @@ struct ExecuteResult {
   Approach clearance_obstacle;          // closest approach to class obstacle (clearance_monitor.h)
   Approach clearance_body;              // closest approach of a non-effector body to the world
   SweepExtent sweep;                    // the robot's extent in its stance frame
+  SupportSlip support_slip;             // how far loaded supports slid (support_slip.h)
   bool fallen = false;
   std::string fall_reason;
   double fall_time = -1.0;
