@@ -24,6 +24,10 @@ expect_exit2 "execute malformed push" "T:FX,FY,FZ:D" "$HMP" execute worlds/flat.
 # A phase-1 path (biped straight into crawl) is refused before anything moves: nothing kneels.
 "$HMP" plan worlds/crawl.xml --start 0,0,0 --goal goal_exit --phase low --out "$TMP/phase1.json" >/dev/null
 expect_exit2 "execute phase-1 path" "kneel down or stand up" "$HMP" execute worlds/crawl.xml "$TMP/phase1.json"
+# Repeated --push before the positionals: each takes one value (WORLD and PATH stay positionals).
+out="$("$HMP" execute --push 1:10,0,0:0.1 --push 2:0,10,0:0.1 worlds/flat.xml tests/data/paths/walk_turn_90.json)" \
+  || { echo "FAIL: execute with two --push before WORLD"; exit 1; }
+[ "$(printf '%s' "$out" | grep -c '"force"')" -eq 2 ] || { echo "FAIL: two pushes not both declared"; exit 1; }
 expect_exit1 "execute pushed over" '"fallen": true' "$HMP" execute worlds/flat.xml tests/data/paths/walk_3m.json --push 10:0,1000,0:0.3
 expect_exit2 "execute unknown perturbation class" "accepted: none, pose" "$HMP" execute worlds/flat.xml "$FIX" --seed 1 --perturb wind
 expect_exit2 "bench two push classes" "at most one" "$HMP" bench-controllers --only walk_3m --seeds 1 --perturb push50,push100

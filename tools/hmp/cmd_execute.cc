@@ -32,7 +32,10 @@ Command AddExecuteCommand(CLI::App& app) {
       ->check(CLI::Range(static_cast<std::int64_t>(0), static_cast<std::int64_t>(1) << 62));
   cmd->add_option("--push", a->pushes,
                   "declared disturbance T:FX,FY,FZ:D: a force (N, world frame) on the torso from "
-                  "time T for D s; repeatable");
+                  "time T for D s; repeatable")
+      // One value per --push, so that WORLD and PATH after a repeated --push stay positionals.
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--latch", a->latch,
                   "hook: the hook latch (sim/hook_latch.h); pin: the former two-way pin, declared "
                   "in the result")
