@@ -1,0 +1,346 @@
+#include "planner/fullbody/fullbody_representation.h"
+
+#include <cmath>
+
+namespace hmp::planner {
+namespace {
+
+constexpr const char* kAxisNames[3] = {"x", "y", "z"};
+
+std::int32_t Bin(double value, double step) {
+  return static_cast<std::int32_t>(std::lround(value / step));
+}
+
+bool InContact(const LimbContacts& c, int l) { return c.sole[l] || c.hook[l]; }
+
+std::string Centimetres(double m) { return std::to_string(static_cast<int>(std::lround(m * 100))); }
+
+}  // namespace
+
+const char* ToString(FullBodyPrimitive p) {
+  switch (p) {
+    case FullBodyPrimitive::kJoint: return "joint";
+    case FullBodyPrimitive::kEffector: return "effector";
+    case FullBodyPrimitive::kRoot: return "root";
+    case FullBodyPrimitive::kAdaptive: return "adaptive";
+  }
+  return "?";
+}
+
+FullBodyRepresentation::FullBodyRepresentation(const RobotModel& robot, const WorldModel& world,
+                                               ValidityOptions validity, FullBodyOptions options)
+    : robot_(robot), options_(std::move(options)), validity_(robot, world, validity),
+      body_(robot), fk_(robot) {}
+
+std::size_t FullBodyRepresentation::KeyHash::operator()(const Key& k) const {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the cells
+  for (std::int32_t c : k.cells) h = (h ^ static_cast<std::uint32_t>(c)) * 1099511628211ull;
+  h = (h ^ k.soles) * 1099511628211ull;
+  h = (h ^ k.hooks) * 1099511628211ull;
+  return static_cast<std::size_t>(h);
+}
+
+FullBodyRepresentation::Key FullBodyRepresentation::KeyOf(const FullBodyState& s) const {
+  Key k;
+  const RootPose r = ToRootPose(s.pose.root);
+  k.cells[0] = Bin(r.x, options_.cell);
+  k.cells[1] = Bin(r.y, options_.cell);
+  k.cells[2] = Bin(r.z, options_.cell);
+  k.cells[3] = Bin(r.roll, options_.angle_bin);
+  k.cells[4] = Bin(r.pitch, options_.angle_bin);
+  k.cells[5] = Bin(std::remainder(r.yaw, 2.0 * M_PI), options_.angle_bin);
+  for (int j = 0; j < kNumLimbs * kJointsPerLimb; ++j) {
+    k.cells[6 + j] = Bin(s.pose.q[j], options_.angle_bin);
+  }
+  for (int l = 0; l < kNumLimbs; ++l) {
+    if (s.contacts.sole[l]) k.soles |= 1u << l;
+    if (s.contacts.hook[l]) k.hooks |= 1u << l;
+  }
+  return k;
+}
+
+Eigen::Isometry3d FullBodyRepresentation::SoleOf(const FullBodyState& s, Limb limb) {
+  ForwardKinematics(robot_, s.pose.root, s.pose.q, &fk_);
+  return fk_.SolePose(limb);
+}
+
+std::array<Eigen::Isometry3d, 2> FullBodyRepresentation::BipedProjection(const FullBodyState& s) {
+  ForwardKinematics(robot_, s.pose.root, s.pose.q, &fk_);
+  return {fk_.SolePose(Limb::kLeftLeg), fk_.SolePose(Limb::kRightLeg)};
+}
+
+Eigen::Vector3d FullBodyRepresentation::Com(const FullBodyState& s) {
+  ForwardKinematics(robot_, s.pose.root, s.pose.q, &fk_);
+  return fk_.com;
+}
+
+std::optional<LimbJoints> FullBodyRepresentation::SolveSole(const FullBodyState& s, Limb limb,
+                                                            const Eigen::Isometry3d& sole) const {
+  const IkResult ik = SolveLimbPose(robot_, limb, s.pose.root.inverse() * sole,
+                                    LimbSegment(s.pose.q, limb), {}, EndFrame::kSole);
+  if (ik.status != IkStatus::kSuccess) return std::nullopt;
+  return ik.q;
+}
+
+bool FullBodyRepresentation::HoldContacts(const FullBodyState& from, FullBodyState* to) const {
+  KinematicsData& fk = fk_;
+  ForwardKinematics(robot_, from.pose.root, from.pose.q, &fk);
+  for (int l = 0; l < kNumLimbs; ++l) {
+    if (!InContact(from.contacts, l)) continue;
+    const Limb limb = static_cast<Limb>(l);
+    const bool hook = from.contacts.hook[l];
+    const Eigen::Isometry3d held = hook ? fk.HookPose(limb) : fk.SolePose(limb);
+    const IkResult ik = SolveLimbPose(robot_, limb, to->pose.root.inverse() * held,
+                                      LimbSegment(to->pose.q, limb), {},
+                                      hook ? EndFrame::kHook : EndFrame::kSole);
+    if (ik.status != IkStatus::kSuccess) return false;
+    LimbSegment(to->pose.q, limb) = ik.q;
+  }
+  return true;
+}
+
+ValidityReport FullBodyRepresentation::Check(const FullBodyState& s) const {
+  ValidityReport v = validity_.Check(s.pose, s.contacts);
+  if (!v.ok || !tunnel_) return v;
+  ForwardKinematics(robot_, s.pose.root, s.pose.q, &fk_);
+  const double d = tunnel_->Distance(fk_.com.head<2>());
+  if (d > tunnel_->radius()) {
+    v.ok = false;
+    v.message = "outside the tunnel: COM " + Centimetres(d) + " cm from the path (radius " +
+                Centimetres(tunnel_->radius()) + " cm)";
+  }
+  return v;
+}
+
+void FullBodyRepresentation::Offer(const FullBodyState& from, FullBodyState to,
+                                   FullBodyPrimitive p, double cost, std::string label,
+                                   std::vector<FullBodyMove>* out, std::vector<std::string>* why) {
+  ValidityReport v = Check(to);
+  if (v.ok) {
+    // The move holds the contacts both ends share (a limb being loaded or released is free
+    // on the way).
+    LimbContacts along;
+    for (int l = 0; l < kNumLimbs; ++l) {
+      along.sole[l] = from.contacts.sole[l] && to.contacts.sole[l];
+      along.hook[l] = from.contacts.hook[l] && to.contacts.hook[l];
+    }
+    v = validity_.CheckMotion(from.pose, to.pose, along);
+  }
+  if (!v.ok) {
+    if (why) why->push_back(label + ": " + v.message);
+    return;
+  }
+  out->push_back({std::move(to), p, cost, std::move(label)});
+}
+
+void FullBodyRepresentation::JointMoves(const FullBodyState& s, std::vector<FullBodyMove>* out,
+                                        std::vector<std::string>* why) {
+  for (int l = 0; l < kNumLimbs; ++l) {
+    if (InContact(s.contacts, l)) continue;
+    for (int j = 0; j < kJointsPerLimb; ++j) {
+      const int index = l * kJointsPerLimb + j;
+      for (const double sign : {1.0, -1.0}) {
+        FullBodyState to = s;
+        to.pose.q[index] += sign * options_.joint_step;
+        if (to.pose.q[index] < robot_.lower(index) || to.pose.q[index] > robot_.upper(index)) {
+          continue;  // at its limit: no move that way
+        }
+        Offer(s, std::move(to), FullBodyPrimitive::kJoint,
+              options_.joint_step / options_.joint_speed,
+              std::string(kLimbNames[l]) + " joint " + std::to_string(j) + (sign > 0 ? " +" : " -") +
+                  "5 deg",
+              out, why);
+      }
+    }
+  }
+}
+
+void FullBodyRepresentation::EffectorMoves(const FullBodyState& s, std::vector<FullBodyMove>* out,
+                                           std::vector<std::string>* why) {
+  for (int l = 0; l < kNumLimbs; ++l) {
+    if (InContact(s.contacts, l)) continue;
+    const Limb limb = static_cast<Limb>(l);
+    const Eigen::Isometry3d sole = SoleOf(s, limb);
+    for (int axis = 0; axis < 3; ++axis) {
+      for (const double sign : {1.0, -1.0}) {
+        Eigen::Isometry3d target = sole;
+        target.translation()[axis] += sign * options_.effector_step;
+        const std::string label = std::string(kLimbNames[l]) + " sole " + kAxisNames[axis] +
+                                  (sign > 0 ? " +" : " -") + "2.5 cm";
+        const std::optional<LimbJoints> q = SolveSole(s, limb, target);
+        if (!q) {
+          if (why) why->push_back(label + ": out of reach");
+          continue;
+        }
+        FullBodyState to = s;
+        LimbSegment(to.pose.q, limb) = *q;
+        Offer(s, std::move(to), FullBodyPrimitive::kEffector,
+              options_.effector_step / options_.effector_speed, label, out, why);
+      }
+    }
+  }
+}
+
+void FullBodyRepresentation::RootMoves(const FullBodyState& s, std::vector<FullBodyMove>* out,
+                                       std::vector<std::string>* why) {
+  auto offer = [&](const Eigen::Isometry3d& root, double cost, const std::string& label) {
+    FullBodyState to = s;
+    to.pose.root = root;
+    if (!HoldContacts(s, &to)) {
+      if (why) why->push_back(label + ": a limb in contact does not reach its hold");
+      return;
+    }
+    Offer(s, std::move(to), FullBodyPrimitive::kRoot, cost, label, out, why);
+  };
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const double sign : {1.0, -1.0}) {
+      Eigen::Isometry3d root = s.pose.root;
+      root.translation()[axis] += sign * options_.root_step;
+      offer(root, options_.root_step / options_.root_speed,
+            std::string("root ") + kAxisNames[axis] + (sign > 0 ? " +" : " -") + "5 cm");
+    }
+  }
+  for (const double turn : options_.root_turns) {
+    for (const double sign : {1.0, -1.0}) {
+      Eigen::Isometry3d root = s.pose.root;
+      root.linear() = Eigen::AngleAxisd(sign * turn, Eigen::Vector3d::UnitZ()) * root.linear();
+      offer(root, turn / options_.turn_speed,
+            "root yaw " + std::string(sign > 0 ? "+" : "-") +
+                std::to_string(turn * 180.0 / M_PI).substr(0, 5) + " deg");
+    }
+  }
+}
+
+void FullBodyRepresentation::AdaptiveMoves(const FullBodyState& s, std::vector<FullBodyMove>* out,
+                                           std::vector<std::string>* why) {
+  for (const SoleTarget& t : targets_) {
+    const int l = LimbIndex(t.limb);
+    const std::string name = kLimbNames[l];
+    const Eigen::Isometry3d sole = SoleOf(s, t.limb);
+    const double off = (sole.translation() - t.sole.translation()).norm();
+    if (InContact(s.contacts, l)) {
+      if (off <= 0.005) continue;  // already there
+      BalanceOver(s, l, out, why);
+      // Released and lifted straight up off its face.
+      Eigen::Isometry3d up = sole;
+      up.translation().z() += options_.lift;
+      const std::optional<LimbJoints> q = SolveSole(s, t.limb, up);
+      if (!q) {
+        if (why) why->push_back(name + " lift: out of reach");
+        continue;
+      }
+      FullBodyState to = s;
+      to.contacts.sole[l] = to.contacts.hook[l] = false;
+      LimbSegment(to.pose.q, t.limb) = *q;
+      Offer(s, std::move(to), FullBodyPrimitive::kAdaptive,
+            options_.contact_time + options_.lift / options_.effector_speed, name + " lift", out,
+            why);
+      continue;
+    }
+    // Free: carried to above the target, then set down onto it and loaded.
+    Eigen::Isometry3d above = t.sole;
+    above.translation().z() += options_.lift;
+    // Over it: within 5 mm of the vertical above it, at most the lift height up (lowered by
+    // effector moves part of the way, it still goes straight down).
+    const Eigen::Vector3d rel = sole.translation() - t.sole.translation();
+    const bool over = rel.head<2>().norm() <= 0.005 && rel.z() > -0.005 &&
+                      rel.z() <= options_.lift + 0.005;
+    const Eigen::Isometry3d goal = over ? t.sole : above;
+    const std::optional<LimbJoints> q = SolveSole(s, t.limb, goal);
+    const std::string label = name + (over ? " down onto its target" : " over its target");
+    if (!q) {
+      if (why) why->push_back(label + ": out of reach");
+      continue;
+    }
+    FullBodyState to = s;
+    LimbSegment(to.pose.q, t.limb) = *q;
+    if (over) to.contacts.sole[l] = true;
+    const double distance = (sole.translation() - goal.translation()).norm();
+    Offer(s, std::move(to), FullBodyPrimitive::kAdaptive,
+          distance / options_.effector_speed + (over ? options_.contact_time : 0.0), label, out,
+          why);
+  }
+}
+
+void FullBodyRepresentation::BalanceOver(const FullBodyState& s, int limb,
+                                          std::vector<FullBodyMove>* out,
+                                          std::vector<std::string>* why) {
+  LimbContacts others = s.contacts;
+  others.sole[limb] = others.hook[limb] = false;
+  const double margin = validity_.options().stability_margin;
+  if (validity_.StabilityMargin(s.pose, others) >= margin) return;  // they carry it already
+  // The COM over the middle of the other supports (their sole and hook points).
+  ForwardKinematics(robot_, s.pose.root, s.pose.q, &fk_);
+  Eigen::Vector2d middle = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (int l = 0; l < kNumLimbs; ++l) {
+    if (others.sole[l]) middle += fk_.SolePose(static_cast<Limb>(l)).translation().head<2>();
+    if (others.hook[l]) middle += fk_.HookPose(static_cast<Limb>(l)).translation().head<2>();
+    n += InContact(others, l);
+  }
+  const std::string label = std::string(kLimbNames[limb]) + ": the body over the other supports";
+  if (n == 0) return;
+  middle /= n;
+  const Eigen::Vector2d com = fk_.com.head<2>();
+  // Not all the way: kBalanceReach short of the middle, on the side the COM comes from (the
+  // stance leg then bends least; 3 cm inside a sole is 1.5 cm more than the stability margin).
+  constexpr double kBalanceReach = 0.03;
+  const double far = (com - middle).norm();
+  if (far > kBalanceReach) middle += (com - middle) * (kBalanceReach / far);
+  FullBodyState to = s;
+  const auto solve = [&](const Eigen::Isometry3d& root) -> std::optional<JointVector> {
+    FullBodyState moved = s;
+    moved.pose.root = root;
+    if (!HoldContacts(s, &moved)) return std::nullopt;
+    return moved.pose.q;
+  };
+  const std::optional<BodyPose> balanced = body_.Balance(s.pose.root, middle, solve);
+  if (!balanced) {
+    if (why) why->push_back(label + ": a limb in contact does not reach its hold");
+    return;
+  }
+  to.pose = *balanced;
+  Offer(s, std::move(to), FullBodyPrimitive::kAdaptive,
+        (middle - com).norm() / options_.root_speed, label, out, why);
+}
+
+std::vector<FullBodyMove> FullBodyRepresentation::Moves(const FullBodyState& s,
+                                                        std::vector<std::string>* why_not) {
+  std::vector<FullBodyMove> out;
+  if (options_.adaptive) AdaptiveMoves(s, &out, why_not);
+  if (options_.roots) RootMoves(s, &out, why_not);
+  if (options_.effectors) EffectorMoves(s, &out, why_not);
+  if (options_.joints) JointMoves(s, &out, why_not);
+  return out;
+}
+
+double FullBodyRepresentation::Heuristic(const FullBodyState& s) {
+  double h = 0.0;
+  for (const SoleTarget& t : targets_) {
+    const int l = LimbIndex(t.limb);
+    const Eigen::Isometry3d sole = SoleOf(s, t.limb);
+    const double off = (sole.translation() - t.sole.translation()).norm();
+    if (InContact(s.contacts, l) && off <= 0.005) continue;
+    h += off / options_.effector_speed + options_.contact_time;
+    if (!InContact(s.contacts, l)) continue;
+    h += options_.contact_time;
+    // Before it can lift, the others must carry the body: the COM that far inside their support.
+    LimbContacts others = s.contacts;
+    others.sole[l] = others.hook[l] = false;
+    const double short_of =
+        validity_.options().stability_margin - validity_.StabilityMargin(s.pose, others);
+    if (short_of > 0.0) h += short_of / options_.root_speed;
+  }
+  return h;
+}
+
+bool FullBodyRepresentation::AtTargets(const FullBodyState& s, double tolerance) {
+  for (const SoleTarget& t : targets_) {
+    const int l = LimbIndex(t.limb);
+    if (!s.contacts.sole[l]) return false;
+    if ((SoleOf(s, t.limb).translation() - t.sole.translation()).norm() > tolerance) return false;
+  }
+  return true;
+}
+
+}  // namespace hmp::planner

@@ -1,0 +1,153 @@
+#pragma once
+// The full-body representation (paper, Section "Low-Dimensional Representations", full-body
+// part): the 6 root variables and the 28 limb joints, plus which limbs bear load (sole on a
+// face, hook on a bar). States are continuous; the lattice (1 cm for the root position, 5
+// degrees for the root's angles and every joint) only names them, so that two states in one
+// cell are one search state and a sole kept on its face by IK stays exactly there.
+//
+// The paper's four primitive types, each checked with FullBodyValidity (joint limits, FCL
+// collision of the link geometry with the world and itself, 3 cm body clearance, static
+// stability over the contacts) at the new state and along the straight move to it:
+//   - joint: one joint of a free limb +-5 degrees;
+//   - effector: a free limb's sole frame +-2.5 cm in world x, y or z, through its IK;
+//   - root: the root +-5 cm in world x, y or z, or turned about world z by +-11.25, 22.5 or 45
+//     degrees, the limbs in contact re-solved by IK so that their soles stay where they are;
+//   - adaptive motion primitives, computed on the fly for a limb that has a target (a sole pose
+//     on a face the caller chose from the supports near the path): the body shifted over the
+//     other supports, the limb released and lifted off its face, carried straight to a point
+//     above the target, set down onto it and loaded.
+// Each state is kept inside a tunnel around the phase-1 path (planner/fullbody/tunnel.h): its
+// projection (the COM on the ground) within the tunnel's radius.
+//
+// Not thread-safe (owns kinematics and validity scratch).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "planner/fullbody/fullbody_validity.h"
+#include "planner/fullbody/tunnel.h"
+#include "planner/fullbody/whole_body_motion.h"
+#include "planner/search/graph.h"
+
+namespace hmp::planner {
+
+struct FullBodyState {
+  BodyPose pose;
+  LimbContacts contacts;
+};
+
+enum class FullBodyPrimitive : std::int8_t { kJoint, kEffector, kRoot, kAdaptive };
+const char* ToString(FullBodyPrimitive p);
+
+struct FullBodyOptions {
+  double cell = 0.01;                     // m, root position lattice
+  double angle_bin = 5.0 * M_PI / 180.0;  // rad, root angles and joints
+  double joint_step = 5.0 * M_PI / 180.0;
+  double effector_step = 0.025;  // m
+  double root_step = 0.05;       // m
+  std::vector<double> root_turns = {11.25 * M_PI / 180.0, 22.5 * M_PI / 180.0, M_PI / 4.0};
+  double lift = 0.06;  // m, an adaptive primitive lifts a sole this far off its face
+  // Time costs (s): the joint-trajectory controller's pace, not its limits.
+  double joint_speed = 0.5;     // rad/s
+  double effector_speed = 0.1;  // m/s
+  double root_speed = 0.05;     // m/s
+  double turn_speed = 0.2;      // rad/s
+  double contact_time = 0.5;    // s, to load or unload a limb
+  // Which primitive types are offered (tests turn them off to see each alone).
+  bool joints = true, effectors = true, roots = true, adaptive = true;
+};
+
+// Where the caller wants a limb: its sole frame at `sole` (world), loaded.
+struct SoleTarget {
+  Limb limb = Limb::kLeftLeg;
+  Eigen::Isometry3d sole = Eigen::Isometry3d::Identity();
+};
+
+// One outgoing move: the state it reaches and what it is.
+struct FullBodyMove {
+  FullBodyState to;
+  FullBodyPrimitive primitive = FullBodyPrimitive::kJoint;
+  double cost = 0.0;  // s
+  std::string label;  // e.g. "right_leg joint 3 +5 deg", "root x -5 cm"
+};
+
+class FullBodyRepresentation {
+ public:
+  FullBodyRepresentation(const RobotModel& robot, const WorldModel& world,
+                         ValidityOptions validity = {}, FullBodyOptions options = {});
+
+  // The limbs' targets for the adaptive primitives (none: no adaptive primitives).
+  void SetTargets(std::vector<SoleTarget> targets) { targets_ = std::move(targets); }
+  void SetTunnel(std::optional<Tunnel> tunnel) { tunnel_ = std::move(tunnel); }
+
+  // Every valid move of the given primitive types from `s` (why_not, when given, collects the
+  // reason of each refused one: tests and debugging).
+  std::vector<FullBodyMove> Moves(const FullBodyState& s,
+                                  std::vector<std::string>* why_not = nullptr);
+  // Whether `s` is a valid state: FullBodyValidity's check and inside the tunnel.
+  ValidityReport Check(const FullBodyState& s) const;
+
+  // The lattice cell naming a state.
+  struct Key {
+    std::array<std::int32_t, 6 + kNumLimbs * kJointsPerLimb> cells{};
+    std::uint8_t soles = 0, hooks = 0;
+    bool operator==(const Key& o) const {
+      return cells == o.cells && soles == o.soles && hooks == o.hooks;
+    }
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const;
+  };
+  Key KeyOf(const FullBodyState& s) const;
+
+  // Projections to the low-dimensional representations, by forward kinematics: the leg soles
+  // (biped), the COM and the torso's heading (crawl, and the tunnel's measure).
+  std::array<Eigen::Isometry3d, 2> BipedProjection(const FullBodyState& s);
+  Eigen::Vector3d Com(const FullBodyState& s);
+
+  // Seconds still needed at least: every target's sole distance at the effector speed, plus
+  // lifting or loading where its contact state must change.
+  double Heuristic(const FullBodyState& s);
+  // Every target reached and loaded.
+  bool AtTargets(const FullBodyState& s, double tolerance = 0.005);
+
+  const FullBodyOptions& options() const { return options_; }
+  WholeBody& body() { return body_; }
+
+ private:
+  // Tries one candidate; appends it when valid (and inside the tunnel), else records why.
+  void Offer(const FullBodyState& from, FullBodyState to, FullBodyPrimitive p, double cost,
+             std::string label, std::vector<FullBodyMove>* out, std::vector<std::string>* why);
+  void JointMoves(const FullBodyState& s, std::vector<FullBodyMove>* out,
+                  std::vector<std::string>* why);
+  void EffectorMoves(const FullBodyState& s, std::vector<FullBodyMove>* out,
+                     std::vector<std::string>* why);
+  void RootMoves(const FullBodyState& s, std::vector<FullBodyMove>* out,
+                 std::vector<std::string>* why);
+  void AdaptiveMoves(const FullBodyState& s, std::vector<FullBodyMove>* out,
+                     std::vector<std::string>* why);
+  // The adaptive primitive that makes a loaded limb free to lift: the root moved (the limbs in
+  // contact held) until the COM is over the middle of the other supports.
+  void BalanceOver(const FullBodyState& s, int limb, std::vector<FullBodyMove>* out,
+                   std::vector<std::string>* why);
+  // The limbs in contact re-solved onto their soles (hooks) from a new root; false if one
+  // does not reach.
+  bool HoldContacts(const FullBodyState& from, FullBodyState* to) const;
+  // One limb's joints putting its sole frame at `sole` (world) from the state's root.
+  std::optional<LimbJoints> SolveSole(const FullBodyState& s, Limb limb,
+                                      const Eigen::Isometry3d& sole) const;
+  Eigen::Isometry3d SoleOf(const FullBodyState& s, Limb limb);
+
+  const RobotModel& robot_;
+  FullBodyOptions options_;
+  FullBodyValidity validity_;
+  WholeBody body_;
+  mutable KinematicsData fk_;
+  std::vector<SoleTarget> targets_;
+  std::optional<Tunnel> tunnel_;
+};
+
+}  // namespace hmp::planner

@@ -1,0 +1,86 @@
+#include "planner/fullbody/fullbody_search.h"
+
+#include <unordered_map>
+
+#include "planner/search/heuristic.h"
+#include "planner/search/weighted_a_star.h"
+
+namespace hmp::planner {
+namespace {
+
+// The representation as a search graph: states numbered in order of discovery, one per lattice
+// cell (the first continuous state to reach a cell keeps it).
+class FullBodyGraph final : public Graph {
+ public:
+  explicit FullBodyGraph(FullBodyRepresentation& rep) : rep_(rep) {}
+
+  StateId Add(const FullBodyState& s) {
+    const auto [it, inserted] =
+        ids_.emplace(rep_.KeyOf(s), static_cast<StateId>(states_.size()));
+    if (inserted) {
+      states_.push_back(s);
+      goal_.push_back(rep_.AtTargets(s));
+    }
+    return it->second;
+  }
+  const FullBodyState& state(StateId id) const { return states_[id]; }
+  const FullBodyMove& move(int action) const { return moves_[action]; }
+
+  int NumRepresentations() const override { return 1; }
+  RepresentationId Representation(StateId) const override { return 0; }
+  void GetSuccessors(StateId id, std::vector<Successor>* successors) override {
+    // Copy: Add() may grow states_.
+    const FullBodyState from = states_[id];
+    for (FullBodyMove& m : rep_.Moves(from)) {
+      const StateId to = Add(m.to);
+      successors->push_back({to, m.cost, static_cast<int>(moves_.size())});
+      moves_.push_back(std::move(m));
+    }
+  }
+  bool IsGoal(StateId id) const override { return goal_[id]; }
+
+ private:
+  FullBodyRepresentation& rep_;
+  std::unordered_map<FullBodyRepresentation::Key, StateId, FullBodyRepresentation::KeyHash> ids_;
+  std::vector<FullBodyState> states_;
+  std::vector<bool> goal_;
+  std::vector<FullBodyMove> moves_;
+};
+
+}  // namespace
+
+BodyMotion FullBodySearchResult::Motion() const {
+  BodyMotion m;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const double duration = i == 0 ? 0.4 : std::max(0.4, moves[i - 1].cost);
+    m.Add(states[i].pose, states[i].contacts, duration);
+  }
+  return m;
+}
+
+FullBodySearchResult SearchFullBody(FullBodyRepresentation& rep, const FullBodyState& start,
+                                    const FullBodySearchOptions& options) {
+  FullBodySearchResult result;
+  const ValidityReport valid = rep.Check(start);
+  if (!valid.ok) {
+    result.message = "the start is not a valid full-body state: " + valid.message;
+    return result;
+  }
+  FullBodyGraph graph(rep);
+  const StateId start_id = graph.Add(start);
+  FunctionHeuristic h([&](StateId id) { return rep.Heuristic(graph.state(id)); });
+  WeightedAStar search(&graph, &h, WeightedAStarConfig{options.weight});
+  search.Initialize(start_id);
+  const SearchResult r = search.Solve(options.budget);
+  result.status = r.status;
+  result.message = r.message;
+  result.stats = r.stats;
+  if (!r.ok()) return result;
+  for (std::size_t i = 0; i < r.path.size(); ++i) {
+    result.states.push_back(graph.state(r.path[i]));
+    if (i > 0) result.moves.push_back(graph.move(r.actions[i - 1]));
+  }
+  return result;
+}
+
+}  // namespace hmp::planner
