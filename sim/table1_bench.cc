@@ -73,12 +73,7 @@ nlohmann::json RunQuery(const planner::AdaptivePlanner& planner, const Table1Opt
                  {"expansions", r.expansions},
                  {"cost", planned ? nlohmann::json(r.cost) : nlohmann::json(nullptr)}};
   if (r.tracking) {
-    rec["tracking"] = {{"status", planner::ToString(r.tracking->status)},
-                       {"message", r.tracking->message},
-                       {"time", r.tracking->time},
-                       {"motions", r.tracking->motions},
-                       {"candidates_tried", r.tracking->candidates_tried},
-                       {"fullbody_waypoints", r.tracking->fullbody_waypoints}};
+    rec["tracking"] = planner::TrackingStatsJson(*r.tracking);
   } else {
     rec["tracking"] = nullptr;
   }

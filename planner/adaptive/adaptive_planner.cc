@@ -242,11 +242,10 @@ void AdaptivePlanner::Track(const TrackingOptions& options, PlanResult* result) 
   TrackingResult tracked = TrackPath(result->path, world_, *robot_, options);
   if (tracked.ok()) {
     tracked.path.metadata.planner_info["planner"] = "mr_mha_star phase 1 + tracking";
-    tracked.path.metadata.planner_info["tracking"] = {
-        {"time_s", tracked.time},
-        {"motions", tracked.motions},
-        {"candidates_tried", tracked.candidates_tried},
-        {"fullbody_waypoints", tracked.fullbody_waypoints}};
+    nlohmann::json stats = TrackingStatsJson(tracked);
+    stats.erase("status");  // success: the path exists
+    stats.erase("message");
+    tracked.path.metadata.planner_info["tracking"] = stats;
     result->path = tracked.path;
     result->modes = result->path.Modes();
   } else {

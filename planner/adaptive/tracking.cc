@@ -8,6 +8,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "planner/fullbody/fullbody_search.h"
 #include "planner/fullbody/fullbody_validity.h"
 #include "planner/fullbody/kneeling.h"
 #include "planner/fullbody/ladder_mounting.h"
@@ -98,7 +99,7 @@ class Tracker {
  public:
   Tracker(const WorldModel& world, const RobotModel& robot, const TrackingOptions& options)
       : world_(world), body_(robot), validity_(robot, world), ladder_(robot, world),
-        options_(options),
+        fullbody_(robot, world), options_(options),
         start_(std::chrono::steady_clock::now()) {}
 
   // Resumable at phase-1 segment boundaries: Begin() once, then TrackNext() until done().
@@ -338,8 +339,85 @@ class Tracker {
       }
       return stepper.motion();
     };
-    return Generate<SteppingParameters>(SteppingCandidates(), *standing, LimbContacts::Feet(), make,
-                                        where + ": full-body steps", result);
+    const TrackingStatus status_before = result->status;
+    const std::string message_before = result->message;
+    std::optional<BodyMotion> generated;
+    std::string generator_failure = where + ": full-body steps: the stepping generator is off";
+    if (options_.stepping_generator) {
+      generated = Generate<SteppingParameters>(SteppingCandidates(), *standing,
+                                               LimbContacts::Feet(), make,
+                                               where + ": full-body steps", result);
+      if (generated || OutOfTime() || !options_.fullbody_search) return generated;
+      generator_failure = result->message;
+    }
+    // No parameter set gives a valid motion: the full-body search, step by step.
+    std::optional<BodyMotion> searched = SearchSteps(*standing, from, steps, &why, result);
+    if (searched) {
+      const ValidityReport v = Validate(*standing, LimbContacts::Feet(), *searched);
+      if (v.ok) {
+        spdlog::debug("{}: full-body steps by search ({})", where, generator_failure);
+        result->status = status_before;
+        result->message = message_before;
+        return searched;
+      }
+      why = v.message;
+    }
+    Fail(result, TrackingStatus::kFailed,
+         generator_failure + "; the full-body search: " + why);
+    return std::nullopt;
+  }
+
+  // The high-dimensional search of tracking (planner/fullbody/fullbody_search.h) for footsteps
+  // that no stepping parameter set makes valid: per step, from where the last one ended to the
+  // moving foot loaded on its phase-1 foothold, in the tunnel around the steps' feet midpoints;
+  // then straight into the stand posture at the last stance.
+  std::optional<BodyMotion> SearchSteps(const BodyPose& standing, const FootstepWaypoint& from,
+                                        const std::vector<FootstepWaypoint>& steps,
+                                        std::string* why, TrackingResult* result) {
+    auto mid = [](const FootstepWaypoint& w) {
+      return Eigen::Vector2d(0.5 * (w.left.x + w.right.x), 0.5 * (w.left.y + w.right.y));
+    };
+    std::vector<Eigen::Vector2d> mids = {mid(from)};
+    for (const FootstepWaypoint& w : steps) mids.push_back(mid(w));
+    fullbody_.SetTunnel(Tunnel(mids, options_.tunnel_radius));
+    FullBodyState state{standing, LimbContacts::Feet()};
+    BodyMotion motion;
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+      const FootstepWaypoint& w = steps[k];
+      const bool left = w.pivot != Foot::kLeft;
+      fullbody_.SetTargets({{left ? Limb::kLeftLeg : Limb::kRightLeg,
+                             SolePose(left ? w.left : w.right)}});
+      FullBodySearchOptions o;
+      o.budget.max_seconds =
+          std::min(options_.fullbody_step_time, std::max(0.0, options_.time_limit - Elapsed()));
+      const FullBodySearchResult r = SearchFullBody(fullbody_, state, o);
+      result->fullbody_expansions += r.stats.expansions;
+      ++result->fullbody_searches;
+      if (!r.ok()) {
+        *why = "step " + std::to_string(k) + ": " + r.message;
+        if (spdlog::should_log(spdlog::level::debug)) {  // where it got stuck, and why
+          for (const FullBodyMove& m : r.moves) {
+            spdlog::debug("full-body search, step {}: best path: {}", k, m.label);
+          }
+          std::vector<std::string> refused;
+          fullbody_.Moves(r.states.empty() ? state : r.states.back(), &refused);
+          for (const std::string& w : refused) {
+            spdlog::debug("full-body search, step {}: from the best state, refused: {}", k, w);
+          }
+        }
+        return std::nullopt;
+      }
+      const BodyMotion piece = r.Motion();
+      for (std::size_t j = 1; j < piece.poses.size(); ++j) {
+        motion.Add(piece.poses[j], piece.contacts[j], *piece.waypoints[j].duration);
+      }
+      state = r.states.back();
+    }
+    const FootstepWaypoint& last = steps.back();
+    std::optional<BodyPose> stand = StandPostureAt(body_, SolePose(last.left), SolePose(last.right), why);
+    if (!stand) return std::nullopt;
+    motion.Add(*stand, LimbContacts::Feet(), 2.0);
+    return motion;
   }
 
   // The crawl segment starts where the kneel ended: its first COM within reach of the crawl
@@ -589,6 +667,7 @@ class Tracker {
   WholeBody body_;
   FullBodyValidity validity_;
   LadderMounting ladder_;
+  FullBodyRepresentation fullbody_;
   std::optional<LadderGrasp> ladder_holding_;
   std::optional<BodyPose> dismounted_;  // the pose a dismount ended in, until the next steps
   TrackingOptions options_;
@@ -603,6 +682,17 @@ class Tracker {
 };
 
 }  // namespace
+
+nlohmann::json TrackingStatsJson(const TrackingResult& r) {
+  return {{"status", ToString(r.status)},
+          {"message", r.message},
+          {"time", r.time},
+          {"motions", r.motions},
+          {"candidates_tried", r.candidates_tried},
+          {"fullbody_waypoints", r.fullbody_waypoints},
+          {"fullbody_searches", r.fullbody_searches},
+          {"fullbody_expansions", r.fullbody_expansions}};
+}
 
 TrackingResult TrackPath(const HybridPath& phase1, const WorldModel& world, const RobotModel& robot,
                          const TrackingOptions& options) {

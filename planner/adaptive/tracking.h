@@ -18,6 +18,7 @@
 // dismount motions: ladder segments pass through as phase 1 made them, and a path that mounts or
 // dismounts a ladder fails tracking with `ladder_not_tracked` unless `pass_ladders` is set.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +34,14 @@ struct TrackingOptions {
   double time_limit = 180.0;  // s (the paper's tracking budget)
   // Keep ladder segments and their mount/dismount as phase 1 made them instead of failing.
   bool pass_ladders = false;
+  // Where no stepping parameter set gives valid full-body steps, search them in the full-body
+  // representation (planner/fullbody/fullbody_search.h), in a tunnel of this radius (m) around
+  // the steps' feet midpoints, with at most fullbody_step_time (s) per footstep.
+  bool fullbody_search = true;
+  // Off, footsteps that need full-body motion go straight to the search (tests, comparisons).
+  bool stepping_generator = true;
+  double tunnel_radius = 0.3;
+  double fullbody_step_time = 20.0;
 };
 
 enum class TrackingStatus { kSuccess, kFailed, kTimeLimit, kLadderNotTracked };
@@ -46,8 +55,14 @@ struct TrackingResult {
   int motions = 0;      // full-body motions generated (kneel, stand up, stair flights)
   int candidates_tried = 0;  // parameter sets tried over all motions
   int fullbody_waypoints = 0;
+  int fullbody_searches = 0;            // full-body searches run (one per footstep searched)
+  std::int64_t fullbody_expansions = 0;  // their expansions
   bool ok() const { return status == TrackingStatus::kSuccess; }
 };
+
+// What tracking did, as JSON: status, message, time and the counts above (hmp plan's output,
+// the path's planner_info, bench records).
+nlohmann::json TrackingStatsJson(const TrackingResult& r);
 
 TrackingResult TrackPath(const HybridPath& phase1, const WorldModel& world, const RobotModel& robot,
                          const TrackingOptions& options = {});

@@ -13,6 +13,13 @@ std::int32_t Bin(double value, double step) {
 
 bool InContact(const LimbContacts& c, int l) { return c.sole[l] || c.hook[l]; }
 
+// The balance's root variants, first valid taken: the root's height, a root step up or down
+// (onto a higher or lower support the legs reach only so), leaned forward 0.25 rad with them (the
+// stair steps' lean: a trailing knee then stays off the riser it stands below), two steps.
+constexpr std::pair<double, double> kBalanceRoots[] = {
+    {0.0, 0.0}, {1.0, 0.0}, {-1.0, 0.0}, {0.0, 0.25}, {1.0, 0.25}, {-1.0, 0.25},
+    {2.0, 0.0}, {-2.0, 0.0}, {2.0, 0.25}, {-2.0, 0.25}};
+
 std::string Centimetres(double m) { return std::to_string(static_cast<int>(std::lround(m * 100))); }
 
 }  // namespace
@@ -74,6 +81,11 @@ Eigen::Vector3d FullBodyRepresentation::Com(const FullBodyState& s) {
   return fk_.com;
 }
 
+IkResult FullBodyRepresentation::SolvePosition(Limb limb, const Eigen::Vector3d& hook_local,
+                                               const LimbJoints& seed) const {
+  return SolveLimbPosition(robot_, limb, hook_local, seed, {}, EndFrame::kHook);
+}
+
 std::optional<LimbJoints> FullBodyRepresentation::SolveSole(const FullBodyState& s, Limb limb,
                                                             const Eigen::Isometry3d& sole) const {
   const IkResult ik = SolveLimbPose(robot_, limb, s.pose.root.inverse() * sole,
@@ -112,25 +124,31 @@ ValidityReport FullBodyRepresentation::Check(const FullBodyState& s) const {
   return v;
 }
 
-void FullBodyRepresentation::Offer(const FullBodyState& from, FullBodyState to,
+bool FullBodyRepresentation::Offer(const FullBodyState& from, FullBodyState to,
                                    FullBodyPrimitive p, double cost, std::string label,
-                                   std::vector<FullBodyMove>* out, std::vector<std::string>* why) {
+                                   std::vector<FullBodyMove>* out, std::vector<std::string>* why,
+                                   std::vector<BodyPose> via) {
+  // The move holds the contacts both ends share (a limb being loaded or released is free on the
+  // way).
+  LimbContacts along;
+  for (int l = 0; l < kNumLimbs; ++l) {
+    along.sole[l] = from.contacts.sole[l] && to.contacts.sole[l];
+    along.hook[l] = from.contacts.hook[l] && to.contacts.hook[l];
+  }
   ValidityReport v = Check(to);
-  if (v.ok) {
-    // The move holds the contacts both ends share (a limb being loaded or released is free
-    // on the way).
-    LimbContacts along;
-    for (int l = 0; l < kNumLimbs; ++l) {
-      along.sole[l] = from.contacts.sole[l] && to.contacts.sole[l];
-      along.hook[l] = from.contacts.hook[l] && to.contacts.hook[l];
-    }
-    v = validity_.CheckMotion(from.pose, to.pose, along);
+  const BodyPose* before = &from.pose;
+  for (std::size_t k = 0; v.ok && k <= via.size(); ++k) {
+    const BodyPose& next = k < via.size() ? via[k] : to.pose;
+    if (k < via.size()) v = Check({next, along});
+    if (v.ok) v = validity_.CheckMotion(*before, next, along);
+    before = &next;
   }
   if (!v.ok) {
     if (why) why->push_back(label + ": " + v.message);
-    return;
+    return false;
   }
-  out->push_back({std::move(to), p, cost, std::move(label)});
+  out->push_back({std::move(to), std::move(via), p, cost, std::move(label)});
+  return true;
 }
 
 void FullBodyRepresentation::JointMoves(const FullBodyState& s, std::vector<FullBodyMove>* out,
@@ -211,8 +229,61 @@ void FullBodyRepresentation::RootMoves(const FullBodyState& s, std::vector<FullB
   }
 }
 
+std::optional<FullBodyRepresentation::ArmsMove> FullBodyRepresentation::CarryArms(
+    const FullBodyState& s, const std::vector<Limb>& arms) const {
+  // Into the carrying posture through the arms swung forward (straight from hanging, a plate
+  // crosses the thigh beside it: planner/fullbody/quasi_static_stepping.cc).
+  constexpr double kSwingForward = 0.6;  // rad of shoulder pitch
+  ArmsMove m{s.pose, s.pose, 0.0};
+  double swing = 0.0, carry = 0.0;
+  for (Limb arm : arms) {
+    const double side = arm == Limb::kLeftArm ? 1.0 : -1.0;
+    const LimbJoints now = LimbSegment(s.pose.q, arm);
+    LimbSegment(m.swung.q, arm)[2] -= kSwingForward;
+    // Hook site 0.45 m ahead, 0.12 m from the middle, 0.30 m up in the torso frame (the stair
+    // steps' and the dismount's carrying posture).
+    const IkResult ik = SolvePosition(arm, Eigen::Vector3d(0.45, side * 0.12, 0.30), now);
+    if (ik.status != IkStatus::kSuccess) return std::nullopt;
+    LimbSegment(m.carried.q, arm) = ik.q;
+    swing = std::max(swing, kSwingForward);
+    carry = std::max(carry, (ik.q - LimbSegment(m.swung.q, arm)).cwiseAbs().maxCoeff());
+  }
+  m.time = (swing + carry) / options_.joint_speed;
+  return m;
+}
+
+void FullBodyRepresentation::ArmPostureMoves(const FullBodyState& s,
+                                             std::vector<FullBodyMove>* out,
+                                             std::vector<std::string>* why) {
+  for (Limb arm : {Limb::kLeftArm, Limb::kRightArm}) {
+    const int l = LimbIndex(arm);
+    if (InContact(s.contacts, l)) continue;
+    const std::string name = kLimbNames[l];
+    const LimbJoints now = LimbSegment(s.pose.q, arm);
+    // Hanging as standing (the stand keyframe).
+    const LimbJoints hanging = LimbSegment(body_.stand().q, arm);
+    const double to_hanging = (hanging - now).cwiseAbs().maxCoeff();
+    if (to_hanging >= options_.joint_step) {
+      FullBodyState to = s;
+      LimbSegment(to.pose.q, arm) = hanging;
+      Offer(s, std::move(to), FullBodyPrimitive::kAdaptive, to_hanging / options_.joint_speed,
+            name + " hanging", out, why);
+    }
+    const std::optional<ArmsMove> carry = CarryArms(s, {arm});
+    if (!carry || (LimbSegment(carry->carried.q, arm) - now).cwiseAbs().maxCoeff() <
+                      options_.joint_step) {
+      continue;  // out of reach, or there already
+    }
+    FullBodyState to = s;
+    to.pose = carry->carried;
+    Offer(s, std::move(to), FullBodyPrimitive::kAdaptive, carry->time, name + " carried", out,
+          why, {carry->swung});
+  }
+}
+
 void FullBodyRepresentation::AdaptiveMoves(const FullBodyState& s, std::vector<FullBodyMove>* out,
                                            std::vector<std::string>* why) {
+  ArmPostureMoves(s, out, why);
   for (const SoleTarget& t : targets_) {
     const int l = LimbIndex(t.limb);
     const std::string name = kLimbNames[l];
@@ -237,29 +308,69 @@ void FullBodyRepresentation::AdaptiveMoves(const FullBodyState& s, std::vector<F
             why);
       continue;
     }
-    // Free: carried to above the target, then set down onto it and loaded.
-    Eigen::Isometry3d above = t.sole;
-    above.translation().z() += options_.lift;
-    // Over it: within 5 mm of the vertical above it, at most the lift height up (lowered by
-    // effector moves part of the way, it still goes straight down).
+    // Free: over the target, then set down onto it and loaded. Over it: within 5 mm of the
+    // vertical above it, anywhere above it (it goes straight down from there).
     const Eigen::Vector3d rel = sole.translation() - t.sole.translation();
-    const bool over = rel.head<2>().norm() <= 0.005 && rel.z() > -0.005 &&
-                      rel.z() <= options_.lift + 0.005;
-    const Eigen::Isometry3d goal = over ? t.sole : above;
-    const std::optional<LimbJoints> q = SolveSole(s, t.limb, goal);
-    const std::string label = name + (over ? " down onto its target" : " over its target");
-    if (!q) {
-      if (why) why->push_back(label + ": out of reach");
+    if (rel.head<2>().norm() <= 0.005 && rel.z() > -0.005) {
+      const std::string label = name + " down onto its target";
+      const std::optional<LimbJoints> q = SolveSole(s, t.limb, t.sole);
+      if (!q) {
+        if (why) why->push_back(label + ": out of reach");
+        continue;
+      }
+      FullBodyState to = s;
+      LimbSegment(to.pose.q, t.limb) = *q;
+      to.contacts.sole[l] = true;
+      Offer(s, std::move(to), FullBodyPrimitive::kAdaptive,
+            rel.z() / options_.effector_speed + options_.contact_time, label, out, why);
       continue;
     }
+    CarryOver(s, t, out, why);
+  }
+}
+
+void FullBodyRepresentation::CarryOver(const FullBodyState& s, const SoleTarget& t,
+                                       std::vector<FullBodyMove>* out,
+                                       std::vector<std::string>* why) {
+  const std::string label = std::string(kLimbNames[LimbIndex(t.limb)]) + " over its target";
+  const Eigen::Isometry3d sole = SoleOf(s, t.limb);
+  const double from_z = sole.translation().z();
+  const double low = std::max(from_z, t.sole.translation().z() + options_.lift);
+  std::string first_problem;
+  for (int rise = 0; rise < kCarryHeights; ++rise) {
+    const double height = low + rise * options_.lift;
+    std::vector<BodyPose> via;
+    double travel = 0.0;
+    if (height > from_z + 1e-3) {  // straight up first
+      Eigen::Isometry3d up = sole;
+      up.translation().z() = height;
+      const std::optional<LimbJoints> q = SolveSole(s, t.limb, up);
+      if (!q) break;  // higher is out of reach too
+      BodyPose p = s.pose;
+      LimbSegment(p.q, t.limb) = *q;
+      via.push_back(p);
+      travel += height - from_z;
+    }
+    Eigen::Isometry3d over = t.sole;
+    over.translation().z() = height;
+    FullBodyState seed = s;
+    if (!via.empty()) seed.pose = via.back();
+    const std::optional<LimbJoints> q = SolveSole(seed, t.limb, over);
+    if (!q) break;
     FullBodyState to = s;
     LimbSegment(to.pose.q, t.limb) = *q;
-    if (over) to.contacts.sole[l] = true;
-    const double distance = (sole.translation() - goal.translation()).norm();
-    Offer(s, std::move(to), FullBodyPrimitive::kAdaptive,
-          distance / options_.effector_speed + (over ? options_.contact_time : 0.0), label, out,
-          why);
+    travel += (over.translation() - (via.empty() ? sole.translation()
+                                                  : Eigen::Vector3d(sole.translation().x(),
+                                                                    sole.translation().y(), height)))
+                  .norm();
+    std::vector<std::string> refused;
+    if (Offer(s, std::move(to), FullBodyPrimitive::kAdaptive, travel / options_.effector_speed,
+              label + " at " + Centimetres(height) + " cm", out, &refused, std::move(via))) {
+      return;  // the lowest clear carry
+    }
+    if (first_problem.empty() && !refused.empty()) first_problem = refused.front();
   }
+  if (why) why->push_back(first_problem.empty() ? label + ": out of reach" : first_problem);
 }
 
 void FullBodyRepresentation::BalanceOver(const FullBodyState& s, int limb,
@@ -282,26 +393,76 @@ void FullBodyRepresentation::BalanceOver(const FullBodyState& s, int limb,
   if (n == 0) return;
   middle /= n;
   const Eigen::Vector2d com = fk_.com.head<2>();
-  // Not all the way: kBalanceReach short of the middle, on the side the COM comes from (the
-  // stance leg then bends least; 3 cm inside a sole is 1.5 cm more than the stability margin).
-  constexpr double kBalanceReach = 0.03;
-  const double far = (com - middle).norm();
-  if (far > kBalanceReach) middle += (com - middle) * (kBalanceReach / far);
-  FullBodyState to = s;
-  const auto solve = [&](const Eigen::Isometry3d& root) -> std::optional<JointVector> {
-    FullBodyState moved = s;
-    moved.pose.root = root;
-    if (!HoldContacts(s, &moved)) return std::nullopt;
-    return moved.pose.q;
-  };
-  const std::optional<BodyPose> balanced = body_.Balance(s.pose.root, middle, solve);
-  if (!balanced) {
-    if (why) why->push_back(label + ": a limb in contact does not reach its hold");
-    return;
+  // Not all the way, on the side the COM comes from (the stance leg then bends least): 3 cm short
+  // of the middle (1.5 cm more than the stability margin inside a sole), and 1 cm short (a swing
+  // leg carried forward then still leaves the COM inside). Each the first valid variant.
+  for (const double reach : {0.03, 0.01}) {
+    Eigen::Vector2d goal = middle;
+    const double far = (com - middle).norm();
+    if (far > reach) goal += (com - middle) * (reach / far);
+    BalanceTo(s, goal, reach == 0.03 ? label : label + " (1 cm from their middle)", out, why);
   }
-  to.pose = *balanced;
-  Offer(s, std::move(to), FullBodyPrimitive::kAdaptive,
-        (middle - com).norm() / options_.root_speed, label, out, why);
+}
+
+void FullBodyRepresentation::BalanceTo(const FullBodyState& s, const Eigen::Vector2d& com_goal,
+                                       const std::string& label, std::vector<FullBodyMove>* out,
+                                       std::vector<std::string>* why) {
+  const Eigen::Vector2d com = Com(s).head<2>();
+  // The arms as they are, else (a hand in the way of the shift) first carried in front of the
+  // chest; at the root's height, else a root step up or down (onto a higher or lower support the
+  // legs reach only so), else two: the first that is valid.
+  std::vector<Limb> free_arms;
+  for (Limb arm : {Limb::kLeftArm, Limb::kRightArm}) {
+    if (!InContact(s.contacts, LimbIndex(arm))) free_arms.push_back(arm);
+  }
+  std::string first_problem;
+  for (const bool carry_arms : {false, true}) {
+    FullBodyState from = s;
+    std::vector<BodyPose> via;
+    double arms_time = 0.0;
+    if (carry_arms) {
+      const std::optional<ArmsMove> carried = CarryArms(s, free_arms);
+      if (free_arms.empty() || !carried) break;
+      from.pose = carried->carried;
+      via = {carried->swung, carried->carried};
+      arms_time = carried->time;
+    }
+    for (const auto& [dz, lean] : kBalanceRoots) {
+      Eigen::Isometry3d root = from.pose.root;
+      root.translation().z() += dz * options_.root_step;
+      if (lean != 0.0) {
+        // Leaned forward about the torso's heading frame's lateral axis (as the stair steps).
+        const double heading = HeadingOf(root.linear());
+        const Eigen::Vector3d lateral(-std::sin(heading), std::cos(heading), 0.0);
+        root.linear() = Eigen::AngleAxisd(lean, lateral) * root.linear();
+      }
+      const auto solve = [&](const Eigen::Isometry3d& r) -> std::optional<JointVector> {
+        FullBodyState moved = from;
+        moved.pose.root = r;
+        if (!HoldContacts(from, &moved)) return std::nullopt;
+        return moved.pose.q;
+      };
+      const std::optional<BodyPose> balanced = body_.Balance(root, com_goal, solve);
+      if (!balanced) {
+        if (first_problem.empty()) {
+          first_problem = label + ": a limb in contact does not reach its hold";
+        }
+        continue;
+      }
+      FullBodyState to = s;
+      to.pose = *balanced;
+      const double travel = std::hypot(
+          (com_goal - com).norm(), (balanced->root.translation() - s.pose.root.translation()).z());
+      std::vector<std::string> refused;
+      if (Offer(s, std::move(to), FullBodyPrimitive::kAdaptive,
+                arms_time + travel / options_.root_speed,
+                carry_arms ? label + ", the arms carried" : label, out, &refused, via)) {
+        return;
+      }
+      if (first_problem.empty() && !refused.empty()) first_problem = refused.front();
+    }
+  }
+  if (why) why->push_back(first_problem);
 }
 
 std::vector<FullBodyMove> FullBodyRepresentation::Moves(const FullBodyState& s,

@@ -14,8 +14,10 @@
 //     degrees, the limbs in contact re-solved by IK so that their soles stay where they are;
 //   - adaptive motion primitives, computed on the fly for a limb that has a target (a sole pose
 //     on a face the caller chose from the supports near the path): the body shifted over the
-//     other supports, the limb released and lifted off its face, carried straight to a point
-//     above the target, set down onto it and loaded.
+//     other supports, free arms into the controllers' postures (hanging, or carried in front of
+//     the chest), the limb released and lifted off its face, carried over the target (at
+//     the lowest of a few heights whose way is clear: straight up to it first where that is
+//     higher than where the sole is), set down onto it and loaded.
 // Each state is kept inside a tunnel around the phase-1 path (planner/fullbody/tunnel.h): its
 // projection (the COM on the ground) within the tunnel's radius.
 //
@@ -69,6 +71,9 @@ struct SoleTarget {
 // One outgoing move: the state it reaches and what it is.
 struct FullBodyMove {
   FullBodyState to;
+  // Poses the move passes through on its way to `to` (an adaptive carry's rise), each a
+  // waypoint of its own, held with the contacts both ends share.
+  std::vector<BodyPose> via;
   FullBodyPrimitive primitive = FullBodyPrimitive::kJoint;
   double cost = 0.0;  // s
   std::string label;  // e.g. "right_leg joint 3 +5 deg", "root x -5 cm"
@@ -119,8 +124,10 @@ class FullBodyRepresentation {
 
  private:
   // Tries one candidate; appends it when valid (and inside the tunnel), else records why.
-  void Offer(const FullBodyState& from, FullBodyState to, FullBodyPrimitive p, double cost,
-             std::string label, std::vector<FullBodyMove>* out, std::vector<std::string>* why);
+  // Returns whether it was valid.
+  bool Offer(const FullBodyState& from, FullBodyState to, FullBodyPrimitive p, double cost,
+             std::string label, std::vector<FullBodyMove>* out, std::vector<std::string>* why,
+             std::vector<BodyPose> via = {});
   void JointMoves(const FullBodyState& s, std::vector<FullBodyMove>* out,
                   std::vector<std::string>* why);
   void EffectorMoves(const FullBodyState& s, std::vector<FullBodyMove>* out,
@@ -129,10 +136,32 @@ class FullBodyRepresentation {
                  std::vector<std::string>* why);
   void AdaptiveMoves(const FullBodyState& s, std::vector<FullBodyMove>* out,
                      std::vector<std::string>* why);
+  // Free arms into the controllers' own postures (the inverse projection's nominal set): hanging
+  // as standing, or carried in front of the chest. Offered whenever targets are set.
+  void ArmPostureMoves(const FullBodyState& s, std::vector<FullBodyMove>* out,
+                       std::vector<std::string>* why);
+  IkResult SolvePosition(Limb limb, const Eigen::Vector3d& hook_local, const LimbJoints& seed) const;
+  // `arms` (free) into the carrying posture: the pose with them swung forward on the way, the
+  // pose with them carried, and the time it takes.
+  struct ArmsMove {
+    BodyPose swung, carried;
+    double time = 0.0;
+  };
+  std::optional<ArmsMove> CarryArms(const FullBodyState& s, const std::vector<Limb>& arms) const;
+  // The adaptive carry of a free limb to over its target: at the lowest of kCarryHeights
+  // heights (from the higher of where it is and the lift above the target, a lift apart) whose
+  // way is valid, straight up first where needed.
+  static constexpr int kCarryHeights = 5;
+  void CarryOver(const FullBodyState& s, const SoleTarget& t, std::vector<FullBodyMove>* out,
+                 std::vector<std::string>* why);
   // The adaptive primitive that makes a loaded limb free to lift: the root moved (the limbs in
   // contact held) until the COM is over the middle of the other supports.
   void BalanceOver(const FullBodyState& s, int limb, std::vector<FullBodyMove>* out,
                    std::vector<std::string>* why);
+  // The first valid way of bringing the COM to com_goal (the limbs in contact held): the arms as
+  // they are or carried, the root at its height, a step up or down, leaned forward or not.
+  void BalanceTo(const FullBodyState& s, const Eigen::Vector2d& com_goal, const std::string& label,
+                 std::vector<FullBodyMove>* out, std::vector<std::string>* why);
   // The limbs in contact re-solved onto their soles (hooks) from a new root; false if one
   // does not reach.
   bool HoldContacts(const FullBodyState& from, FullBodyState* to) const;

@@ -50,10 +50,24 @@ class FullBodyGraph final : public Graph {
 }  // namespace
 
 BodyMotion FullBodySearchResult::Motion() const {
+  // Every waypoint at least this long: the joint-trajectory controller's own minimum.
+  constexpr double kMinDuration = 0.4;
   BodyMotion m;
   for (std::size_t i = 0; i < states.size(); ++i) {
-    const double duration = i == 0 ? 0.4 : std::max(0.4, moves[i - 1].cost);
-    m.Add(states[i].pose, states[i].contacts, duration);
+    if (i == 0) {
+      m.Add(states[0].pose, states[0].contacts, kMinDuration);
+      continue;
+    }
+    const FullBodyMove& move = moves[i - 1];
+    // The move's time over its legs (via poses, then the state).
+    const double leg = std::max(kMinDuration, move.cost / (move.via.size() + 1));
+    LimbContacts along;
+    for (int l = 0; l < kNumLimbs; ++l) {
+      along.sole[l] = states[i - 1].contacts.sole[l] && states[i].contacts.sole[l];
+      along.hook[l] = states[i - 1].contacts.hook[l] && states[i].contacts.hook[l];
+    }
+    for (const BodyPose& via : move.via) m.Add(via, along, leg);
+    m.Add(states[i].pose, states[i].contacts, leg);
   }
   return m;
 }
@@ -75,7 +89,7 @@ FullBodySearchResult SearchFullBody(FullBodyRepresentation& rep, const FullBodyS
   result.status = r.status;
   result.message = r.message;
   result.stats = r.stats;
-  if (!r.ok()) return result;
+  // On failure the partial path to the best state found (lowest heuristic): where it got stuck.
   for (std::size_t i = 0; i < r.path.size(); ++i) {
     result.states.push_back(graph.state(r.path[i]));
     if (i > 0) result.moves.push_back(graph.move(r.actions[i - 1]));

@@ -27,7 +27,7 @@ struct FullBodySearchOptions {
 struct FullBodySearchResult {
   SearchStatus status = SearchStatus::kNoPathExists;
   std::string message;
-  std::vector<FullBodyState> states;  // start to goal
+  std::vector<FullBodyState> states;  // start to goal (failed: to the best state reached)
   std::vector<FullBodyMove> moves;    // states.size() - 1: the move into each next state
   SearchStats stats;
   bool ok() const { return status == SearchStatus::kSuccess; }

@@ -311,7 +311,9 @@ TEST(BipedRepresentation, StairStepsDoNotTurnTheFeetApart) {
   ASSERT_TRUE(turned);
   for (const BipedPrimitive& p : BipedRepresentation::Primitives()) {
     auto n = biped.Apply(*turned, kRight, p, &kind, &cost);
-    if (n) EXPECT_EQ(n->z[kRight], 0) << "forward " << p.forward << " yaw " << p.yaw;
+    if (n) {
+      EXPECT_EQ(n->z[kRight], 0) << "forward " << p.forward << " yaw " << p.yaw;
+    }
   }
   // Aligned with the stair, the same step goes up.
   auto square = biped.MakeState({0.15, 0.11, 0, 0}, {0.15, -0.11, 0, 0}, Foot::kLeft, true);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -143,17 +144,20 @@ TEST(FullBodyRepresentation, AFootLiftsOnlyWhenTheOtherCarriesTheBody) {
     lift_refused |= w.find("right_leg lift: statically unstable") != std::string::npos;
   }
   EXPECT_TRUE(lift_refused);
-  ASSERT_EQ(Count(moves, FullBodyPrimitive::kAdaptive), 1);
-  const FullBodyMove& shift = moves.front();
-  EXPECT_EQ(shift.label, "right_leg: the body over the other supports");
+  const FullBodyMove* shift_move = nullptr;
+  for (const FullBodyMove& m : moves) {
+    if (m.label == "right_leg: the body over the other supports") shift_move = &m;
+  }
+  ASSERT_NE(shift_move, nullptr);
+  const FullBodyMove& shift = *shift_move;
   const auto after = rep.BipedProjection(shift.to);
   EXPECT_LT((after[0].translation() - soles[0].translation()).norm(), 1e-6);
   EXPECT_LT((rep.Com(shift.to).head<2>() - soles[0].translation().head<2>()).norm(), 0.031);
 }
 
-// The search: a step of the right foot 0.2 m forward from standing. Only the combination works:
-// the root over the left sole (root primitives), then the foot lifted, carried and set down
-// (adaptive). Every state on the way is valid and inside the tunnel.
+// The search: a step of the right foot 0.2 m forward from standing: the body over the left sole,
+// then the foot lifted, carried and set down (adaptive primitives). Every state on the way is
+// valid and inside the tunnel.
 TEST(FullBodySearch, StepsAFootForwardByShiftingTheBodyFirst) {
   const WorldModel world = testing::FlatWorld(-5, 5, -5, 5);
   FullBodyRepresentation rep(Robot(), world);
@@ -166,49 +170,63 @@ TEST(FullBodySearch, StepsAFootForwardByShiftingTheBodyFirst) {
   const FullBodySearchResult r = SearchFullBody(rep, s);
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_TRUE(rep.AtTargets(r.states.back()));
-  int root = 0, adaptive = 0;
+  // The body over the left sole first, then the foot lifted, carried and set down.
+  std::vector<std::string> adaptive;
   for (const FullBodyMove& m : r.moves) {
-    root += m.primitive == FullBodyPrimitive::kRoot;
-    adaptive += m.primitive == FullBodyPrimitive::kAdaptive;
+    if (m.primitive == FullBodyPrimitive::kAdaptive) adaptive.push_back(m.label);
   }
-  EXPECT_GT(root, 0);
-  EXPECT_EQ(adaptive, 4);  // the body over the left sole, lift, over the target, down onto it
+  ASSERT_EQ(adaptive.size(), 4u);
+  EXPECT_EQ(adaptive[0], "right_leg: the body over the other supports");
+  EXPECT_EQ(adaptive[1], "right_leg lift");
+  EXPECT_EQ(adaptive[2].rfind("right_leg over its target at", 0), 0u) << adaptive[2];
+  EXPECT_EQ(adaptive[3], "right_leg down onto its target");
   for (const FullBodyState& st : r.states) EXPECT_TRUE(rep.Check(st).ok) << rep.Check(st).message;
   const BodyMotion motion = r.Motion();
   EXPECT_EQ(motion.poses.size(), r.states.size());
   EXPECT_TRUE(motion.contacts.back().sole[1]);
 }
 
-// A step up onto a 10 cm tread whose edge is 1.5 cm before the foot's hook: carried straight
-// from the 6 cm lift to above the target, the hook meets the tread's edge, so the adaptive carry
-// is refused from there. The search lifts the foot further with effector moves first: tracking
-// is a search, not a fixed recipe.
-TEST(FullBodySearch, FindsAnotherWayWhereTheAdaptiveCarryIsBlocked) {
+// The same step with a post 9.5 cm outside the left hand: shifting the body over the left sole
+// carries the hanging hand into it, so the direct way (shift, lift, carry, set down) is refused
+// at its first move. The search takes the hands out of the way first (carried in front of the
+// chest, or joint by joint), then shifts, lifts, carries and sets the foot down: tracking is a
+// search, not a fixed recipe.
+TEST(FullBodySearch, FindsAnotherWayWhereTheDirectOneIsBlocked) {
   WorldModel world = testing::FlatWorld(-5, 5, -5, 5);
   FullBodyRepresentation probe(Robot(), world);
-  const auto soles = probe.BipedProjection(Standing(probe));
-  const Vector3d right = soles[1].translation();
-  testing::AddPlatform(&world, "tread", right.x() + 0.41, right.y(), 0.2, 0.15, 0.1);
+  const FullBodyState s0 = Standing(probe);
+  const auto soles = probe.BipedProjection(s0);
+  KinematicsData fk(Robot());
+  ForwardKinematics(Robot(), s0.pose.root, s0.pose.q, &fk);
+  const Vector3d hand = fk.SolePose(Limb::kLeftArm).translation();
+  testing::AddObstacle(&world, "post", hand.x(), hand.y() + 0.095, hand.z() - 0.02, 0.08, 0.02,
+                       0.08);
   Isometry3d target = soles[1];
-  target.translation() += Vector3d(0.30, 0.0, 0.1);
+  target.translation().x() += 0.2;
   FullBodyRepresentation rep(Robot(), world);
   const FullBodyState s = Standing(rep);
+  ASSERT_TRUE(rep.Check(s).ok) << rep.Check(s).message;
   rep.SetTargets({{Limb::kRightLeg, target}});
-  // The straight carry from just after the lift is blocked.
-  FullBodyOptions adaptive_only;
-  adaptive_only.joints = adaptive_only.effectors = adaptive_only.roots = false;
-  FullBodyRepresentation nominal(Robot(), world, {}, adaptive_only);
-  nominal.SetTargets({{Limb::kRightLeg, target}});
-  FullBodySearchOptions quick;
-  quick.budget.max_seconds = 5.0;
-  EXPECT_FALSE(SearchFullBody(nominal, s, quick).ok());
+  // From the start the shift is offered only with the arms carried in front of the chest.
+  std::vector<std::string> offered;
+  for (const FullBodyMove& m : rep.Moves(s)) offered.push_back(m.label);
+  const auto has = [&](const std::string& label) {
+    return std::find(offered.begin(), offered.end(), label) != offered.end();
+  };
+  EXPECT_FALSE(has("right_leg: the body over the other supports"));
+  EXPECT_TRUE(has("right_leg: the body over the other supports, the arms carried"));
 
-  const FullBodySearchResult r = SearchFullBody(rep, s, quick);
+  const FullBodySearchResult r = SearchFullBody(rep, s);
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_TRUE(rep.AtTargets(r.states.back()));
-  int effector = 0;
-  for (const FullBodyMove& m : r.moves) effector += m.primitive == FullBodyPrimitive::kEffector;
-  EXPECT_GT(effector, 0);
+  // The left hand went out of the post's way before the body moved over the left sole.
+  bool arms_moved = false;
+  for (const FullBodyMove& m : r.moves) {
+    arms_moved |= m.label.rfind("left_arm", 0) == 0 ||
+                  m.label == "right_leg: the body over the other supports, the arms carried";
+    if (m.label.rfind("right_leg: the body over the other supports", 0) == 0) break;
+  }
+  EXPECT_TRUE(arms_moved);
 }
 
 }  // namespace

@@ -277,11 +277,50 @@ TEST(Tracking, SearchesAroundABlockedNominalMotionAndFailsWithAReasonWhenNothing
   EXPECT_GT(over.candidates_tried, 1);
   EXPECT_EQ(over.path.Modes(), (std::vector<std::string>{"biped", "fullbody"}));
 
+  // A wall: neither the generator nor the full-body search (1 s per step here) gets a foot over.
   testing::AddObstacle(&world, "wall", 0.25, 0.0, 1.0, 0.01, 1.0, 1.0);
-  const TrackingResult blocked = TrackPath(StepOver(g, 0.5), world, Robot());
+  TrackingOptions brief;
+  brief.fullbody_step_time = 1.0;
+  const TrackingResult blocked = TrackPath(StepOver(g, 0.5), world, Robot(), brief);
   EXPECT_EQ(blocked.status, TrackingStatus::kFailed);
   EXPECT_NE(blocked.message.find("full-body steps"), std::string::npos) << blocked.message;
   EXPECT_NE(blocked.message.find("wall"), std::string::npos) << blocked.message;
+  EXPECT_NE(blocked.message.find("the full-body search"), std::string::npos) << blocked.message;
+  EXPECT_EQ(blocked.fullbody_searches, 1);
+}
+
+// Two footsteps up onto a stair tread (1/6 m), tracked by the full-body search alone (the
+// stepping generator off): one search per footstep in the tunnel around the steps, each pose and
+// move valid (tracking checks them), and full-body waypoints the joint-trajectory controller
+// accepts.
+TEST(Tracking, TheFullBodySearchAloneTracksStairSteps) {
+  WorldModel world = testing::FlatWorld(-5, 5, -5, 5);
+  Surface tread = testing::Box("step_1", 0.5, 0.0, 0.15, 0.6, 1.0 / 6.0);
+  world.stair_treads.push_back(tread);
+  world.collision_geometry.push_back({"step_1", SemanticClass::kStair, tread.shape});
+  const double half = 0.5 * RobotGeometry{}.foot_separation, z = 1.0 / 6.0;
+  FootstepWaypoint start{{0.15, half, 0.0, 0.0}, {0.15, -half, 0.0, 0.0}, Foot::kLeft};
+  FootstepWaypoint right_up{{0.15, half, 0.0, 0.0}, {0.45, -half, z, 0.0}, Foot::kLeft};
+  FootstepWaypoint left_up{{0.45, half, z, 0.0}, {0.45, -half, z, 0.0}, Foot::kRight};
+  HybridPath path;
+  path.AppendWaypoints(std::vector<FootstepWaypoint>{start}, true);
+  path.AppendWaypoints(std::vector<FootstepWaypoint>{right_up, left_up}, false);
+  TrackingOptions search_only;
+  search_only.stepping_generator = false;
+  const TrackingResult t = TrackPath(path, world, Robot(), search_only);
+  ASSERT_TRUE(t.ok()) << t.message;
+  EXPECT_EQ(t.fullbody_searches, 2);
+  EXPECT_GT(t.fullbody_expansions, 2);
+  ASSERT_EQ(t.path.Modes(), (std::vector<std::string>{"biped", "fullbody"}));
+  controllers::JointLimits limits;
+  for (int i = 0; i < kNumActuatedJoints; ++i) {
+    limits.lower[i] = Robot().lower(i);
+    limits.upper[i] = Robot().upper(i);
+    limits.velocity[i] = Robot().links()[Robot().ActuatedLink(i)].velocity;
+  }
+  controllers::JointTrajectoryController jt({}, limits, &Robot());
+  const controllers::ControllerResult v = jt.Validate(t.path.segments[1]);
+  EXPECT_NE(v.status, controllers::ControllerStatus::kFailed) << v.message;
 }
 
 // The meta-controller's hand-over contract (controllers/segment_contract.h) on tracked output:

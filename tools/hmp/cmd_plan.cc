@@ -51,7 +51,9 @@ int Report(const PlanArgs& a, const nlohmann::json& j, int code) {
     }
     if (j.contains("tracking")) {
       std::cout << "track_time: " << j["track_time"].get<double>() << " s ("
-                << j["tracking"]["motions"] << " full-body motions)\n";
+                << j["tracking"]["motions"] << " full-body motions, "
+                << j["tracking"]["fullbody_searches"] << " full-body searches with "
+                << j["tracking"]["fullbody_expansions"] << " expansions)\n";
     }
     if (j.contains("segments")) std::cout << "segments: " << j["segments"].dump() << "\n";
     if (j.contains("out")) std::cout << "out: " << j["out"].get<std::string>() << "\n";

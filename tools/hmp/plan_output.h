@@ -27,12 +27,7 @@ inline nlohmann::json PlanResultJson(const planner::PlanResult& r) {
   j["generated"] = r.generated;
   if (r.tracking) {
     j["track_time"] = r.tracking->time;
-    j["tracking"] = {{"status", planner::ToString(r.tracking->status)},
-                     {"message", r.tracking->message},
-                     {"time", r.tracking->time},
-                     {"motions", r.tracking->motions},
-                     {"candidates_tried", r.tracking->candidates_tried},
-                     {"fullbody_waypoints", r.tracking->fullbody_waypoints}};
+    j["tracking"] = planner::TrackingStatsJson(*r.tracking);
   }
   if (r.ok()) {
     j["suboptimality_bound"] = r.suboptimality_bound;

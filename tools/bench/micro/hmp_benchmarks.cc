@@ -9,6 +9,7 @@
 
 #include "planner/adaptive/adaptive_planner.h"
 #include "planner/adaptive/tracking.h"
+#include "planner/fullbody/fullbody_representation.h"
 #include "planner/fullbody/fullbody_validity.h"
 #include "planner/fullbody/kneeling.h"
 #include "planner/fullbody/quasi_static_stepping.h"
@@ -73,6 +74,27 @@ void BM_FullBodyValidityCheck(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(validity.Check(stand, LimbContacts::Feet()));
 }
 BENCHMARK(BM_FullBodyValidityCheck);
+
+// The full-body representation's successors from standing at the facility's origin, one
+// primitive type at a time (arg: 0 joint, 1 effector, 2 root, 3 adaptive with a step target
+// 0.2 m ahead for the right foot), each validity-checked at its end and along the move.
+void BM_FullBodyMoves(benchmark::State& state) {
+  FullBodyOptions o;
+  o.joints = state.range(0) == 0;
+  o.effectors = state.range(0) == 1;
+  o.roots = state.range(0) == 2;
+  o.adaptive = state.range(0) == 3;
+  FullBodyRepresentation rep(Robot(), Facility().world, {}, o);
+  const auto [l, r] = Feet();
+  const FullBodyState stand{*StandPostureAt(rep.body(), l, r), LimbContacts::Feet()};
+  Eigen::Isometry3d target = r;
+  target.translation().x() += 0.2;
+  rep.SetTargets({{Limb::kRightLeg, target}});
+  std::size_t moves = 0;
+  for (auto _ : state) moves = rep.Moves(stand).size();
+  state.counters["moves"] = static_cast<double>(moves);
+}
+BENCHMARK(BM_FullBodyMoves)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 
 void BM_KneelDownMotion(benchmark::State& state) {
   WholeBody body(Robot());
