@@ -13,6 +13,9 @@ std::int32_t Bin(double value, double step) {
 
 bool InContact(const LimbContacts& c, int l) { return c.sole[l] || c.hook[l]; }
 
+// m: a sole this close to its target is on it (and this close to the vertical above it, over it).
+constexpr double kAtTarget = 0.005;
+
 // The balance's root variants, first valid taken: the root's height, a root step up or down
 // (onto a higher or lower support the legs reach only so), leaned forward 0.25 rad with them (the
 // stair steps' lean: a trailing knee then stays off the riser it stands below), two steps.
@@ -290,7 +293,7 @@ void FullBodyRepresentation::AdaptiveMoves(const FullBodyState& s, std::vector<F
     const Eigen::Isometry3d sole = SoleOf(s, t.limb);
     const double off = (sole.translation() - t.sole.translation()).norm();
     if (InContact(s.contacts, l)) {
-      if (off <= 0.005) continue;  // already there
+      if (off <= kAtTarget) continue;  // already there
       BalanceOver(s, l, out, why);
       // Released and lifted straight up off its face.
       Eigen::Isometry3d up = sole;
@@ -308,10 +311,10 @@ void FullBodyRepresentation::AdaptiveMoves(const FullBodyState& s, std::vector<F
             why);
       continue;
     }
-    // Free: over the target, then set down onto it and loaded. Over it: within 5 mm of the
-    // vertical above it, anywhere above it (it goes straight down from there).
+    // Free: over the target, then set down onto it and loaded. Over it: near the vertical above
+    // it, at any height (it goes straight down from there).
     const Eigen::Vector3d rel = sole.translation() - t.sole.translation();
-    if (rel.head<2>().norm() <= 0.005 && rel.z() > -0.005) {
+    if (rel.head<2>().norm() <= kAtTarget && rel.z() > -kAtTarget) {
       const std::string label = name + " down onto its target";
       const std::optional<LimbJoints> q = SolveSole(s, t.limb, t.sole);
       if (!q) {
@@ -481,7 +484,7 @@ double FullBodyRepresentation::Heuristic(const FullBodyState& s) {
     const int l = LimbIndex(t.limb);
     const Eigen::Isometry3d sole = SoleOf(s, t.limb);
     const double off = (sole.translation() - t.sole.translation()).norm();
-    if (InContact(s.contacts, l) && off <= 0.005) continue;
+    if (InContact(s.contacts, l) && off <= kAtTarget) continue;
     h += off / options_.effector_speed + options_.contact_time;
     if (!InContact(s.contacts, l)) continue;
     h += options_.contact_time;

@@ -117,7 +117,7 @@ class FullBodyRepresentation {
   // lifting or loading where its contact state must change.
   double Heuristic(const FullBodyState& s);
   // Every target reached and loaded.
-  bool AtTargets(const FullBodyState& s, double tolerance = 0.005);
+  bool AtTargets(const FullBodyState& s, double tolerance = 0.005);  // m, as the primitives
 
   const FullBodyOptions& options() const { return options_; }
   WholeBody& body() { return body_; }

@@ -261,9 +261,7 @@ TEST(BipedRepresentation, StepsAwayFromAWallBeforeTurning) {
 
 TEST(BipedRepresentation, StairStepsAreNotExecutable) {
   WorldModel w = testing::FlatWorld(-1, 2, -1, 1);
-  Surface tread = testing::Box("step_1", 0.5, 0.0, 0.15, 0.6, 1.0 / 6.0);
-  w.stair_treads.push_back(tread);
-  w.collision_geometry.push_back({"step_1", SemanticClass::kStair, tread.shape});
+  testing::AddStairTread(&w, "step_1", 0.5, 0.0, 0.15, 0.6, 1.0 / 6.0);
   Terrain terrain(w);
   BipedRepresentation biped(terrain, RobotGeometry{}, CostModel{});
   // Feet with their hook tips 5 mm before the riser (x = 0.35; the hook reaches 0.195 m ahead of
@@ -297,9 +295,7 @@ TEST(BipedRepresentation, StairStepsAreNotExecutable) {
 // feet 15-30 degrees apart (Table I starts 4, 134, 148).
 TEST(BipedRepresentation, StairStepsDoNotTurnTheFeetApart) {
   WorldModel w = testing::FlatWorld(-1, 2, -1, 1);
-  Surface tread = testing::Box("step_1", 0.5, 0.0, 0.15, 0.6, 1.0 / 6.0);
-  w.stair_treads.push_back(tread);
-  w.collision_geometry.push_back({"step_1", SemanticClass::kStair, tread.shape});
+  testing::AddStairTread(&w, "step_1", 0.5, 0.0, 0.15, 0.6, 1.0 / 6.0);
   Terrain terrain(w);
   BipedRepresentation biped(terrain, RobotGeometry{}, CostModel{});
   ActionKind kind;

@@ -31,6 +31,16 @@ const RobotModel& Robot() {
   return model;
 }
 
+controllers::JointLimits JointLimitsOf(const RobotModel& robot) {
+  controllers::JointLimits limits;
+  for (int i = 0; i < kNumActuatedJoints; ++i) {
+    limits.lower[i] = robot.lower(i);
+    limits.upper[i] = robot.upper(i);
+    limits.velocity[i] = robot.links()[robot.ActuatedLink(i)].velocity;
+  }
+  return limits;
+}
+
 std::pair<Isometry3d, Isometry3d> Stance(const Vector2d& mid, double yaw, double z = 0.0) {
   return StanceSoles(mid, yaw, z, RobotGeometry{}.foot_separation);
 }
@@ -243,13 +253,7 @@ TEST(Tracking, AKneelBetweenBipedAndCrawlBecomesFullBodyMotionTheControllerAccep
   ASSERT_EQ(t.path.Modes(), (std::vector<std::string>{"biped", "fullbody", "crawl"}));
   EXPECT_TRUE(t.path.AllExecutable());
   EXPECT_EQ(t.candidates_tried, 1);  // nothing in the way: the nominal kneel
-  controllers::JointLimits limits;
-  for (int i = 0; i < kNumActuatedJoints; ++i) {
-    limits.lower[i] = Robot().lower(i);
-    limits.upper[i] = Robot().upper(i);
-    limits.velocity[i] = Robot().links()[Robot().ActuatedLink(i)].velocity;
-  }
-  controllers::JointTrajectoryController jt({}, limits, &Robot());
+  controllers::JointTrajectoryController jt({}, JointLimitsOf(Robot()), &Robot());
   const controllers::ControllerResult v = jt.Validate(t.path.segments[1]);
   EXPECT_NE(v.status, controllers::ControllerStatus::kFailed) << v.message;
 }
@@ -295,9 +299,7 @@ TEST(Tracking, SearchesAroundABlockedNominalMotionAndFailsWithAReasonWhenNothing
 // accepts.
 TEST(Tracking, TheFullBodySearchAloneTracksStairSteps) {
   WorldModel world = testing::FlatWorld(-5, 5, -5, 5);
-  Surface tread = testing::Box("step_1", 0.5, 0.0, 0.15, 0.6, 1.0 / 6.0);
-  world.stair_treads.push_back(tread);
-  world.collision_geometry.push_back({"step_1", SemanticClass::kStair, tread.shape});
+  testing::AddStairTread(&world, "step_1", 0.5, 0.0, 0.15, 0.6, 1.0 / 6.0);
   const double half = 0.5 * RobotGeometry{}.foot_separation, z = 1.0 / 6.0;
   FootstepWaypoint start{{0.15, half, 0.0, 0.0}, {0.15, -half, 0.0, 0.0}, Foot::kLeft};
   FootstepWaypoint right_up{{0.15, half, 0.0, 0.0}, {0.45, -half, z, 0.0}, Foot::kLeft};
@@ -312,13 +314,7 @@ TEST(Tracking, TheFullBodySearchAloneTracksStairSteps) {
   EXPECT_EQ(t.fullbody_searches, 2);
   EXPECT_GT(t.fullbody_expansions, 2);
   ASSERT_EQ(t.path.Modes(), (std::vector<std::string>{"biped", "fullbody"}));
-  controllers::JointLimits limits;
-  for (int i = 0; i < kNumActuatedJoints; ++i) {
-    limits.lower[i] = Robot().lower(i);
-    limits.upper[i] = Robot().upper(i);
-    limits.velocity[i] = Robot().links()[Robot().ActuatedLink(i)].velocity;
-  }
-  controllers::JointTrajectoryController jt({}, limits, &Robot());
+  controllers::JointTrajectoryController jt({}, JointLimitsOf(Robot()), &Robot());
   const controllers::ControllerResult v = jt.Validate(t.path.segments[1]);
   EXPECT_NE(v.status, controllers::ControllerStatus::kFailed) << v.message;
 }

@@ -54,6 +54,14 @@ inline void AddObstacle(WorldModel* w, const std::string& name, double cx, doubl
   w->collision_geometry.push_back({name, SemanticClass::kObstacle, o.shape});
 }
 
+// A stair tread (class stair): a support face the biped snaps its steps onto.
+inline void AddStairTread(WorldModel* w, const std::string& name, double cx, double cy, double hx,
+                          double hy, double top) {
+  Surface s = Box(name, cx, cy, hx, hy, top);
+  w->stair_treads.push_back(s);
+  w->collision_geometry.push_back({name, SemanticClass::kStair, s.shape});
+}
+
 inline void AddPlatform(WorldModel* w, const std::string& name, double cx, double cy, double hx,
                         double hy, double top) {
   Surface s = Box(name, cx, cy, hx, hy, top);
