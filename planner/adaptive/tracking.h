@@ -36,7 +36,9 @@ struct TrackingOptions {
   bool pass_ladders = false;
   // Where no stepping parameter set gives valid full-body steps, search them in the full-body
   // representation (planner/fullbody/fullbody_search.h), in a tunnel of this radius (m) around
-  // the steps' feet midpoints, with at most fullbody_step_time (s) per footstep.
+  // the steps' feet midpoints, with at most fullbody_step_time (s) per footstep (and the
+  // search's own expansion budget, FullBodySearchOptions: the one that decides on any machine
+  // when the time is set high).
   bool fullbody_search = true;
   // Off, footsteps that need full-body motion go straight to the search (tests, comparisons).
   bool stepping_generator = true;

@@ -309,6 +309,8 @@ TEST(Tracking, TheFullBodySearchAloneTracksStairSteps) {
   path.AppendWaypoints(std::vector<FootstepWaypoint>{right_up, left_up}, false);
   TrackingOptions search_only;
   search_only.stepping_generator = false;
+  search_only.fullbody_step_time = 1e6;  // the expansion budget decides, on any machine
+  search_only.time_limit = 1e6;
   const TrackingResult t = TrackPath(path, world, Robot(), search_only);
   ASSERT_TRUE(t.ok()) << t.message;
   EXPECT_EQ(t.fullbody_searches, 2);
