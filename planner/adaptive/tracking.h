@@ -38,8 +38,10 @@ struct TrackingOptions {
   // representation (planner/fullbody/fullbody_search.h), in a tunnel of this radius (m) around
   // the steps' feet midpoints, with at most fullbody_step_time (s) per footstep (and the
   // search's own expansion budget, FullBodySearchOptions: the one that decides on any machine
-  // when the time is set high).
-  bool fullbody_search = true;
+  // when the time is set high). Off by default (`hmp plan --fullbody-search`): the searched
+  // steps have not executed in physics yet (docs/planner.md), and a path the planner calls
+  // valid must.
+  bool fullbody_search = false;
   // Off, footsteps that need full-body motion go straight to the search (tests, comparisons).
   bool stepping_generator = true;
   double tunnel_radius = 0.3;

@@ -17,8 +17,9 @@ bool InContact(const LimbContacts& c, int l) { return c.sole[l] || c.hook[l]; }
 constexpr double kAtTarget = 0.005;
 
 // The balance's root variants, first valid taken: the root's height, a root step up or down
-// (onto a higher or lower support the legs reach only so), leaned forward 0.25 rad with them (the
-// stair steps' lean: a trailing knee then stays off the riser it stands below), two steps.
+// (onto a higher or lower support the legs reach only so), leaned 0.25 rad forward from upright
+// with them (the stair steps' lean: a trailing knee then stays off the riser it stands below),
+// two steps.
 constexpr std::pair<double, double> kBalanceRoots[] = {
     {0.0, 0.0}, {1.0, 0.0}, {-1.0, 0.0}, {0.0, 0.25}, {1.0, 0.25}, {-1.0, 0.25},
     {2.0, 0.0}, {-2.0, 0.0}, {2.0, 0.25}, {-2.0, 0.25}};
@@ -433,11 +434,9 @@ void FullBodyRepresentation::BalanceTo(const FullBodyState& s, const Eigen::Vect
     for (const auto& [dz, lean] : kBalanceRoots) {
       Eigen::Isometry3d root = from.pose.root;
       root.translation().z() += dz * options_.root_step;
-      if (lean != 0.0) {
-        // Leaned forward about the torso's heading frame's lateral axis (as the stair steps).
-        const double heading = HeadingOf(root.linear());
-        const Eigen::Vector3d lateral(-std::sin(heading), std::cos(heading), 0.0);
-        root.linear() = Eigen::AngleAxisd(lean, lateral) * root.linear();
+      if (lean != 0.0) {  // upright but for the lean (pitch) at the torso's heading
+        root.linear() = PoseFromRpy(Eigen::Vector3d::Zero(), 0.0, lean, HeadingOf(root.linear()))
+                            .linear();
       }
       const auto solve = [&](const Eigen::Isometry3d& r) -> std::optional<JointVector> {
         FullBodyState moved = from;

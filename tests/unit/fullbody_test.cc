@@ -284,6 +284,7 @@ TEST(Tracking, SearchesAroundABlockedNominalMotionAndFailsWithAReasonWhenNothing
   // A wall: neither the generator nor the full-body search (1 s per step here) gets a foot over.
   testing::AddObstacle(&world, "wall", 0.25, 0.0, 1.0, 0.01, 1.0, 1.0);
   TrackingOptions brief;
+  brief.fullbody_search = true;
   brief.fullbody_step_time = 1.0;
   const TrackingResult blocked = TrackPath(StepOver(g, 0.5), world, Robot(), brief);
   EXPECT_EQ(blocked.status, TrackingStatus::kFailed);
@@ -308,6 +309,7 @@ TEST(Tracking, TheFullBodySearchAloneTracksStairSteps) {
   path.AppendWaypoints(std::vector<FootstepWaypoint>{start}, true);
   path.AppendWaypoints(std::vector<FootstepWaypoint>{right_up, left_up}, false);
   TrackingOptions search_only;
+  search_only.fullbody_search = true;
   search_only.stepping_generator = false;
   search_only.fullbody_step_time = 1e6;  // the expansion budget decides, on any machine
   search_only.time_limit = 1e6;

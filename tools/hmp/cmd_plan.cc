@@ -30,6 +30,7 @@ struct PlanArgs {
   std::string phase = "full";
   double track_time_limit = 180.0;
   bool pass_ladders = false;
+  bool fullbody_search = false;
 };
 
 int Report(const PlanArgs& a, const nlohmann::json& j, int code) {
@@ -94,6 +95,9 @@ Command AddPlanCommand(CLI::App& app) {
   cmd->add_flag("--pass-ladders", a->pass_ladders,
                 "keep ladder segments as phase 1 made them (their mount and dismount are not "
                 "tracked yet)");
+  cmd->add_flag("--fullbody-search", a->fullbody_search,
+                "where no stepping motion is valid, search full-body steps (not yet validated in "
+                "physics: docs/planner.md)");
   cmd->add_option("--out", a->out, "write the hybrid path (JSON) here");
   cmd->add_flag("--json", a->json, "print the result as JSON");
   cmd->add_option("--source-dir", a->source_dir, "project root (models/)")->capture_default_str();
@@ -132,6 +136,7 @@ Command AddPlanCommand(CLI::App& app) {
     options.phase = a->phase == "low" ? planner::PlanPhase::kLow : planner::PlanPhase::kFull;
     options.tracking.time_limit = a->track_time_limit;
     options.tracking.pass_ladders = a->pass_ladders;
+    options.tracking.fullbody_search = a->fullbody_search;
     const planner::PlanResult result = planner::Plan(world.world, world.robot.get(), query, options);
     j = PlanResultJson(result);
     if (result.ok() && !a->out.empty()) {
