@@ -640,7 +640,9 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
       break;
     }
     latch.CheckLoads();
-    slip.Sample(sim, mode);
+    std::array<bool, kNumLimbs> latched{};
+    for (int l = 0; l < kNumLimbs; ++l) latched[l] = latch.latched(static_cast<Limb>(l));
+    slip.Sample(sim, mode, latched);
     for (int a = 0; a < sim.model()->nu; ++a) {  // hmp tune's torque term
       result.peak_joint_torque =
           std::max(result.peak_joint_torque, std::abs(sim.data()->actuator_force[a]));

@@ -41,7 +41,8 @@ SupportSlipMonitor::SupportSlipMonitor(const Simulation& sim, double load_fracti
   release_threshold_ = release_fraction * weight;
 }
 
-void SupportSlipMonitor::Sample(const Simulation& sim, Representation mode) {
+void SupportSlipMonitor::Sample(const Simulation& sim, Representation mode,
+                                const std::array<bool, kNumLimbs>& latched) {
   std::array<double, kNumLimbs> load{};
   for (const RobotContact& c : sim.RobotContacts()) {
     if (c.effector_limb >= 0) load[c.effector_limb] += c.force_world.z();
@@ -49,6 +50,10 @@ void SupportSlipMonitor::Sample(const Simulation& sim, Representation mode) {
   for (int l = 0; l < kNumLimbs; ++l) {
     const double* p = sim.data()->site_xpos + 3 * sim.robot().sole_site[l];
     const Eigen::Vector2d sole(p[0], p[1]);
+    if (latched[l]) {
+      loaded_[l] = false;
+      continue;
+    }
     if (!loaded_[l]) {
       if (load[l] <= load_threshold_) continue;
       loaded_[l] = true;

@@ -5,9 +5,10 @@
 // it was then. A controller that moves the body by dragging loaded soles (a closed chain of
 // limbs commanded from a torso pose the robot is not at) passes a COM-based success judge and
 // a fall judge, and shows here. Leg odometry assumes exactly this distance is zero
-// (sim/state_estimator.h). A latched hook's slide along its bar is the latch's (hook_latch.h
-// logs it); contacts are the world's faces and bars alike. Read-only: the physics is the same
-// with or without the monitor.
+// (sim/state_estimator.h). A latched limb is not measured (its stance ends when it latches): a
+// hooked foot pivots about its rung, which moves its sole site without any slide, and a
+// latched hook's slide along its bar is the latch's to report (hook_latch.h logs it).
+// Read-only: the physics is the same with or without the monitor.
 
 #include <array>
 #include <nlohmann/json.hpp>
@@ -45,8 +46,10 @@ class SupportSlipMonitor {
   explicit SupportSlipMonitor(const Simulation& sim, double load_fraction = 0.1,
                               double release_fraction = 0.01, double release_time = 0.1);
 
-  // After a physics step, with the mode of the segment running (or that last ran).
-  void Sample(const Simulation& sim, planner::Representation mode);
+  // After a physics step, with the mode of the segment running (or that last ran) and which
+  // hooks are latched (none when not given).
+  void Sample(const Simulation& sim, planner::Representation mode,
+              const std::array<bool, kNumLimbs>& latched = {});
 
   const SupportSlip& result() const { return result_; }
 

@@ -12,7 +12,8 @@ namespace {
 
 // The crawl keyframe on flat ground, its servos holding it (the keyframe's ctrl), for `seconds`;
 // `push` (N, world x) on the torso all along.
-SupportSlip OnAllFours(double friction, double push, double seconds) {
+SupportSlip OnAllFours(double friction, double push, double seconds,
+                       const std::array<bool, kNumLimbs>& latched = {}) {
   Simulation sim = Simulation::FromFile(test::SourcePath("worlds/flat.xml"));
   sim.ResetToKeyframe("crawl");
   mjModel* m = sim.mutable_model();
@@ -24,7 +25,7 @@ SupportSlip OnAllFours(double friction, double push, double seconds) {
   for (int i = 0; i < steps; ++i) {
     wrench[0] = push;
     EXPECT_TRUE(sim.Step().ok());
-    monitor.Sample(sim, planner::Representation::kCrawl);
+    monitor.Sample(sim, planner::Representation::kCrawl, latched);
   }
   return monitor.result();
 }
@@ -52,6 +53,16 @@ TEST(SupportSlip, SolesDraggedOverASlipperyFloorAreMeasured) {
   }
   EXPECT_GT(s.max_by_mode[static_cast<int>(planner::Representation::kCrawl)], 0.5);
   EXPECT_EQ(s.ToJson()["max"].get<double>(), s.max_distance);
+}
+
+// Latched limbs are the latch's to report (a hooked foot pivots about its rung): not measured.
+TEST(SupportSlip, LatchedLimbsAreNotMeasured) {
+  const SupportSlip s = OnAllFours(/*friction=*/0.1, /*push=*/300.0, 1.0, {true, true, false, false});
+  for (int l = 0; l < 2; ++l) {
+    EXPECT_EQ(s.limbs[l].stances, 0) << kLimbNames[l];
+    EXPECT_EQ(s.limbs[l].distance, 0.0) << kLimbNames[l];
+  }
+  EXPECT_GT(s.limbs[2].distance, 0.3);
 }
 
 }  // namespace
