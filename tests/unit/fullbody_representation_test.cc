@@ -21,11 +21,7 @@ using Eigen::Isometry3d;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 
-const RobotModel& Robot() {
-  static const RobotModel model =
-      RobotModel::LoadUrdf(std::string(HMP_SOURCE_DIR) + "/models/mhi_humanoid.urdf");
-  return model;
-}
+using testing::Robot;
 
 // Standing in the stand posture at the origin facing +x, feet loaded.
 FullBodyState Standing(FullBodyRepresentation& rep) {

@@ -63,11 +63,7 @@ TEST(PathHandover, GivesInOrderAndFinishesOnce) {
   EXPECT_TRUE(h.Wait(0.01));
 }
 
-const RobotModel& Robot() {
-  static const RobotModel model =
-      RobotModel::LoadUrdf(std::string(HMP_SOURCE_DIR) + "/models/mhi_humanoid.urdf");
-  return model;
-}
+using testing::Robot;
 
 PlanQuery PassageQuery() {
   PlanQuery q;

@@ -1,9 +1,19 @@
 #pragma once
-// Small hand-built worlds for the phase-1 planner's unit tests (no MuJoCo).
+// Small hand-built worlds for the planner's unit tests (no MuJoCo), and the robot model.
 
+#include <string>
+
+#include "planner/kinematics/robot_model.h"
 #include "planner/world/world_model.h"
 
 namespace hmp::planner::testing {
+
+// The MHI humanoid's URDF, loaded once per test binary.
+inline const RobotModel& Robot() {
+  static const RobotModel model =
+      RobotModel::LoadUrdf(std::string(HMP_SOURCE_DIR) + "/models/mhi_humanoid.urdf");
+  return model;
+}
 
 inline Surface Box(const std::string& name, double cx, double cy, double hx, double hy,
                    double top) {
