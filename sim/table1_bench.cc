@@ -54,6 +54,7 @@ nlohmann::json RunQuery(const planner::AdaptivePlanner& planner, const Table1Opt
   po.phase = planner::PlanPhase::kFull;
   po.time_limit = o.time_limit;
   po.max_expansions = o.max_expansions;
+  po.tracking = o.tracking;
   po.tracking.time_limit = o.track_time_limit;
   const planner::PlanResult r = planner.Plan(query, po);
 
@@ -182,6 +183,7 @@ nlohmann::json Table1BatchKey(const Table1Options& o, int num_queries) {
           {"max_expansions",
            o.max_expansions ? nlohmann::json(*o.max_expansions) : nlohmann::json(nullptr)},
           {"execute", o.execute},
+          {"tracking", o.tracking_key},
           {"seed_base", o.seed_base},
           {"queries", num_queries}};
 }

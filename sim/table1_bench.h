@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/adaptive/tracking.h"
 #include "sim/plan_starts.h"
 
 namespace hmp::sim {
@@ -52,6 +53,10 @@ struct Table1Options {
   double track_time_limit = 180.0;   // s, phase 2
   std::optional<std::int64_t> max_expansions;  // deterministic phase-1 budget (tests)
   bool execute = true;               // false: plan and track only
+  // Tracking's options (the time limit is track_time_limit's), and how the batch key states them
+  // (the CLI's flags: the E-graph by its file name).
+  planner::TrackingOptions tracking;
+  nlohmann::json tracking_key = nlohmann::json::object();
   std::uint64_t seed_base = 1;
   int jobs = 1;
   Shard shard;

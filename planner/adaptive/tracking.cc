@@ -390,9 +390,22 @@ class Tracker {
       FullBodySearchOptions o;
       o.budget.max_seconds =
           std::min(options_.fullbody_step_time, std::max(0.0, options_.time_limit - Elapsed()));
+      o.experience = options_.experience.get();
+      o.experience_options = options_.experience_options;
       const FullBodySearchResult r = SearchFullBody(fullbody_, state, o);
       result->fullbody_expansions += r.stats.expansions;
       ++result->fullbody_searches;
+      spdlog::debug("full-body search, step {}: {} after {} expansions", k, ToString(r.status),
+                    r.stats.expansions);
+      if (o.experience != nullptr) {
+        spdlog::debug("full-body search, step {}: E-graph nodes placed {}, invalid here {}, on "
+                      "other footholds {}; {} edges used, {} of {} snaps taken",
+                      k, r.experience.nodes, r.experience.rejected, r.experience.off_footholds,
+                      r.experience.edges_used, r.experience.snaps_taken, r.experience.snaps_tried);
+      }
+      result->experience_edges += r.experience.edges_used;
+      result->snaps_tried += r.experience.snaps_tried;
+      result->snaps_taken += r.experience.snaps_taken;
       if (!r.ok()) {
         *why = "step " + std::to_string(k) + ": " + r.message;
         if (spdlog::should_log(spdlog::level::debug)) {  // where it got stuck, and why
@@ -691,7 +704,10 @@ nlohmann::json TrackingStatsJson(const TrackingResult& r) {
           {"candidates_tried", r.candidates_tried},
           {"fullbody_waypoints", r.fullbody_waypoints},
           {"fullbody_searches", r.fullbody_searches},
-          {"fullbody_expansions", r.fullbody_expansions}};
+          {"fullbody_expansions", r.fullbody_expansions},
+          {"experience_edges", r.experience_edges},
+          {"snaps_tried", r.snaps_tried},
+          {"snaps_taken", r.snaps_taken}};
 }
 
 TrackingResult TrackPath(const HybridPath& phase1, const WorldModel& world, const RobotModel& robot,

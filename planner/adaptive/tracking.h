@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/egraph/experience_graph.h"
 #include "planner/path/hybrid_path.h"
 #include "planner/world/world_model.h"
 
@@ -46,6 +47,9 @@ struct TrackingOptions {
   bool stepping_generator = true;
   double tunnel_radius = 0.3;
   double fullbody_step_time = 20.0;
+  // An experience graph for the full-body search (planner/egraph; `hmp plan --egraph`).
+  std::shared_ptr<const ExperienceGraph> experience;
+  ExperienceOptions experience_options;
 };
 
 enum class TrackingStatus { kSuccess, kFailed, kTimeLimit, kLadderNotTracked };
@@ -61,6 +65,8 @@ struct TrackingResult {
   int fullbody_waypoints = 0;
   int fullbody_searches = 0;            // full-body searches run (one per footstep searched)
   std::int64_t fullbody_expansions = 0;  // their expansions
+  int experience_edges = 0;  // demonstrated edges in the searched steps
+  int snaps_tried = 0, snaps_taken = 0;
   bool ok() const { return status == TrackingStatus::kSuccess; }
 };
 

@@ -34,6 +34,8 @@ const char* ToString(FullBodyPrimitive p) {
     case FullBodyPrimitive::kEffector: return "effector";
     case FullBodyPrimitive::kRoot: return "root";
     case FullBodyPrimitive::kAdaptive: return "adaptive";
+    case FullBodyPrimitive::kExperience: return "experience";
+    case FullBodyPrimitive::kSnap: return "snap";
   }
   return "?";
 }
@@ -99,20 +101,62 @@ std::optional<LimbJoints> FullBodyRepresentation::SolveSole(const FullBodyState&
 }
 
 bool FullBodyRepresentation::HoldContacts(const FullBodyState& from, FullBodyState* to) const {
+  return Hold(from, from.contacts, to);
+}
+
+bool FullBodyRepresentation::HoldShared(const FullBodyState& from, FullBodyState* to) const {
+  LimbContacts shared;
+  for (int l = 0; l < kNumLimbs; ++l) {
+    shared.sole[l] = from.contacts.sole[l] && to->contacts.sole[l];
+    shared.hook[l] = from.contacts.hook[l] && to->contacts.hook[l];
+  }
+  return Hold(from, shared, to);
+}
+
+bool FullBodyRepresentation::Hold(const FullBodyState& from, const LimbContacts& held,
+                                  FullBodyState* to) const {
   KinematicsData& fk = fk_;
   ForwardKinematics(robot_, from.pose.root, from.pose.q, &fk);
   for (int l = 0; l < kNumLimbs; ++l) {
-    if (!InContact(from.contacts, l)) continue;
+    if (!InContact(held, l)) continue;
     const Limb limb = static_cast<Limb>(l);
-    const bool hook = from.contacts.hook[l];
-    const Eigen::Isometry3d held = hook ? fk.HookPose(limb) : fk.SolePose(limb);
-    const IkResult ik = SolveLimbPose(robot_, limb, to->pose.root.inverse() * held,
+    const bool hook = held.hook[l];
+    const Eigen::Isometry3d pose = hook ? fk.HookPose(limb) : fk.SolePose(limb);
+    const IkResult ik = SolveLimbPose(robot_, limb, to->pose.root.inverse() * pose,
                                       LimbSegment(to->pose.q, limb), {},
                                       hook ? EndFrame::kHook : EndFrame::kSole);
     if (ik.status != IkStatus::kSuccess) return false;
     LimbSegment(to->pose.q, limb) = ik.q;
   }
   return true;
+}
+
+std::optional<FullBodyMove> FullBodyRepresentation::Reach(const FullBodyState& from,
+                                                          FullBodyState to, FullBodyPrimitive p,
+                                                          double cost, std::string label,
+                                                          std::string* why,
+                                                          std::vector<BodyPose> via) {
+  if (!HoldShared(from, &to)) {
+    if (why) *why = label + ": a limb in contact does not reach its hold";
+    return std::nullopt;
+  }
+  std::vector<FullBodyMove> out;
+  std::vector<std::string> refused;
+  if (!Offer(from, std::move(to), p, cost, std::move(label), &out, &refused, std::move(via))) {
+    if (why && !refused.empty()) *why = refused.front();
+    return std::nullopt;
+  }
+  return std::move(out.front());
+}
+
+double FullBodyRepresentation::MoveTime(const BodyPose& a, const BodyPose& b) const {
+  const double travel = (a.root.translation() - b.root.translation()).norm() / options_.root_speed;
+  const double turn =
+      Eigen::AngleAxisd(a.root.linear().transpose() * b.root.linear()).angle() / options_.turn_speed;
+  const double joints =
+      (a.q.head<kNumLimbJoints>() - b.q.head<kNumLimbJoints>()).cwiseAbs().maxCoeff() /
+      options_.joint_speed;
+  return std::max({travel, turn, joints});
 }
 
 ValidityReport FullBodyRepresentation::Check(const FullBodyState& s) const {
@@ -151,7 +195,7 @@ bool FullBodyRepresentation::Offer(const FullBodyState& from, FullBodyState to,
     if (why) why->push_back(label + ": " + v.message);
     return false;
   }
-  out->push_back({std::move(to), std::move(via), p, cost, std::move(label)});
+  out->push_back({std::move(to), std::move(via), p, cost, std::move(label), {}});
   return true;
 }
 
@@ -486,15 +530,17 @@ double FullBodyRepresentation::Heuristic(const FullBodyState& s) {
     if (InContact(s.contacts, l) && off <= kAtTarget) continue;
     h += off / options_.effector_speed + options_.contact_time;
     if (!InContact(s.contacts, l)) continue;
-    h += options_.contact_time;
-    // Before it can lift, the others must carry the body: the COM that far inside their support.
-    LimbContacts others = s.contacts;
-    others.sole[l] = others.hook[l] = false;
-    const double short_of =
-        validity_.options().stability_margin - validity_.StabilityMargin(s.pose, others);
-    if (short_of > 0.0) h += short_of / options_.root_speed;
+    h += options_.contact_time + LiftShortfall(s, l) / options_.root_speed;
   }
   return h;
+}
+
+double FullBodyRepresentation::LiftShortfall(const FullBodyState& s, int limb) const {
+  LimbContacts others = s.contacts;
+  others.sole[limb] = others.hook[limb] = false;
+  const double short_of =
+      validity_.options().stability_margin - validity_.StabilityMargin(s.pose, others);
+  return std::max(0.0, short_of);
 }
 
 bool FullBodyRepresentation::AtTargets(const FullBodyState& s, double tolerance) {

@@ -41,7 +41,8 @@ struct FullBodyState {
   LimbContacts contacts;
 };
 
-enum class FullBodyPrimitive : std::int8_t { kJoint, kEffector, kRoot, kAdaptive };
+// kExperience and kSnap: the moves along and onto an experience graph (planner/egraph).
+enum class FullBodyPrimitive : std::int8_t { kJoint, kEffector, kRoot, kAdaptive, kExperience, kSnap };
 const char* ToString(FullBodyPrimitive p);
 
 struct FullBodyOptions {
@@ -77,6 +78,9 @@ struct FullBodyMove {
   FullBodyPrimitive primitive = FullBodyPrimitive::kJoint;
   double cost = 0.0;  // s
   std::string label;  // e.g. "right_leg joint 3 +5 deg", "root x -5 cm"
+  // Time of each leg (via poses, then `to`) when the move knows it (a demonstration's); empty:
+  // the cost split evenly.
+  std::vector<double> durations;
 };
 
 class FullBodyRepresentation {
@@ -87,6 +91,7 @@ class FullBodyRepresentation {
   // The limbs' targets for the adaptive primitives (none: no adaptive primitives).
   void SetTargets(std::vector<SoleTarget> targets) { targets_ = std::move(targets); }
   void SetTunnel(std::optional<Tunnel> tunnel) { tunnel_ = std::move(tunnel); }
+  const std::vector<SoleTarget>& targets() const { return targets_; }
 
   // Every valid move of the given primitive types from `s` (why_not, when given, collects the
   // reason of each refused one: tests and debugging).
@@ -94,6 +99,20 @@ class FullBodyRepresentation {
                                   std::vector<std::string>* why_not = nullptr);
   // Whether `s` is a valid state: FullBodyValidity's check and inside the tunnel.
   ValidityReport Check(const FullBodyState& s) const;
+
+  // A move to `to`'s root and joints (and contacts), with every limb in contact at both ends kept
+  // on `from`'s hold by IK, checked as every other move (at `to`, at each via pose, along the
+  // way); nullopt (why, when given: the reason) if a held limb does not reach or it is invalid.
+  // The via poses must already hold the shared contacts (HoldShared).
+  std::optional<FullBodyMove> Reach(const FullBodyState& from, FullBodyState to,
+                                    FullBodyPrimitive p, double cost, std::string label,
+                                    std::string* why = nullptr, std::vector<BodyPose> via = {});
+  // The limbs in contact in both `from` and `to` re-solved onto from's holds from to's root;
+  // false if one does not reach.
+  bool HoldShared(const FullBodyState& from, FullBodyState* to) const;
+  // Seconds for the joint-trajectory controller to go from a to b at the representation's
+  // speeds: the slowest of the root's travel, its turn and the joints.
+  double MoveTime(const BodyPose& a, const BodyPose& b) const;
 
   // The lattice cell naming a state.
   struct Key {
@@ -116,6 +135,9 @@ class FullBodyRepresentation {
   // Seconds still needed at least: every target's sole distance at the effector speed, plus
   // lifting or loading where its contact state must change.
   double Heuristic(const FullBodyState& s);
+  // How far (m) the COM must still move before `limb` can lift: before it can, the other
+  // contacts must carry the body, the COM that far inside their support.
+  double LiftShortfall(const FullBodyState& s, int limb) const;
   // Every target reached and loaded.
   bool AtTargets(const FullBodyState& s, double tolerance = 0.005);  // m, as the primitives
 
@@ -165,6 +187,7 @@ class FullBodyRepresentation {
   // The limbs in contact re-solved onto their soles (hooks) from a new root; false if one
   // does not reach.
   bool HoldContacts(const FullBodyState& from, FullBodyState* to) const;
+  bool Hold(const FullBodyState& from, const LimbContacts& held, FullBodyState* to) const;
   // One limb's joints putting its sole frame at `sole` (world) from the state's root.
   std::optional<LimbJoints> SolveSole(const FullBodyState& s, Limb limb,
                                       const Eigen::Isometry3d& sole) const;

@@ -1,6 +1,9 @@
 #include "planner/fullbody/fullbody_search.h"
 
+#include <memory>
 #include <unordered_map>
+
+#include "planner/egraph/snap_motions.h"
 
 #include "planner/search/heuristic.h"
 #include "planner/search/weighted_a_star.h"
@@ -12,7 +15,7 @@ namespace {
 // cell (the first continuous state to reach a cell keeps it).
 class FullBodyGraph final : public Graph {
  public:
-  explicit FullBodyGraph(FullBodyRepresentation& rep) : rep_(rep) {}
+  FullBodyGraph(FullBodyRepresentation& rep, SnapMotions* snaps) : rep_(rep), snaps_(snaps) {}
 
   StateId Add(const FullBodyState& s) {
     const auto [it, inserted] =
@@ -31,7 +34,9 @@ class FullBodyGraph final : public Graph {
   void GetSuccessors(StateId id, std::vector<Successor>* successors) override {
     // Copy: Add() may grow states_.
     const FullBodyState from = states_[id];
-    for (FullBodyMove& m : rep_.Moves(from)) {
+    std::vector<FullBodyMove> moves = rep_.Moves(from);
+    if (snaps_ != nullptr) snaps_->Moves(from, &moves);
+    for (FullBodyMove& m : moves) {
       const StateId to = Add(m.to);
       successors->push_back({to, m.cost, static_cast<int>(moves_.size())});
       moves_.push_back(std::move(m));
@@ -41,6 +46,7 @@ class FullBodyGraph final : public Graph {
 
  private:
   FullBodyRepresentation& rep_;
+  SnapMotions* snaps_;
   std::unordered_map<FullBodyRepresentation::Key, StateId, FullBodyRepresentation::KeyHash> ids_;
   std::vector<FullBodyState> states_;
   std::vector<bool> goal_;
@@ -59,15 +65,18 @@ BodyMotion FullBodySearchResult::Motion() const {
       continue;
     }
     const FullBodyMove& move = moves[i - 1];
-    // The move's time over its legs (via poses, then the state).
-    const double leg = std::max(kMinDuration, move.cost / (move.via.size() + 1));
+    // The move's time over its legs (via poses, then the state): as it knows them, or even.
+    const bool known = move.durations.size() == move.via.size() + 1;
+    auto leg = [&](std::size_t k) {
+      return std::max(kMinDuration, known ? move.durations[k] : move.cost / (move.via.size() + 1));
+    };
     LimbContacts along;
     for (int l = 0; l < kNumLimbs; ++l) {
       along.sole[l] = states[i - 1].contacts.sole[l] && states[i].contacts.sole[l];
       along.hook[l] = states[i - 1].contacts.hook[l] && states[i].contacts.hook[l];
     }
-    for (const BodyPose& via : move.via) m.Add(via, along, leg);
-    m.Add(states[i].pose, states[i].contacts, leg);
+    for (std::size_t k = 0; k < move.via.size(); ++k) m.Add(move.via[k], along, leg(k));
+    m.Add(states[i].pose, states[i].contacts, leg(move.via.size()));
   }
   return m;
 }
@@ -80,9 +89,21 @@ FullBodySearchResult SearchFullBody(FullBodyRepresentation& rep, const FullBodyS
     result.message = "the start is not a valid full-body state: " + valid.message;
     return result;
   }
-  FullBodyGraph graph(rep);
+  std::unique_ptr<PlacedExperience> placed;
+  std::unique_ptr<SnapMotions> snaps;
+  if (options.experience != nullptr && !options.experience->empty()) {
+    placed = std::make_unique<PlacedExperience>(*options.experience, rep, start,
+                                                options.experience_options);
+    snaps = std::make_unique<SnapMotions>(*placed, rep);
+    result.experience.nodes = static_cast<int>(placed->nodes().size());
+    result.experience.rejected = placed->rejected();
+    result.experience.off_footholds = placed->off_footholds();
+  }
+  FullBodyGraph graph(rep, snaps.get());
   const StateId start_id = graph.Add(start);
-  FunctionHeuristic h([&](StateId id) { return rep.Heuristic(graph.state(id)); });
+  FunctionHeuristic h([&](StateId id) {
+    return placed ? placed->Heuristic(graph.state(id)) : rep.Heuristic(graph.state(id));
+  });
   WeightedAStar search(&graph, &h, WeightedAStarConfig{options.weight});
   search.Initialize(start_id);
   const SearchResult r = search.Solve(options.budget);
@@ -93,6 +114,15 @@ FullBodySearchResult SearchFullBody(FullBodyRepresentation& rep, const FullBodyS
   for (std::size_t i = 0; i < r.path.size(); ++i) {
     result.states.push_back(graph.state(r.path[i]));
     if (i > 0) result.moves.push_back(graph.move(r.actions[i - 1]));
+  }
+  if (snaps) {
+    result.experience.snaps_tried = snaps->snaps_tried();
+    for (const FullBodyMove& m : result.moves) {
+      if (m.primitive == FullBodyPrimitive::kExperience) {
+        result.experience.edges_used += static_cast<int>(m.via.size()) + 1;
+      }
+      if (m.primitive == FullBodyPrimitive::kSnap) ++result.experience.snaps_taken;
+    }
   }
   return result;
 }

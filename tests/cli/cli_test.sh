@@ -33,4 +33,20 @@ expect_exit2 "plan negative tracking limit" "track-time-limit" "$HMP" plan "$W" 
 expect_exit2 "plan negative time limit" "--time-limit" "$HMP" plan "$W" --start 0,0,0 --goal goal_top --time-limit -5
 expect_exit2 "plan NaN time limit" "--time-limit" "$HMP" plan "$W" --start 0,0,0 --goal goal_top --time-limit nan
 
+# Experience graphs: a file that is missing, not JSON or not an E-graph; demonstrations that
+# cannot be used.
+printf '{"format": "hmp.hybrid_path"}' >"$TMP/not_egraph.json"
+printf '{"chunks": [' >"$TMP/broken.json"
+expect_exit2 "plan missing egraph" "cannot open" "$HMP" plan "$W" --start 0,0,0 --goal goal_mid --egraph "$TMP/missing.json"
+expect_exit2 "plan egraph not JSON" "not JSON" "$HMP" plan "$W" --start 0,0,0 --goal goal_mid --egraph "$TMP/broken.json"
+expect_exit2 "plan egraph of another format" "format" "$HMP" plan "$W" --start 0,0,0 --goal goal_mid --egraph "$TMP/not_egraph.json"
+expect_exit2 "egraph build missing demo" "missing.json" "$HMP" egraph build "$TMP/missing.json" --out "$TMP/e.json"
+expect_exit2 "egraph build demo without full-body motion" "no limb placement" \
+  "$HMP" egraph build "$SRC/tests/data/paths/walk_3m.json" --out "$TMP/e.json" --source-dir "$SRC"
+expect_exit2 "egraph build without --out" "out" "$HMP" egraph build "$SRC/tests/data/paths/stairs_up.json"
+checks=$((checks + 1))
+if [[ -e "$TMP/e.json" ]]; then
+  echo "FAIL: egraph build wrote a graph from bad input"; failures=$((failures + 1))
+fi
+
 finish

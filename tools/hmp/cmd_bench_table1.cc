@@ -16,6 +16,7 @@
 #include "sim/mujoco_model.h"
 #include "sim/table1_bench.h"
 #include "tools/hmp/commands.h"
+#include "tools/hmp/tracking_args.h"
 #include "tools/hmp/jsonl_output.h"
 
 namespace hmp::cli {
@@ -37,6 +38,7 @@ struct Table1Args {
   int videos = -1;
   std::string video_dir;
   std::string source_dir = ".";
+  TrackingArgs tracking;
 };
 
 std::string Now() {
@@ -97,6 +99,7 @@ void AddBenchTable1Commands(CLI::App& app, std::vector<std::pair<CLI::App*, Comm
   cmd->add_flag("--resume", a->resume,
                 "keep the records already in --output (a killed batch) and run only the rest");
   cmd->add_flag("--no-execute", a->no_execute, "plan and track only");
+  AddTrackingOptions(cmd, &a->tracking);
   cmd->add_option("--videos", a->videos,
                   "afterwards, record the K slowest executed runs and every failed execution "
                   "(following camera) into --video-dir")
@@ -123,6 +126,8 @@ void AddBenchTable1Commands(CLI::App& app, std::vector<std::pair<CLI::App*, Comm
     o.track_time_limit = a->track_time_limit;
     if (a->max_expansions > 0) o.max_expansions = a->max_expansions;
     o.execute = !a->no_execute;
+    ApplyTrackingArgs(a->tracking, &o.tracking);
+    o.tracking_key = TrackingArgsJson(a->tracking);
     o.seed_base = static_cast<std::uint64_t>(a->seed);
     o.jobs = a->jobs;
     o.shard = sim::Shard::Parse(a->shard);

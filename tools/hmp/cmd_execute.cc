@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "planner/path/path_json.h"
 #include "sim/execute_run.h"
 #include "sim/mujoco_model.h"
 #include "tools/hmp/cli_common.h"
@@ -13,7 +14,7 @@ namespace hmp::cli {
 
 Command AddExecuteCommand(CLI::App& app) {
   struct Args {
-    std::string world, path, controller_config, metrics, keyframe;
+    std::string world, path, controller_config, metrics, keyframe, save_demo;
     std::string source_dir = ".";
     std::int64_t seed = -1;
     std::vector<std::string> pushes;
@@ -47,6 +48,9 @@ Command AddExecuteCommand(CLI::App& app) {
   AddVideoOptions(cmd, &a->video);
   AddRunConditionOptions(cmd, &a->conditions);
   cmd->add_option("--metrics", a->metrics, "write metrics JSON here (also printed)");
+  cmd->add_option("--save-demo", a->save_demo,
+                  "if the execution succeeds, save the path as a demonstration for "
+                  "`hmp egraph build` (its world recorded in it)");
   cmd->add_option("--source-dir", a->source_dir, "project root (models/)")->capture_default_str();
   return [a]() {
     sim::ExecuteOptions options;
@@ -74,7 +78,16 @@ Command AddExecuteCommand(CLI::App& app) {
     }
     if (!result.success) {
       spdlog::error("execution failed: {} ({})", result.reason, result.message);
+      if (!a->save_demo.empty()) spdlog::warn("no demonstration saved: the execution failed");
       return 1;
+    }
+    if (!a->save_demo.empty()) {
+      planner::HybridPath demo = planner::LoadPathFile(a->path);
+      demo.metadata.world_file = a->world;
+      demo.metadata.planner_info["demonstration"] = {
+          {"executed", a->path}, {"seed", a->seed}, {"sim_time", result.sim_time}};
+      planner::SavePathFile(a->save_demo, demo);
+      spdlog::info("demonstration saved: {}", a->save_demo);
     }
     return 0;
   };

@@ -13,6 +13,7 @@
 #include "tools/hmp/cli_common.h"
 #include "tools/hmp/commands.h"
 #include "tools/hmp/plan_output.h"
+#include "tools/hmp/tracking_args.h"
 
 namespace hmp::cli {
 namespace {
@@ -30,7 +31,7 @@ struct PlanArgs {
   std::string phase = "full";
   double track_time_limit = 180.0;
   bool pass_ladders = false;
-  bool fullbody_search = false;
+  TrackingArgs tracking;
 };
 
 int Report(const PlanArgs& a, const nlohmann::json& j, int code) {
@@ -54,7 +55,13 @@ int Report(const PlanArgs& a, const nlohmann::json& j, int code) {
       std::cout << "track_time: " << j["track_time"].get<double>() << " s ("
                 << j["tracking"]["motions"] << " full-body motions, "
                 << j["tracking"]["fullbody_searches"] << " full-body searches with "
-                << j["tracking"]["fullbody_expansions"] << " expansions)\n";
+                << j["tracking"]["fullbody_expansions"] << " expansions";
+      if (!a.tracking.egraph.empty()) {
+        std::cout << "; E-graph: " << j["tracking"]["experience_edges"] << " edges used, "
+                  << j["tracking"]["snaps_taken"] << " of " << j["tracking"]["snaps_tried"]
+                  << " snap motions taken";
+      }
+      std::cout << ")\n";
     }
     if (j.contains("segments")) std::cout << "segments: " << j["segments"].dump() << "\n";
     if (j.contains("out")) std::cout << "out: " << j["out"].get<std::string>() << "\n";
@@ -95,9 +102,7 @@ Command AddPlanCommand(CLI::App& app) {
   cmd->add_flag("--pass-ladders", a->pass_ladders,
                 "keep ladder segments as phase 1 made them (their mount and dismount are not "
                 "tracked yet)");
-  cmd->add_flag("--fullbody-search", a->fullbody_search,
-                "where no stepping motion is valid, search full-body steps (not yet validated in "
-                "physics: docs/planner.md)");
+  AddTrackingOptions(cmd, &a->tracking);
   cmd->add_option("--out", a->out, "write the hybrid path (JSON) here");
   cmd->add_flag("--json", a->json, "print the result as JSON");
   cmd->add_option("--source-dir", a->source_dir, "project root (models/)")->capture_default_str();
@@ -136,7 +141,11 @@ Command AddPlanCommand(CLI::App& app) {
     options.phase = a->phase == "low" ? planner::PlanPhase::kLow : planner::PlanPhase::kFull;
     options.tracking.time_limit = a->track_time_limit;
     options.tracking.pass_ladders = a->pass_ladders;
-    options.tracking.fullbody_search = a->fullbody_search;
+    try {
+      ApplyTrackingArgs(a->tracking, &options.tracking);
+    } catch (const sim::InputError& e) {
+      return bad(planner::PlanStatus::kInvalidOptions, e.what());
+    }
     const planner::PlanResult result = planner::Plan(world.world, world.robot.get(), query, options);
     j = PlanResultJson(result);
     if (result.ok() && !a->out.empty()) {

@@ -9,6 +9,7 @@
 #include "sim/run_session.h"
 #include "tools/hmp/cli_common.h"
 #include "tools/hmp/commands.h"
+#include "tools/hmp/tracking_args.h"
 
 namespace hmp::cli {
 
@@ -27,6 +28,7 @@ Command AddRunCommand(CLI::App& app) {
     std::vector<std::string> pushes;
     VideoArgs video;
     RunConditionArgs conditions;
+    TrackingArgs tracking;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -73,6 +75,7 @@ Command AddRunCommand(CLI::App& app) {
                   "YAML with per-controller sections (controllers/config/*.yaml)");
   AddVideoOptions(cmd, &a->video);
   AddRunConditionOptions(cmd, &a->conditions);
+  AddTrackingOptions(cmd, &a->tracking);
   cmd->add_option("--metrics", a->metrics, "write metrics JSON here (also printed)");
   cmd->add_option("--source-dir", a->source_dir, "project root (models/)")->capture_default_str();
   return [a]() {
@@ -94,6 +97,7 @@ Command AddRunCommand(CLI::App& app) {
     }
     o.planner.time_limit = a->time_limit;
     o.planner.tracking.time_limit = a->track_time_limit;
+    ApplyTrackingArgs(a->tracking, &o.planner.tracking);
     o.interleave = a->interleave;
     o.lookahead = a->lookahead;
     o.pace = a->pace;

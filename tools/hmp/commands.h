@@ -24,6 +24,8 @@ Command AddRunCommand(CLI::App& app);
 void AddBenchTable1Commands(CLI::App& app, std::vector<std::pair<CLI::App*, Command>>* out);
 // "config dump", "config check" (controllers/config_schema.h).
 void AddConfigCommands(CLI::App& app, std::vector<std::pair<CLI::App*, Command>>* out);
+// "egraph build" (planner/egraph/experience_graph.h).
+void AddEgraphCommands(CLI::App& app, std::vector<std::pair<CLI::App*, Command>>* out);
 // "tune" (sim/controller_tuner.h).
 Command AddTuneCommand(CLI::App& app);
 

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   std::vector<std::pair<CLI::App*, hmp::cli::Command>> nested;  // after their parents
   hmp::cli::AddBenchTable1Commands(app, &nested);
   hmp::cli::AddConfigCommands(app, &nested);
+  hmp::cli::AddEgraphCommands(app, &nested);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

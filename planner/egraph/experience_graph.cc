@@ -1,0 +1,382 @@
+#include "planner/egraph/experience_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <spdlog/spdlog.h>
+
+namespace hmp::planner {
+namespace {
+
+using Eigen::Isometry3d;
+using Eigen::Vector3d;
+using nlohmann::json;
+
+constexpr const char* kFormatName = "hmp.experience_graph";
+constexpr int kFormatVersion = 1;
+
+// A sole bears load where it rests flat on a support face: this close above it (m), its normal
+// this close to vertical (cos 10 degrees). The tracked and fixture motions put soles exactly on
+// their faces by IK; a lifted sole is centimetres off.
+constexpr double kOnFace = 0.006;
+constexpr double kFlat = 0.985;
+
+// Consecutive demonstrated states this close are one discrete state (half the lattice: 1 cm,
+// 5 degrees).
+constexpr double kSamePosition = 0.005;
+constexpr double kSameAngle = 2.5 * M_PI / 180.0;
+
+// m: a free sole this close to a node's is there (as the representation's targets).
+constexpr double kAtNode = 0.005;
+
+bool InContact(const LimbContacts& c, int l) { return c.sole[l] || c.hook[l]; }
+bool SameContacts(const LimbContacts& a, const LimbContacts& b) {
+  return a.sole == b.sole && a.hook == b.hook;
+}
+
+LimbContacts InferContacts(const std::array<Isometry3d, kNumLimbs>& soles, const WorldModel& world) {
+  LimbContacts c;
+  for (int l = 0; l < kNumLimbs; ++l) {
+    const Vector3d p = soles[l].translation();
+    const auto face = world.SupportHeightAt(p.x(), p.y(), 0.0, p.z() + kOnFace);
+    c.sole[l] = face && std::abs(p.z() - *face) <= kOnFace &&
+                soles[l].linear().col(2).z() >= kFlat;
+  }
+  return c;
+}
+
+bool SameState(const ExperienceNode& a, const ExperienceNode& b) {
+  if (!SameContacts(a.contacts, b.contacts)) return false;
+  if ((a.pose.root.translation() - b.pose.root.translation()).norm() > kSamePosition) return false;
+  if (Eigen::AngleAxisd(a.pose.root.linear().transpose() * b.pose.root.linear()).angle() > kSameAngle) {
+    return false;
+  }
+  return (a.pose.q - b.pose.q).cwiseAbs().maxCoeff() <= kSameAngle;
+}
+
+// JSON field access with the field's path in every error.
+[[noreturn]] void Bad(const std::string& source, const std::string& field, const std::string& why) {
+  throw ExperienceGraphError(source + ": " + field + ": " + why);
+}
+const json& Field(const json& j, const char* key, const std::string& source, const std::string& at) {
+  if (!j.is_object() || !j.contains(key)) Bad(source, at + key, "missing required field");
+  return j.at(key);
+}
+double Number(const json& j, const std::string& source, const std::string& field) {
+  if (!j.is_number()) Bad(source, field, "not a number");
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) Bad(source, field, "not a finite number");
+  return v;
+}
+int LimbNamed(const json& j, const std::string& source, const std::string& field) {
+  if (j.is_string()) {
+    for (int l = 0; l < kNumLimbs; ++l) {
+      if (j.get<std::string>() == kLimbNames[l]) return l;
+    }
+  }
+  Bad(source, field, "not a limb name (left_leg, right_leg, left_arm, right_arm)");
+}
+
+json LimbList(const std::array<bool, kNumLimbs>& on) {
+  json list = json::array();
+  for (int l = 0; l < kNumLimbs; ++l) {
+    if (on[l]) list.push_back(kLimbNames[l]);
+  }
+  return list;
+}
+std::array<bool, kNumLimbs> LimbsFrom(const json& j, const std::string& source,
+                                      const std::string& field) {
+  if (!j.is_array()) Bad(source, field, "not a list of limb names");
+  std::array<bool, kNumLimbs> on{};
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    on[LimbNamed(j[i], source, field + "[" + std::to_string(i) + "]")] = true;
+  }
+  return on;
+}
+
+}  // namespace
+
+Isometry3d PlacementFrame(const Isometry3d& sole) {
+  Isometry3d f = Isometry3d::Identity();
+  f.translation() = sole.translation();
+  f.linear() = Eigen::AngleAxisd(HeadingOf(sole.linear()), Vector3d::UnitZ()).toRotationMatrix();
+  return f;
+}
+
+int ExperienceGraph::AddDemonstration(const HybridPath& demo, const WorldModel& world,
+                                      const RobotModel& robot, const std::string& source) {
+  WholeBody body(robot);
+  const JointVector head = StandKeyframe().q;
+  int added = 0;
+  for (std::size_t s = 0; s < demo.segments.size(); ++s) {
+    if (demo.segments[s].representation() != Representation::kFullBody) continue;
+    const auto& waypoints = demo.segments[s].As<FullBodyWaypoint>();
+    // Collapsed to discrete states, each with its contacts and its soles (world).
+    std::vector<ExperienceNode> nodes;
+    std::vector<std::array<Isometry3d, kNumLimbs>> soles;
+    std::vector<std::size_t> first_waypoint;
+    for (std::size_t i = 0; i < waypoints.size(); ++i) {
+      ExperienceNode n;
+      n.pose.root = ToIsometry(waypoints[i].root);
+      n.pose.q = JointsOf(waypoints[i], head);
+      const auto at = body.Soles(n.pose.root, n.pose.q);
+      n.contacts = InferContacts(at, world);
+      n.duration = i == 0 ? 0.0 : waypoints[i].duration.value_or(0.0);
+      if (!nodes.empty() && SameState(nodes.back(), n)) {
+        nodes.back().duration += n.duration;
+        continue;
+      }
+      nodes.push_back(n);
+      soles.push_back(at);
+      first_waypoint.push_back(i);
+    }
+    // Cut at every placement of exactly one limb (two at once: no chunk ends there).
+    std::size_t start = 0;
+    for (std::size_t i = 1; i < nodes.size(); ++i) {
+      std::vector<int> landed;
+      for (int l = 0; l < kNumLimbs; ++l) {
+        if (InContact(nodes[i].contacts, l) && !InContact(nodes[i - 1].contacts, l)) {
+          landed.push_back(l);
+        }
+      }
+      if (landed.empty()) continue;
+      if (landed.size() == 1) {
+        ExperienceChunk c;
+        c.placed = static_cast<Limb>(landed[0]);
+        const Isometry3d to_frame = PlacementFrame(soles[i][landed[0]]).inverse();
+        for (std::size_t k = start; k <= i; ++k) {
+          ExperienceNode n = nodes[k];
+          n.pose.root = to_frame * n.pose.root;
+          if (k == start) n.duration = 0.0;
+          c.nodes.push_back(n);
+        }
+        std::ostringstream where;
+        where << source << ", segments[" << s << "].waypoints " << first_waypoint[start] << "-"
+              << first_waypoint[i];
+        c.source = where.str();
+        chunks_.push_back(std::move(c));
+        ++added;
+      }
+      start = i;
+    }
+  }
+  return added;
+}
+
+int ExperienceGraph::NumNodes() const {
+  int n = 0;
+  for (const ExperienceChunk& c : chunks_) n += static_cast<int>(c.nodes.size());
+  return n;
+}
+
+json ExperienceGraph::ToJson() const {
+  json chunks = json::array();
+  for (const ExperienceChunk& c : chunks_) {
+    json nodes = json::array();
+    for (const ExperienceNode& n : c.nodes) {
+      const RootPose r = ToRootPose(n.pose.root);
+      json joints = json::array();
+      for (int i = 0; i < kNumLimbJoints; ++i) joints.push_back(n.pose.q[i]);
+      nodes.push_back({{"root", {r.x, r.y, r.z, r.roll, r.pitch, r.yaw}},
+                       {"joints", joints},
+                       {"soles", LimbList(n.contacts.sole)},
+                       {"hooks", LimbList(n.contacts.hook)},
+                       {"duration", n.duration}});
+    }
+    chunks.push_back({{"placed", kLimbNames[LimbIndex(c.placed)]},
+                      {"source", c.source},
+                      {"nodes", nodes}});
+  }
+  return {{"format", kFormatName}, {"version", kFormatVersion}, {"chunks", chunks}};
+}
+
+ExperienceGraph ExperienceGraph::FromJson(const json& j, const std::string& source) {
+  const json& format = Field(j, "format", source, "");
+  if (format != kFormatName) Bad(source, "format", std::string("not \"") + kFormatName + "\"");
+  if (Field(j, "version", source, "") != kFormatVersion) {
+    Bad(source, "version", "not " + std::to_string(kFormatVersion));
+  }
+  const json& chunks = Field(j, "chunks", source, "");
+  if (!chunks.is_array()) Bad(source, "chunks", "not a list");
+  ExperienceGraph g;
+  const JointVector head = StandKeyframe().q;
+  for (std::size_t ci = 0; ci < chunks.size(); ++ci) {
+    const std::string at = "chunks[" + std::to_string(ci) + "].";
+    ExperienceChunk c;
+    c.placed = static_cast<Limb>(LimbNamed(Field(chunks[ci], "placed", source, at), source, at + "placed"));
+    if (chunks[ci].contains("source") && chunks[ci]["source"].is_string()) {
+      c.source = chunks[ci]["source"].get<std::string>();
+    }
+    const json& nodes = Field(chunks[ci], "nodes", source, at);
+    if (!nodes.is_array() || nodes.size() < 2) Bad(source, at + "nodes", "not a list of 2 or more");
+    for (std::size_t ni = 0; ni < nodes.size(); ++ni) {
+      const std::string nat = at + "nodes[" + std::to_string(ni) + "].";
+      ExperienceNode n;
+      const json& root = Field(nodes[ni], "root", source, nat);
+      if (!root.is_array() || root.size() != 6) Bad(source, nat + "root", "not 6 numbers");
+      double r[6];
+      for (int k = 0; k < 6; ++k) r[k] = Number(root[k], source, nat + "root[" + std::to_string(k) + "]");
+      n.pose.root = PoseFromRpy(Vector3d(r[0], r[1], r[2]), r[3], r[4], r[5]);
+      const json& joints = Field(nodes[ni], "joints", source, nat);
+      if (!joints.is_array() || joints.size() != kNumLimbJoints) {
+        Bad(source, nat + "joints", "not " + std::to_string(kNumLimbJoints) + " numbers");
+      }
+      n.pose.q = head;
+      for (int k = 0; k < kNumLimbJoints; ++k) {
+        n.pose.q[k] = Number(joints[k], source, nat + "joints[" + std::to_string(k) + "]");
+      }
+      n.contacts.sole = LimbsFrom(Field(nodes[ni], "soles", source, nat), source, nat + "soles");
+      n.contacts.hook = LimbsFrom(Field(nodes[ni], "hooks", source, nat), source, nat + "hooks");
+      n.duration = Number(Field(nodes[ni], "duration", source, nat), source, nat + "duration");
+      if (n.duration < 0.0) Bad(source, nat + "duration", "negative");
+      c.nodes.push_back(n);
+    }
+    if (!InContact(c.nodes.back().contacts, LimbIndex(c.placed)) ||
+        InContact(c.nodes[c.nodes.size() - 2].contacts, LimbIndex(c.placed))) {
+      Bad(source, at + "placed", "the limb is not placed by the chunk's last node");
+    }
+    g.chunks_.push_back(std::move(c));
+  }
+  return g;
+}
+
+ExperienceGraph ExperienceGraph::Load(const std::string& filename) {
+  std::ifstream in(filename);
+  if (!in) throw ExperienceGraphError(filename + ": cannot open");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw ExperienceGraphError(filename + ": not JSON: " + e.what());
+  }
+  return FromJson(j, filename);
+}
+
+void ExperienceGraph::Save(const std::string& filename) const {
+  std::ofstream out(filename);
+  if (!out) throw ExperienceGraphError(filename + ": cannot write");
+  out << ToJson().dump(1) << "\n";
+}
+
+PlacedExperience::PlacedExperience(const ExperienceGraph& graph, FullBodyRepresentation& rep,
+                                   const FullBodyState& start, ExperienceOptions options)
+    : rep_(rep), options_(options) {
+  const From footholds = FromState(start);
+  // Whether the node holds every loaded limb but `placed` where the start does.
+  auto on_footholds = [&](const Node& n, Limb placed) {
+    for (int l = 0; l < kNumLimbs; ++l) {
+      if (l == LimbIndex(placed) || !InContact(n.state.contacts, l)) continue;
+      if (!InContact(start.contacts, l)) return false;
+      if ((n.soles[l] - footholds.soles[l]).norm() > options_.foothold_tolerance) return false;
+    }
+    return true;
+  };
+  for (const SoleTarget& t : rep.targets()) {
+    const Isometry3d frame = PlacementFrame(t.sole);
+    for (std::size_t c = 0; c < graph.chunks().size(); ++c) {
+      const ExperienceChunk& chunk = graph.chunks()[c];
+      if (chunk.placed != t.limb) continue;
+      bool previous_kept = false;
+      for (std::size_t i = 0; i < chunk.nodes.size(); ++i) {
+        Node n;
+        n.state.pose.root = frame * chunk.nodes[i].pose.root;
+        n.state.pose.q = chunk.nodes[i].pose.q;
+        n.state.contacts = chunk.nodes[i].contacts;
+        const auto soles = rep.body().Soles(n.state.pose.root, n.state.pose.q);
+        for (int l = 0; l < kNumLimbs; ++l) n.soles[l] = soles[l].translation();
+        if (!on_footholds(n, chunk.placed)) {
+          ++off_footholds_;
+          previous_kept = false;
+          continue;
+        }
+        if (const ValidityReport v = rep.Check(n.state); !v.ok) {  // re-validated in this world
+          spdlog::trace("E-graph chunk {} node {} is invalid here: {}", c, i, v.message);
+          ++rejected_;
+          previous_kept = false;
+          continue;
+        }
+        n.chunk = static_cast<int>(c);
+        n.index = static_cast<int>(i);
+        n.duration = chunk.nodes[i].duration;
+        n.linked = previous_kept;
+        nodes_.push_back(n);
+        previous_kept = true;
+      }
+    }
+  }
+  ComputeDistances();
+}
+
+PlacedExperience::From PlacedExperience::FromState(const FullBodyState& s) {
+  From f;
+  const auto soles = rep_.body().Soles(s.pose.root, s.pose.q);
+  for (int l = 0; l < kNumLimbs; ++l) {
+    f.soles[l] = soles[l].translation();
+    if (InContact(s.contacts, l)) f.lift_shortfall[l] = rep_.LiftShortfall(s, l);
+  }
+  f.contacts = s.contacts;
+  f.root = s.pose.root;
+  return f;
+}
+
+double PlacedExperience::Estimate(const From& a, const Node& b) const {
+  // As FullBodyRepresentation::Heuristic, with b's soles as the targets; at least the time the
+  // root needs to get to b's.
+  const FullBodyOptions& o = rep_.options();
+  double t = 0.0;
+  for (int l = 0; l < kNumLimbs; ++l) {
+    const bool a_in = InContact(a.contacts, l), b_in = InContact(b.state.contacts, l);
+    const double off = (a.soles[l] - b.soles[l]).norm();
+    if (a_in && b_in && off <= options_.foothold_tolerance) continue;  // held where it is
+    if (!a_in && !b_in && off <= kAtNode) continue;
+    t += off / o.effector_speed;
+    if (b_in) t += o.contact_time;
+    if (a_in) t += o.contact_time + a.lift_shortfall[l] / o.root_speed;
+  }
+  const double travel = (a.root.translation() - b.state.pose.root.translation()).norm() / o.root_speed;
+  const double turn = std::abs(std::remainder(
+                          HeadingOf(a.root.linear()) - HeadingOf(b.state.pose.root.linear()),
+                          2.0 * M_PI)) /
+                      o.turn_speed;
+  return std::max({t, travel, turn});
+}
+
+void PlacedExperience::ComputeDistances() {
+  // Dijkstra from the goal over the placed nodes (dense: every pair joined by eps_E h_G).
+  const std::size_t n = nodes_.size();
+  std::vector<bool> done(n, false);
+  std::vector<From> from;
+  for (Node& node : nodes_) {
+    node.to_goal = options_.epsilon * rep_.Heuristic(node.state);
+    from.push_back(FromState(node.state));
+  }
+  for (std::size_t round = 0; round < n; ++round) {
+    std::size_t b = n;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!done[i] && (b == n || nodes_[i].to_goal < nodes_[b].to_goal)) b = i;
+    }
+    done[b] = true;
+    for (std::size_t a = 0; a < n; ++a) {
+      if (done[a]) continue;
+      double cost = options_.epsilon * Estimate(from[a], nodes_[b]);
+      const bool edge = nodes_[b].linked && b == a + 1 && nodes_[b].chunk == nodes_[a].chunk;
+      if (edge) cost = std::min(cost, nodes_[b].duration);
+      nodes_[a].to_goal = std::min(nodes_[a].to_goal, cost + nodes_[b].to_goal);
+    }
+  }
+}
+
+double PlacedExperience::Heuristic(const FullBodyState& s) {
+  double h = options_.epsilon * rep_.Heuristic(s);
+  if (nodes_.empty()) return h;
+  const From from = FromState(s);
+  for (const Node& node : nodes_) {
+    h = std::min(h, options_.epsilon * Estimate(from, node) + node.to_goal);
+  }
+  return h;
+}
+
+}  // namespace hmp::planner
