@@ -1,12 +1,12 @@
 #include "planner/egraph/experience_graph.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
-
-#include <spdlog/spdlog.h>
 
 namespace hmp::planner {
 namespace {
@@ -37,13 +37,13 @@ bool SameContacts(const LimbContacts& a, const LimbContacts& b) {
   return a.sole == b.sole && a.hook == b.hook;
 }
 
-LimbContacts InferContacts(const std::array<Isometry3d, kNumLimbs>& soles, const WorldModel& world) {
+LimbContacts InferContacts(const std::array<Isometry3d, kNumLimbs>& soles,
+                           const WorldModel& world) {
   LimbContacts c;
   for (int l = 0; l < kNumLimbs; ++l) {
     const Vector3d p = soles[l].translation();
     const auto face = world.SupportHeightAt(p.x(), p.y(), 0.0, p.z() + kOnFace);
-    c.sole[l] = face && std::abs(p.z() - *face) <= kOnFace &&
-                soles[l].linear().col(2).z() >= kFlat;
+    c.sole[l] = face && std::abs(p.z() - *face) <= kOnFace && soles[l].linear().col(2).z() >= kFlat;
   }
   return c;
 }
@@ -51,7 +51,8 @@ LimbContacts InferContacts(const std::array<Isometry3d, kNumLimbs>& soles, const
 bool SameState(const ExperienceNode& a, const ExperienceNode& b) {
   if (!SameContacts(a.contacts, b.contacts)) return false;
   if ((a.pose.root.translation() - b.pose.root.translation()).norm() > kSamePosition) return false;
-  if (Eigen::AngleAxisd(a.pose.root.linear().transpose() * b.pose.root.linear()).angle() > kSameAngle) {
+  if (Eigen::AngleAxisd(a.pose.root.linear().transpose() * b.pose.root.linear()).angle() >
+      kSameAngle) {
     return false;
   }
   return (a.pose.q - b.pose.q).cwiseAbs().maxCoeff() <= kSameAngle;
@@ -61,7 +62,8 @@ bool SameState(const ExperienceNode& a, const ExperienceNode& b) {
 [[noreturn]] void Bad(const std::string& source, const std::string& field, const std::string& why) {
   throw ExperienceGraphError(source + ": " + field + ": " + why);
 }
-const json& Field(const json& j, const char* key, const std::string& source, const std::string& at) {
+const json& Field(const json& j, const char* key, const std::string& source,
+                  const std::string& at) {
   if (!j.is_object() || !j.contains(key)) Bad(source, at + key, "missing required field");
   return j.at(key);
 }
@@ -186,9 +188,8 @@ json ExperienceGraph::ToJson() const {
                        {"hooks", LimbList(n.contacts.hook)},
                        {"duration", n.duration}});
     }
-    chunks.push_back({{"placed", kLimbNames[LimbIndex(c.placed)]},
-                      {"source", c.source},
-                      {"nodes", nodes}});
+    chunks.push_back(
+        {{"placed", kLimbNames[LimbIndex(c.placed)]}, {"source", c.source}, {"nodes", nodes}});
   }
   return {{"format", kFormatName}, {"version", kFormatVersion}, {"chunks", chunks}};
 }
@@ -206,7 +207,8 @@ ExperienceGraph ExperienceGraph::FromJson(const json& j, const std::string& sour
   for (std::size_t ci = 0; ci < chunks.size(); ++ci) {
     const std::string at = "chunks[" + std::to_string(ci) + "].";
     ExperienceChunk c;
-    c.placed = static_cast<Limb>(LimbNamed(Field(chunks[ci], "placed", source, at), source, at + "placed"));
+    c.placed = static_cast<Limb>(
+        LimbNamed(Field(chunks[ci], "placed", source, at), source, at + "placed"));
     if (chunks[ci].contains("source") && chunks[ci]["source"].is_string()) {
       c.source = chunks[ci]["source"].get<std::string>();
     }
@@ -218,7 +220,8 @@ ExperienceGraph ExperienceGraph::FromJson(const json& j, const std::string& sour
       const json& root = Field(nodes[ni], "root", source, nat);
       if (!root.is_array() || root.size() != 6) Bad(source, nat + "root", "not 6 numbers");
       double r[6];
-      for (int k = 0; k < 6; ++k) r[k] = Number(root[k], source, nat + "root[" + std::to_string(k) + "]");
+      for (int k = 0; k < 6; ++k)
+        r[k] = Number(root[k], source, nat + "root[" + std::to_string(k) + "]");
       n.pose.root = PoseFromRpy(Vector3d(r[0], r[1], r[2]), r[3], r[4], r[5]);
       const json& joints = Field(nodes[ni], "joints", source, nat);
       if (!joints.is_array() || joints.size() != kNumLimbJoints) {
@@ -336,11 +339,12 @@ double PlacedExperience::Estimate(const From& a, const Node& b) const {
     if (b_in) t += o.contact_time;
     if (a_in) t += o.contact_time + a.lift_shortfall[l] / o.root_speed;
   }
-  const double travel = (a.root.translation() - b.state.pose.root.translation()).norm() / o.root_speed;
-  const double turn = std::abs(std::remainder(
-                          HeadingOf(a.root.linear()) - HeadingOf(b.state.pose.root.linear()),
-                          2.0 * M_PI)) /
-                      o.turn_speed;
+  const double travel =
+      (a.root.translation() - b.state.pose.root.translation()).norm() / o.root_speed;
+  const double turn =
+      std::abs(std::remainder(HeadingOf(a.root.linear()) - HeadingOf(b.state.pose.root.linear()),
+                              2.0 * M_PI)) /
+      o.turn_speed;
   return std::max({t, travel, turn});
 }
 

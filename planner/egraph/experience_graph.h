@@ -22,8 +22,8 @@
 // (Dijkstra over the placed nodes): the cheapest way to the goal mixing demonstrated edges at
 // their cost with ordinary moves at eps_E times the underlying heuristic h (the
 // representation's, to the targets) or the same heuristic from state to node (h_G). Above
-// eps_E = 1 the search is drawn to where the graph is cheaper than eps_E times h. The moves that use the graph (its edges, shortcuts, snap motions) are
-// planner/egraph/snap_motions.h's.
+// eps_E = 1 the search is drawn to where the graph is cheaper than eps_E times h. The moves that
+// use the graph (its edges, shortcuts, snap motions) are planner/egraph/snap_motions.h's.
 
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -80,8 +80,8 @@ class ExperienceGraph {
 struct ExperienceOptions {
   double epsilon = 5.0;  // eps_E: the inflation of moves off the graph in h^E (>= 1)
   bool snap_motions = true;
-  int snaps_per_state = 3;    // snap motions offered from one state, to the most promising nodes
-  double snap_reach = 0.25;   // m, a snap moves the root at most this far
+  int snaps_per_state = 3;   // snap motions offered from one state, to the most promising nodes
+  double snap_reach = 0.25;  // m, a snap moves the root at most this far
   // m: a node is kept only where each limb it holds loaded (but the one its chunk places) is
   // loaded in the search's start this close to where the node has it. A step demonstrated from
   // other footholds than the query's is no way to go: its body leans over soles that are not
@@ -96,9 +96,9 @@ class PlacedExperience {
     FullBodyState state;  // world frame
     std::array<Eigen::Vector3d, kNumLimbs> soles;
     int chunk = 0, index = 0;  // in ExperienceGraph::chunks()
-    double duration = 0.0;      // s, the demonstrated edge from the previous node of its chunk
-    bool linked = false;        // that edge exists here (the previous node also survived)
-    double to_goal = 0.0;       // d_E
+    double duration = 0.0;     // s, the demonstrated edge from the previous node of its chunk
+    bool linked = false;       // that edge exists here (the previous node also survived)
+    double to_goal = 0.0;      // d_E
   };
   // What h_G needs of the state it starts from.
   struct From {
@@ -115,7 +115,7 @@ class PlacedExperience {
 
   const std::vector<Node>& nodes() const { return nodes_; }
   const ExperienceOptions& options() const { return options_; }
-  int rejected() const { return rejected_; }  // nodes invalid in this world
+  int rejected() const { return rejected_; }            // nodes invalid in this world
   int off_footholds() const { return off_footholds_; }  // nodes on other footholds than start's
 
   // h^E(s) (seconds, before the search's own weight).

@@ -27,7 +27,8 @@ SnapMotions::SnapMotions(PlacedExperience& placed, FullBodyRepresentation& rep)
 std::optional<FullBodyState> SnapMotions::Follow(const FullBodyState& s, int node) const {
   FullBodyState to = placed_.nodes()[node].state;
   // The head is not planned: it stays as it is.
-  to.pose.q.tail(to.pose.q.size() - kNumLimbJoints) = s.pose.q.tail(s.pose.q.size() - kNumLimbJoints);
+  to.pose.q.tail(to.pose.q.size() - kNumLimbJoints) =
+      s.pose.q.tail(s.pose.q.size() - kNumLimbJoints);
   if (!rep_.HoldShared(s, &to)) return std::nullopt;
   return to;
 }
@@ -87,8 +88,7 @@ void SnapMotions::Snaps(const FullBodyState& s, int on, std::vector<FullBodyMove
     if (reach > placed_.options().snap_reach) continue;
     candidates.push_back({eps * placed_.Estimate(from, nodes[i]) + nodes[i].to_goal, i});
   }
-  const std::size_t n =
-      std::min<std::size_t>(candidates.size(), placed_.options().snaps_per_state);
+  const std::size_t n = std::min<std::size_t>(candidates.size(), placed_.options().snaps_per_state);
   std::partial_sort(candidates.begin(), candidates.begin() + n, candidates.end());
   for (std::size_t k = 0; k < n; ++k) {
     const int i = candidates[k].second;

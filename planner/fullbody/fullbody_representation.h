@@ -42,7 +42,14 @@ struct FullBodyState {
 };
 
 // kExperience and kSnap: the moves along and onto an experience graph (planner/egraph).
-enum class FullBodyPrimitive : std::int8_t { kJoint, kEffector, kRoot, kAdaptive, kExperience, kSnap };
+enum class FullBodyPrimitive : std::int8_t {
+  kJoint,
+  kEffector,
+  kRoot,
+  kAdaptive,
+  kExperience,
+  kSnap
+};
 const char* ToString(FullBodyPrimitive p);
 
 struct FullBodyOptions {

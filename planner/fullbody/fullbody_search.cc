@@ -4,7 +4,6 @@
 #include <unordered_map>
 
 #include "planner/egraph/snap_motions.h"
-
 #include "planner/search/heuristic.h"
 #include "planner/search/weighted_a_star.h"
 
@@ -18,8 +17,7 @@ class FullBodyGraph final : public Graph {
   FullBodyGraph(FullBodyRepresentation& rep, SnapMotions* snaps) : rep_(rep), snaps_(snaps) {}
 
   StateId Add(const FullBodyState& s) {
-    const auto [it, inserted] =
-        ids_.emplace(rep_.KeyOf(s), static_cast<StateId>(states_.size()));
+    const auto [it, inserted] = ids_.emplace(rep_.KeyOf(s), static_cast<StateId>(states_.size()));
     if (inserted) {
       states_.push_back(s);
       goal_.push_back(rep_.AtTargets(s));
@@ -98,6 +96,11 @@ FullBodySearchResult SearchFullBody(FullBodyRepresentation& rep, const FullBodyS
     result.experience.nodes = static_cast<int>(placed->nodes().size());
     result.experience.rejected = placed->rejected();
     result.experience.off_footholds = placed->off_footholds();
+    // Nothing of the graph applies here: the plain search (h^E would only be eps_E h).
+    if (placed->nodes().empty()) {
+      snaps.reset();
+      placed.reset();
+    }
   }
   FullBodyGraph graph(rep, snaps.get());
   const StateId start_id = graph.Add(start);

@@ -8,25 +8,25 @@
 
 #include <memory>
 
-#include "planner/path/path_json.h"
-#include "sim/plan_query.h"
 #include "planner/adaptive/adaptive_planner.h"
+#include "planner/path/path_json.h"
 #include "sim/execute_run.h"
+#include "sim/plan_query.h"
 #include "tests/support/test_paths.h"
 
 namespace hmp::sim {
 namespace {
 
 TEST(ExperienceGraphSlow, AStairFlightDemonstratedElsewhereTracksAndExecutesTheFacility) {
-  const PlanningWorld stairs = LoadPlanningWorld(test::SourcePath("worlds/stairs.xml"),
-                                                 test::SourcePath(""));
+  const PlanningWorld stairs =
+      LoadPlanningWorld(test::SourcePath("worlds/stairs.xml"), test::SourcePath(""));
   auto graph = std::make_shared<planner::ExperienceGraph>();
   ASSERT_GT(graph->AddDemonstration(
                 planner::LoadPathFile(test::SourcePath("tests/data/demos/stairs_landing.json")),
                 stairs.world, *stairs.robot, "stairs_landing.json"),
             4);
-  const PlanningWorld facility = LoadPlanningWorld(test::SourcePath("worlds/facility.xml"),
-                                                   test::SourcePath(""));
+  const PlanningWorld facility =
+      LoadPlanningWorld(test::SourcePath("worlds/facility.xml"), test::SourcePath(""));
   planner::PlanQuery query;
   query.goal_name = "goal_mid";
   planner::PlannerOptions po;

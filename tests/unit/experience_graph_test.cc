@@ -2,12 +2,14 @@
 // relative chunks, its JSON form, and the full-body search of tracking reusing a stair step
 // demonstrated elsewhere (another position and heading), re-validated in the query's world.
 
+#include "planner/egraph/experience_graph.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "planner/adaptive/tracking.h"
-#include "planner/egraph/experience_graph.h"
+#include "planner/fullbody/fullbody_search.h"
 #include "planner/fullbody/kneeling.h"
 #include "planner/reps/rep_types.h"
 #include "tests/unit/planner_test_worlds.h"
@@ -149,6 +151,34 @@ TEST(ExperienceGraph, TheSearchReusesAStepDemonstratedElsewhere) {
   EXPECT_EQ(plain.experience_edges, 0);
 }
 
+// A demonstration from other footholds is no help and no hindrance: the right foot's step
+// demonstrated from a stance beside the tread's edge, searched from a stance 0.15 m further
+// back, places no node (each leans over a stance foot that is not there) and the search is the
+// plain one, move for move. (Searching on with h^E = eps_E h there made the facility's first
+// stair step fail from three Table I starts that the plain search tracks: README.)
+TEST(ExperienceGraph, NoNodeOnTheQuerysFootholdsLeavesThePlainSearch) {
+  const ExperienceGraph experience = Demonstrated(OneStepUp(0.0, 0.0, 0.0));
+  StairQuery back = OneStepUp(0.0, 0.0, 0.0);
+  auto& start = back.phase1.segments[0].As<FootstepWaypoint>()[0];
+  start.left.x = start.right.x = 0.0;
+  const auto& right_up = back.phase1.segments[1].As<FootstepWaypoint>()[0];
+  FullBodyRepresentation rep(Robot(), back.world);
+  rep.SetTargets({{Limb::kRightLeg, SoleAt(right_up.right)}});
+  const FullBodyState standing = StandingAt(rep, back);
+  FullBodySearchOptions plain_options;
+  plain_options.budget = {std::int64_t{300}, 1e6, nullptr};
+  FullBodySearchOptions with = plain_options;
+  with.experience = &experience;
+  const FullBodySearchResult plain = SearchFullBody(rep, standing, plain_options);
+  const FullBodySearchResult r = SearchFullBody(rep, standing, with);
+  EXPECT_EQ(r.experience.nodes, 0);
+  EXPECT_GT(r.experience.off_footholds, 0);
+  EXPECT_EQ(r.experience.snaps_tried, 0);
+  EXPECT_EQ(r.status, plain.status);
+  EXPECT_EQ(r.stats.expansions, plain.stats.expansions);
+  EXPECT_EQ(r.moves.size(), plain.moves.size());
+}
+
 // Re-validated in the query's world: a block where the demonstration's right shin passes over
 // the riser. The nodes it meets are dropped when the graph is placed, and the graph breaks there
 // (no edge across them); the search still tracks the steps, on its own moves where the graph no
@@ -175,7 +205,8 @@ TEST(ExperienceGraph, NodesBlockedInTheQueryWorldAreDroppedAndTheSearchGoesRound
   const Eigen::Vector3d block_at = swing[swing.size() / 2] + Eigen::Vector3d(0.0, -0.07, 0.08);
 
   StairQuery blocked = OneStepUp(0.0, 0.0, 0.0);
-  testing::AddObstacle(&blocked.world, "block", block_at.x(), block_at.y(), block_at.z(), 0.015, 0.015, 0.015);
+  testing::AddObstacle(&blocked.world, "block", block_at.x(), block_at.y(), block_at.z(), 0.015,
+                       0.015, 0.015);
   FullBodyRepresentation rep(Robot(), blocked.world);
   rep.SetTargets({target});
   PlacedExperience placed(*experience, rep, StandingAt(rep, blocked));
