@@ -13,10 +13,13 @@
 // tracker searches the motion's parameters (torso pitch and height at touch-down, swing clearance,
 // lean) for one that is, cheapest first; when none is, tracking fails there and says why.
 //
-// Not yet here (docs/planner.md "Phase 2"): the full 34-dimensional search in a tunnel around the
-// phase-1 path, high-dimensional regions and re-planning iterations; and full-body ladder mount and
-// dismount motions: ladder segments pass through as phase 1 made them, and a path that mounts or
-// dismounts a ladder fails tracking with `ladder_not_tracked` unless `pass_ladders` is set.
+// Ladder segments get full-body mount, climb and dismount grasps from the world's rungs, stiles
+// and handrails (planner/fullbody/ladder_mounting.h). Where no stepping parameter set is valid
+// (or with the generator off), the full-body search in a tunnel around the phase-1 path makes the
+// steps (planner/fullbody/fullbody_search.h), optionally through an experience graph
+// (planner/egraph). Not yet here (docs/planner.md "Phase 2"): high-dimensional regions and
+// re-planning iterations; a mount from anything but standing at the ladder's foot fails with
+// `ladder_not_tracked`, and `pass_ladders` keeps ladder segments as phase 1 made them.
 
 #include <cstdint>
 #include <memory>
@@ -39,9 +42,9 @@ struct TrackingOptions {
   // representation (planner/fullbody/fullbody_search.h), in a tunnel of this radius (m) around
   // the steps' feet midpoints, with at most fullbody_step_time (s) per footstep (and the
   // search's own expansion budget, FullBodySearchOptions: the one that decides on any machine
-  // when the time is set high). Off by default (`hmp plan --fullbody-search`): the searched
-  // steps have not executed in physics yet (docs/planner.md), and a path the planner calls
-  // valid must.
+  // when the time is set high). Off by default (`hmp plan --fullbody-search`): the plain
+  // search's steps have not executed in physics (docs/planner.md; through an experience graph
+  // they do), and a path the planner calls valid must.
   bool fullbody_search = false;
   // Off, footsteps that need full-body motion go straight to the search (tests, comparisons).
   bool stepping_generator = true;
