@@ -24,12 +24,11 @@ SnapMotions::SnapMotions(PlacedExperience& placed, FullBodyRepresentation& rep)
   }
 }
 
-std::optional<FullBodyState> SnapMotions::Follow(const FullBodyState& s, int node) const {
+FullBodyState SnapMotions::NodeState(const FullBodyState& s, int node) const {
   FullBodyState to = placed_.nodes()[node].state;
   // The head is not planned: it stays as it is.
   to.pose.q.tail(to.pose.q.size() - kNumLimbJoints) =
       s.pose.q.tail(s.pose.q.size() - kNumLimbJoints);
-  if (!rep_.HoldShared(s, &to)) return std::nullopt;
   return to;
 }
 
@@ -48,10 +47,8 @@ void SnapMotions::Along(const FullBodyState& s, int node, std::vector<FullBodyMo
   const auto& nodes = placed_.nodes();
   const int next = node + 1;
   if (next >= static_cast<int>(nodes.size()) || !nodes[next].linked) return;
-  if (std::optional<FullBodyState> to = Follow(s, next)) {
-    Offer(s, std::move(*to), next, FullBodyPrimitive::kExperience, nodes[next].duration,
-          "egraph edge to " + NodeName(nodes[next]), out);
-  }
+  Offer(s, NodeState(s, next), next, FullBodyPrimitive::kExperience, nodes[next].duration,
+        "egraph edge to " + NodeName(nodes[next]), out);
   // The shortcut: on to the last node before the contacts change.
   int last = next;
   while (last + 1 < static_cast<int>(nodes.size()) && nodes[last + 1].linked &&
@@ -62,17 +59,15 @@ void SnapMotions::Along(const FullBodyState& s, int node, std::vector<FullBodyMo
   std::vector<BodyPose> via;
   std::vector<double> durations;
   for (int k = next; k < last; ++k) {
-    const std::optional<FullBodyState> v = Follow(s, k);
-    if (!v) return;
-    via.push_back(v->pose);
+    FullBodyState v = NodeState(s, k);
+    if (!rep_.HoldShared(s, &v)) return;
+    via.push_back(v.pose);
     durations.push_back(nodes[k].duration);
   }
   durations.push_back(nodes[last].duration);
-  std::optional<FullBodyState> to = Follow(s, last);
-  if (!to) return;
   double cost = 0.0;
   for (double d : durations) cost += d;
-  Offer(s, std::move(*to), last, FullBodyPrimitive::kExperience, cost,
+  Offer(s, NodeState(s, last), last, FullBodyPrimitive::kExperience, cost,
         "egraph shortcut to " + NodeName(nodes[last]), out, std::move(via), std::move(durations));
 }
 
@@ -92,11 +87,11 @@ void SnapMotions::Snaps(const FullBodyState& s, int on, std::vector<FullBodyMove
   std::partial_sort(candidates.begin(), candidates.begin() + n, candidates.end());
   for (std::size_t k = 0; k < n; ++k) {
     const int i = candidates[k].second;
-    std::optional<FullBodyState> to = Follow(s, i);
-    if (!to) continue;
+    FullBodyState to = NodeState(s, i);
+    if (!rep_.HoldShared(s, &to)) continue;  // the cost is that of the held pose
     ++snaps_tried_;
-    const double cost = rep_.MoveTime(s.pose, to->pose);
-    Offer(s, std::move(*to), i, FullBodyPrimitive::kSnap, cost, "snap to " + NodeName(nodes[i]),
+    const double cost = rep_.MoveTime(s.pose, to.pose);
+    Offer(s, std::move(to), i, FullBodyPrimitive::kSnap, cost, "snap to " + NodeName(nodes[i]),
           out);
   }
 }

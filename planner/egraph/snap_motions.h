@@ -33,9 +33,8 @@ class SnapMotions {
   int snaps_tried() const { return snaps_tried_; }
 
  private:
-  // The node's root and joints with `s`'s contacts held where the node shares them; nullopt if a
-  // held limb does not reach.
-  std::optional<FullBodyState> Follow(const FullBodyState& s, int node) const;
+  // The node's state with `s`'s head (the moves hold `s`'s shared contacts by IK on top).
+  FullBodyState NodeState(const FullBodyState& s, int node) const;
   void Along(const FullBodyState& s, int node, std::vector<FullBodyMove>* out);
   void Snaps(const FullBodyState& s, int on, std::vector<FullBodyMove>* out);
   // Offers the move and remembers that its end is on `node`.
