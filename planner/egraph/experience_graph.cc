@@ -108,56 +108,75 @@ Isometry3d PlacementFrame(const Isometry3d& sole) {
   return f;
 }
 
+namespace {
+
+// One discrete state of a demonstration, in the world, with where it came from.
+struct DemonstratedState {
+  ExperienceNode node;
+  std::array<Isometry3d, kNumLimbs> soles;
+  std::size_t waypoint = 0;  // the first waypoint it stands for
+};
+
+// The waypoints as discrete states (consecutive ones in one cell merged, their times added),
+// each with the contacts inferred in `world`.
+std::vector<DemonstratedState> Collapse(const std::vector<FullBodyWaypoint>& waypoints,
+                                        const WorldModel& world, WholeBody& body) {
+  const JointVector head = StandKeyframe().q;
+  std::vector<DemonstratedState> states;
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    DemonstratedState d;
+    d.node.pose.root = ToIsometry(waypoints[i].root);
+    d.node.pose.q = JointsOf(waypoints[i], head);
+    d.soles = body.Soles(d.node.pose.root, d.node.pose.q);
+    d.node.contacts = InferContacts(d.soles, world);
+    d.node.duration = i == 0 ? 0.0 : waypoints[i].duration.value_or(0.0);
+    d.waypoint = i;
+    if (!states.empty() && SameState(states.back().node, d.node)) {
+      states.back().node.duration += d.node.duration;
+      continue;
+    }
+    states.push_back(d);
+  }
+  return states;
+}
+
+// The limbs loaded in `now` and not in `before`.
+std::vector<int> Placed(const LimbContacts& before, const LimbContacts& now) {
+  std::vector<int> placed;
+  for (int l = 0; l < kNumLimbs; ++l) {
+    if (InContact(now, l) && !InContact(before, l)) placed.push_back(l);
+  }
+  return placed;
+}
+
+}  // namespace
+
 int ExperienceGraph::AddDemonstration(const HybridPath& demo, const WorldModel& world,
                                       const RobotModel& robot, const std::string& source) {
   WholeBody body(robot);
-  const JointVector head = StandKeyframe().q;
   int added = 0;
   for (std::size_t s = 0; s < demo.segments.size(); ++s) {
     if (demo.segments[s].representation() != Representation::kFullBody) continue;
-    const auto& waypoints = demo.segments[s].As<FullBodyWaypoint>();
-    // Collapsed to discrete states, each with its contacts and its soles (world).
-    std::vector<ExperienceNode> nodes;
-    std::vector<std::array<Isometry3d, kNumLimbs>> soles;
-    std::vector<std::size_t> first_waypoint;
-    for (std::size_t i = 0; i < waypoints.size(); ++i) {
-      ExperienceNode n;
-      n.pose.root = ToIsometry(waypoints[i].root);
-      n.pose.q = JointsOf(waypoints[i], head);
-      const auto at = body.Soles(n.pose.root, n.pose.q);
-      n.contacts = InferContacts(at, world);
-      n.duration = i == 0 ? 0.0 : waypoints[i].duration.value_or(0.0);
-      if (!nodes.empty() && SameState(nodes.back(), n)) {
-        nodes.back().duration += n.duration;
-        continue;
-      }
-      nodes.push_back(n);
-      soles.push_back(at);
-      first_waypoint.push_back(i);
-    }
+    const std::vector<DemonstratedState> states =
+        Collapse(demo.segments[s].As<FullBodyWaypoint>(), world, body);
     // Cut at every placement of exactly one limb (two at once: no chunk ends there).
     std::size_t start = 0;
-    for (std::size_t i = 1; i < nodes.size(); ++i) {
-      std::vector<int> landed;
-      for (int l = 0; l < kNumLimbs; ++l) {
-        if (InContact(nodes[i].contacts, l) && !InContact(nodes[i - 1].contacts, l)) {
-          landed.push_back(l);
-        }
-      }
-      if (landed.empty()) continue;
-      if (landed.size() == 1) {
+    for (std::size_t i = 1; i < states.size(); ++i) {
+      const std::vector<int> placed = Placed(states[i - 1].node.contacts, states[i].node.contacts);
+      if (placed.empty()) continue;
+      if (placed.size() == 1) {
         ExperienceChunk c;
-        c.placed = static_cast<Limb>(landed[0]);
-        const Isometry3d to_frame = PlacementFrame(soles[i][landed[0]]).inverse();
+        c.placed = static_cast<Limb>(placed[0]);
+        const Isometry3d to_frame = PlacementFrame(states[i].soles[placed[0]]).inverse();
         for (std::size_t k = start; k <= i; ++k) {
-          ExperienceNode n = nodes[k];
+          ExperienceNode n = states[k].node;
           n.pose.root = to_frame * n.pose.root;
           if (k == start) n.duration = 0.0;
           c.nodes.push_back(n);
         }
         std::ostringstream where;
-        where << source << ", segments[" << s << "].waypoints " << first_waypoint[start] << "-"
-              << first_waypoint[i];
+        where << source << ", segments[" << s << "].waypoints " << states[start].waypoint << "-"
+              << states[i].waypoint;
         c.source = where.str();
         chunks_.push_back(std::move(c));
         ++added;
