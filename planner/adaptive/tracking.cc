@@ -36,16 +36,6 @@ const char* ToString(TrackingStatus status) {
 
 namespace {
 
-Isometry3d SolePose(const FootPose& f) { return PoseFromRpy(Vector3d(f.x, f.y, f.z), 0, 0, f.yaw); }
-
-LimbContacts Shared(const LimbContacts& a, const LimbContacts& b) {
-  LimbContacts c;
-  for (int l = 0; l < kNumLimbs; ++l) {
-    c.sole[l] = a.sole[l] && b.sole[l];
-    c.hook[l] = a.hook[l] && b.hook[l];
-  }
-  return c;
-}
 
 // The kneel and stand-up parameters to try, nominal first, then ever further from it.
 std::vector<KneelParameters> KneelCandidates() {
@@ -263,7 +253,7 @@ class Tracker {
     LimbContacts before_contacts = start_contacts;
     for (std::size_t k = 0; k < m.poses.size(); ++k) {
       ValidityReport r = validity_.Check(m.poses[k], m.contacts[k]);
-      if (r.ok) r = validity_.CheckMotion(before, m.poses[k], Shared(before_contacts, m.contacts[k]));
+      if (r.ok) r = validity_.CheckMotion(before, m.poses[k], LimbContacts::Shared(before_contacts, m.contacts[k]));
       if (!r.ok) {
         r.message = "waypoint " + std::to_string(k) + ": " + r.message;
         return r;

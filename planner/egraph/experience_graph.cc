@@ -32,11 +32,6 @@ constexpr double kSameAngle = 2.5 * M_PI / 180.0;
 // m: a free sole this close to a node's is there (as the representation's targets).
 constexpr double kAtNode = 0.005;
 
-bool InContact(const LimbContacts& c, int l) { return c.sole[l] || c.hook[l]; }
-bool SameContacts(const LimbContacts& a, const LimbContacts& b) {
-  return a.sole == b.sole && a.hook == b.hook;
-}
-
 LimbContacts InferContacts(const std::array<Isometry3d, kNumLimbs>& soles,
                            const WorldModel& world) {
   LimbContacts c;
@@ -49,7 +44,7 @@ LimbContacts InferContacts(const std::array<Isometry3d, kNumLimbs>& soles,
 }
 
 bool SameState(const ExperienceNode& a, const ExperienceNode& b) {
-  if (!SameContacts(a.contacts, b.contacts)) return false;
+  if (a.contacts != b.contacts) return false;
   if ((a.pose.root.translation() - b.pose.root.translation()).norm() > kSamePosition) return false;
   if (Eigen::AngleAxisd(a.pose.root.linear().transpose() * b.pose.root.linear()).angle() >
       kSameAngle) {
@@ -144,7 +139,7 @@ std::vector<DemonstratedState> Collapse(const std::vector<FullBodyWaypoint>& way
 std::vector<int> Placed(const LimbContacts& before, const LimbContacts& now) {
   std::vector<int> placed;
   for (int l = 0; l < kNumLimbs; ++l) {
-    if (InContact(now, l) && !InContact(before, l)) placed.push_back(l);
+    if (now.InContact(l) && !before.InContact(l)) placed.push_back(l);
   }
   return placed;
 }
@@ -256,8 +251,8 @@ ExperienceGraph ExperienceGraph::FromJson(const json& j, const std::string& sour
       if (n.duration < 0.0) Bad(source, nat + "duration", "negative");
       c.nodes.push_back(n);
     }
-    if (!InContact(c.nodes.back().contacts, LimbIndex(c.placed)) ||
-        InContact(c.nodes[c.nodes.size() - 2].contacts, LimbIndex(c.placed))) {
+    if (!c.nodes.back().contacts.InContact(LimbIndex(c.placed)) ||
+        c.nodes[c.nodes.size() - 2].contacts.InContact(LimbIndex(c.placed))) {
       Bad(source, at + "placed", "the limb is not placed by the chunk's last node");
     }
     g.chunks_.push_back(std::move(c));
@@ -290,8 +285,8 @@ PlacedExperience::PlacedExperience(const ExperienceGraph& graph, FullBodyReprese
   // Whether the node holds every loaded limb but `placed` where the start does.
   auto on_footholds = [&](const Node& n, Limb placed) {
     for (int l = 0; l < kNumLimbs; ++l) {
-      if (l == LimbIndex(placed) || !InContact(n.state.contacts, l)) continue;
-      if (!InContact(start.contacts, l)) return false;
+      if (l == LimbIndex(placed) || !n.state.contacts.InContact(l)) continue;
+      if (!start.contacts.InContact(l)) return false;
       if ((n.soles[l] - footholds.soles[l]).norm() > options_.foothold_tolerance) return false;
     }
     return true;
@@ -337,7 +332,7 @@ PlacedExperience::From PlacedExperience::FromState(const FullBodyState& s) {
   const auto soles = rep_.body().Soles(s.pose.root, s.pose.q);
   for (int l = 0; l < kNumLimbs; ++l) {
     f.soles[l] = soles[l].translation();
-    if (InContact(s.contacts, l)) f.lift_shortfall[l] = rep_.LiftShortfall(s, l);
+    if (s.contacts.InContact(l)) f.lift_shortfall[l] = rep_.LiftShortfall(s, l);
   }
   f.contacts = s.contacts;
   f.root = s.pose.root;
@@ -350,7 +345,7 @@ double PlacedExperience::Estimate(const From& a, const Node& b) const {
   const FullBodyOptions& o = rep_.options();
   double t = 0.0;
   for (int l = 0; l < kNumLimbs; ++l) {
-    const bool a_in = InContact(a.contacts, l), b_in = InContact(b.state.contacts, l);
+    const bool a_in = a.contacts.InContact(l), b_in = b.state.contacts.InContact(l);
     const double off = (a.soles[l] - b.soles[l]).norm();
     if (a_in && b_in && off <= options_.foothold_tolerance) continue;  // held where it is
     if (!a_in && !b_in && off <= kAtNode) continue;

@@ -6,10 +6,6 @@
 namespace hmp::planner {
 namespace {
 
-bool SameContacts(const LimbContacts& a, const LimbContacts& b) {
-  return a.sole == b.sole && a.hook == b.hook;
-}
-
 std::string NodeName(const PlacedExperience::Node& n) {
   return "chunk " + std::to_string(n.chunk) + " node " + std::to_string(n.index);
 }
@@ -52,10 +48,10 @@ void SnapMotions::Along(const FullBodyState& s, int node, std::vector<FullBodyMo
   // The shortcut: on to the last node before the contacts change.
   int last = next;
   while (last + 1 < static_cast<int>(nodes.size()) && nodes[last + 1].linked &&
-         SameContacts(nodes[last + 1].state.contacts, s.contacts)) {
+         nodes[last + 1].state.contacts == s.contacts) {
     ++last;
   }
-  if (last <= next || !SameContacts(nodes[next].state.contacts, s.contacts)) return;
+  if (last <= next || nodes[next].state.contacts != s.contacts) return;
   std::vector<BodyPose> via;
   std::vector<double> durations;
   for (int k = next; k < last; ++k) {
@@ -77,7 +73,7 @@ void SnapMotions::Snaps(const FullBodyState& s, int on, std::vector<FullBodyMove
   const double eps = placed_.options().epsilon;
   std::vector<std::pair<double, int>> candidates;
   for (int i = 0; i < static_cast<int>(nodes.size()); ++i) {
-    if (i == on || !SameContacts(nodes[i].state.contacts, s.contacts)) continue;
+    if (i == on || nodes[i].state.contacts != s.contacts) continue;
     const double reach =
         (nodes[i].state.pose.root.translation() - s.pose.root.translation()).norm();
     if (reach > placed_.options().snap_reach) continue;

@@ -11,8 +11,6 @@ std::int32_t Bin(double value, double step) {
   return static_cast<std::int32_t>(std::lround(value / step));
 }
 
-bool InContact(const LimbContacts& c, int l) { return c.sole[l] || c.hook[l]; }
-
 // m: a sole this close to its target is on it (and this close to the vertical above it, over it).
 constexpr double kAtTarget = 0.005;
 
@@ -105,12 +103,7 @@ bool FullBodyRepresentation::HoldContacts(const FullBodyState& from, FullBodySta
 }
 
 bool FullBodyRepresentation::HoldShared(const FullBodyState& from, FullBodyState* to) const {
-  LimbContacts shared;
-  for (int l = 0; l < kNumLimbs; ++l) {
-    shared.sole[l] = from.contacts.sole[l] && to->contacts.sole[l];
-    shared.hook[l] = from.contacts.hook[l] && to->contacts.hook[l];
-  }
-  return Hold(from, shared, to);
+  return Hold(from, LimbContacts::Shared(from.contacts, to->contacts), to);
 }
 
 bool FullBodyRepresentation::Hold(const FullBodyState& from, const LimbContacts& held,
@@ -118,7 +111,7 @@ bool FullBodyRepresentation::Hold(const FullBodyState& from, const LimbContacts&
   KinematicsData& fk = fk_;
   ForwardKinematics(robot_, from.pose.root, from.pose.q, &fk);
   for (int l = 0; l < kNumLimbs; ++l) {
-    if (!InContact(held, l)) continue;
+    if (!held.InContact(l)) continue;
     const Limb limb = static_cast<Limb>(l);
     const bool hook = held.hook[l];
     const Eigen::Isometry3d pose = hook ? fk.HookPose(limb) : fk.SolePose(limb);
@@ -178,11 +171,7 @@ bool FullBodyRepresentation::Offer(const FullBodyState& from, FullBodyState to,
                                    std::vector<BodyPose> via) {
   // The move holds the contacts both ends share (a limb being loaded or released is free on the
   // way).
-  LimbContacts along;
-  for (int l = 0; l < kNumLimbs; ++l) {
-    along.sole[l] = from.contacts.sole[l] && to.contacts.sole[l];
-    along.hook[l] = from.contacts.hook[l] && to.contacts.hook[l];
-  }
+  const LimbContacts along = LimbContacts::Shared(from.contacts, to.contacts);
   ValidityReport v = Check(to);
   const BodyPose* before = &from.pose;
   for (std::size_t k = 0; v.ok && k <= via.size(); ++k) {
@@ -202,7 +191,7 @@ bool FullBodyRepresentation::Offer(const FullBodyState& from, FullBodyState to,
 void FullBodyRepresentation::JointMoves(const FullBodyState& s, std::vector<FullBodyMove>* out,
                                         std::vector<std::string>* why) {
   for (int l = 0; l < kNumLimbs; ++l) {
-    if (InContact(s.contacts, l)) continue;
+    if (s.contacts.InContact(l)) continue;
     for (int j = 0; j < kJointsPerLimb; ++j) {
       const int index = l * kJointsPerLimb + j;
       for (const double sign : {1.0, -1.0}) {
@@ -224,7 +213,7 @@ void FullBodyRepresentation::JointMoves(const FullBodyState& s, std::vector<Full
 void FullBodyRepresentation::EffectorMoves(const FullBodyState& s, std::vector<FullBodyMove>* out,
                                            std::vector<std::string>* why) {
   for (int l = 0; l < kNumLimbs; ++l) {
-    if (InContact(s.contacts, l)) continue;
+    if (s.contacts.InContact(l)) continue;
     const Limb limb = static_cast<Limb>(l);
     const Eigen::Isometry3d sole = SoleOf(s, limb);
     for (int axis = 0; axis < 3; ++axis) {
@@ -305,7 +294,7 @@ void FullBodyRepresentation::ArmPostureMoves(const FullBodyState& s,
                                              std::vector<std::string>* why) {
   for (Limb arm : {Limb::kLeftArm, Limb::kRightArm}) {
     const int l = LimbIndex(arm);
-    if (InContact(s.contacts, l)) continue;
+    if (s.contacts.InContact(l)) continue;
     const std::string name = kLimbNames[l];
     const LimbJoints now = LimbSegment(s.pose.q, arm);
     // Hanging as standing (the stand keyframe).
@@ -337,7 +326,7 @@ void FullBodyRepresentation::AdaptiveMoves(const FullBodyState& s, std::vector<F
     const std::string name = kLimbNames[l];
     const Eigen::Isometry3d sole = SoleOf(s, t.limb);
     const double off = (sole.translation() - t.sole.translation()).norm();
-    if (InContact(s.contacts, l)) {
+    if (s.contacts.InContact(l)) {
       if (off <= kAtTarget) continue;  // already there
       BalanceOver(s, l, out, why);
       // Released and lifted straight up off its face.
@@ -435,7 +424,7 @@ void FullBodyRepresentation::BalanceOver(const FullBodyState& s, int limb,
   for (int l = 0; l < kNumLimbs; ++l) {
     if (others.sole[l]) middle += fk_.SolePose(static_cast<Limb>(l)).translation().head<2>();
     if (others.hook[l]) middle += fk_.HookPose(static_cast<Limb>(l)).translation().head<2>();
-    n += InContact(others, l);
+    n += others.InContact(l);
   }
   const std::string label = std::string(kLimbNames[limb]) + ": the body over the other supports";
   if (n == 0) return;
@@ -461,7 +450,7 @@ void FullBodyRepresentation::BalanceTo(const FullBodyState& s, const Eigen::Vect
   // legs reach only so), else two: the first that is valid.
   std::vector<Limb> free_arms;
   for (Limb arm : {Limb::kLeftArm, Limb::kRightArm}) {
-    if (!InContact(s.contacts, LimbIndex(arm))) free_arms.push_back(arm);
+    if (!s.contacts.InContact(LimbIndex(arm))) free_arms.push_back(arm);
   }
   std::string first_problem;
   for (const bool carry_arms : {false, true}) {
@@ -527,9 +516,9 @@ double FullBodyRepresentation::Heuristic(const FullBodyState& s) {
     const int l = LimbIndex(t.limb);
     const Eigen::Isometry3d sole = SoleOf(s, t.limb);
     const double off = (sole.translation() - t.sole.translation()).norm();
-    if (InContact(s.contacts, l) && off <= kAtTarget) continue;
+    if (s.contacts.InContact(l) && off <= kAtTarget) continue;
     h += off / options_.effector_speed + options_.contact_time;
-    if (!InContact(s.contacts, l)) continue;
+    if (!s.contacts.InContact(l)) continue;
     h += options_.contact_time + LiftShortfall(s, l) / options_.root_speed;
   }
   return h;

@@ -68,11 +68,7 @@ BodyMotion FullBodySearchResult::Motion() const {
     auto leg = [&](std::size_t k) {
       return std::max(kMinDuration, known ? move.durations[k] : move.cost / (move.via.size() + 1));
     };
-    LimbContacts along;
-    for (int l = 0; l < kNumLimbs; ++l) {
-      along.sole[l] = states[i - 1].contacts.sole[l] && states[i].contacts.sole[l];
-      along.hook[l] = states[i - 1].contacts.hook[l] && states[i].contacts.hook[l];
-    }
+    const LimbContacts along = LimbContacts::Shared(states[i - 1].contacts, states[i].contacts);
     for (std::size_t k = 0; k < move.via.size(); ++k) m.Add(move.via[k], along, leg(k));
     m.Add(states[i].pose, states[i].contacts, leg(move.via.size()));
   }

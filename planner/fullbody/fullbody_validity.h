@@ -28,6 +28,18 @@ struct LimbContacts {
     c.sole[stance_leg] = true;
     return c;
   }
+  bool InContact(int limb) const { return sole[limb] || hook[limb]; }
+  bool operator==(const LimbContacts& o) const { return sole == o.sole && hook == o.hook; }
+  bool operator!=(const LimbContacts& o) const { return !(*this == o); }
+  // The contacts a and b have in common: what a move from one to the other holds on the way.
+  static LimbContacts Shared(const LimbContacts& a, const LimbContacts& b) {
+    LimbContacts c;
+    for (int l = 0; l < kNumLimbs; ++l) {
+      c.sole[l] = a.sole[l] && b.sole[l];
+      c.hook[l] = a.hook[l] && b.hook[l];
+    }
+    return c;
+  }
 };
 
 struct ValidityOptions {

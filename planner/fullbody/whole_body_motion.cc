@@ -44,6 +44,10 @@ Isometry3d ToIsometry(const RootPose& p) {
   return PoseFromRpy(p.Position(), p.roll, p.pitch, p.yaw);
 }
 
+Isometry3d SolePose(const FootPose& f) {
+  return PoseFromRpy(Vector3d(f.x, f.y, f.z), 0, 0, f.yaw);
+}
+
 double HeadingOf(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
 
 FullBodyWaypoint MakeWaypoint(const Isometry3d& root, const JointVector& q,

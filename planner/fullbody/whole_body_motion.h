@@ -25,6 +25,8 @@ namespace hmp::planner {
 // R = Rz(yaw) Ry(pitch) Rx(roll), as RootPose.
 Eigen::Isometry3d PoseFromRpy(const Eigen::Vector3d& p, double roll, double pitch, double yaw);
 RootPose ToRootPose(const Eigen::Isometry3d& pose);
+// A footstep's sole frame: at the foot's position, turned by its heading, flat.
+Eigen::Isometry3d SolePose(const FootPose& foot);
 Eigen::Isometry3d ToIsometry(const RootPose& pose);
 // Heading about world z of a frame's x axis (soles) projected on the ground.
 double HeadingOf(const Eigen::Matrix3d& rotation);

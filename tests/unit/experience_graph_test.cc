@@ -59,14 +59,10 @@ ExperienceGraph Demonstrated(const StairQuery& q) {
   return g;
 }
 
-Eigen::Isometry3d SoleAt(const FootPose& f) {
-  return PoseFromRpy({f.x, f.y, f.z}, 0.0, 0.0, f.yaw);
-}
-
 // Standing at the query's first stance, as tracking starts its searches.
 FullBodyState StandingAt(FullBodyRepresentation& rep, const StairQuery& q) {
   const FootstepWaypoint& w = q.phase1.segments[0].As<FootstepWaypoint>()[0];
-  const auto stand = StandPostureAt(rep.body(), SoleAt(w.left), SoleAt(w.right));
+  const auto stand = StandPostureAt(rep.body(), SolePose(w.left), SolePose(w.right));
   EXPECT_TRUE(stand.has_value());
   return {*stand, LimbContacts::Feet()};
 }
@@ -163,7 +159,7 @@ TEST(ExperienceGraph, NoNodeOnTheQuerysFootholdsLeavesThePlainSearch) {
   start.left.x = start.right.x = 0.0;
   const auto& right_up = back.phase1.segments[1].As<FootstepWaypoint>()[0];
   FullBodyRepresentation rep(Robot(), back.world);
-  rep.SetTargets({{Limb::kRightLeg, SoleAt(right_up.right)}});
+  rep.SetTargets({{Limb::kRightLeg, SolePose(right_up.right)}});
   const FullBodyState standing = StandingAt(rep, back);
   FullBodySearchOptions plain_options;
   plain_options.budget = {std::int64_t{300}, 1e6, nullptr};
@@ -188,7 +184,7 @@ TEST(ExperienceGraph, NodesBlockedInTheQueryWorldAreDroppedAndTheSearchGoesRound
   const auto experience = std::make_shared<const ExperienceGraph>(Demonstrated(here));
   // The placed right sole, as the search's target.
   const auto& right_up = here.phase1.segments[1].As<FootstepWaypoint>()[0].right;
-  SoleTarget target{Limb::kRightLeg, SoleAt(right_up)};
+  SoleTarget target{Limb::kRightLeg, SolePose(right_up)};
   // The demonstration's right swing, placed on that target.
   FullBodyRepresentation free_rep(Robot(), here.world);
   free_rep.SetTargets({target});
