@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -13,10 +12,6 @@ namespace {
 
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
-using nlohmann::json;
-
-constexpr const char* kFormatName = "hmp.experience_graph";
-constexpr int kFormatVersion = 1;
 
 // A sole bears load where it rests flat on a support face: this close above it (m), its normal
 // this close to vertical (cos 10 degrees). The tracked and fixture motions put soles exactly on
@@ -51,47 +46,6 @@ bool SameState(const ExperienceNode& a, const ExperienceNode& b) {
     return false;
   }
   return (a.pose.q - b.pose.q).cwiseAbs().maxCoeff() <= kSameAngle;
-}
-
-// JSON field access with the field's path in every error.
-[[noreturn]] void Bad(const std::string& source, const std::string& field, const std::string& why) {
-  throw ExperienceGraphError(source + ": " + field + ": " + why);
-}
-const json& Field(const json& j, const char* key, const std::string& source,
-                  const std::string& at) {
-  if (!j.is_object() || !j.contains(key)) Bad(source, at + key, "missing required field");
-  return j.at(key);
-}
-double Number(const json& j, const std::string& source, const std::string& field) {
-  if (!j.is_number()) Bad(source, field, "not a number");
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) Bad(source, field, "not a finite number");
-  return v;
-}
-int LimbNamed(const json& j, const std::string& source, const std::string& field) {
-  if (j.is_string()) {
-    for (int l = 0; l < kNumLimbs; ++l) {
-      if (j.get<std::string>() == kLimbNames[l]) return l;
-    }
-  }
-  Bad(source, field, "not a limb name (left_leg, right_leg, left_arm, right_arm)");
-}
-
-json LimbList(const std::array<bool, kNumLimbs>& on) {
-  json list = json::array();
-  for (int l = 0; l < kNumLimbs; ++l) {
-    if (on[l]) list.push_back(kLimbNames[l]);
-  }
-  return list;
-}
-std::array<bool, kNumLimbs> LimbsFrom(const json& j, const std::string& source,
-                                      const std::string& field) {
-  if (!j.is_array()) Bad(source, field, "not a list of limb names");
-  std::array<bool, kNumLimbs> on{};
-  for (std::size_t i = 0; i < j.size(); ++i) {
-    on[LimbNamed(j[i], source, field + "[" + std::to_string(i) + "]")] = true;
-  }
-  return on;
 }
 
 }  // namespace
@@ -186,96 +140,6 @@ int ExperienceGraph::NumNodes() const {
   int n = 0;
   for (const ExperienceChunk& c : chunks_) n += static_cast<int>(c.nodes.size());
   return n;
-}
-
-json ExperienceGraph::ToJson() const {
-  json chunks = json::array();
-  for (const ExperienceChunk& c : chunks_) {
-    json nodes = json::array();
-    for (const ExperienceNode& n : c.nodes) {
-      const RootPose r = ToRootPose(n.pose.root);
-      json joints = json::array();
-      for (int i = 0; i < kNumLimbJoints; ++i) joints.push_back(n.pose.q[i]);
-      nodes.push_back({{"root", {r.x, r.y, r.z, r.roll, r.pitch, r.yaw}},
-                       {"joints", joints},
-                       {"soles", LimbList(n.contacts.sole)},
-                       {"hooks", LimbList(n.contacts.hook)},
-                       {"duration", n.duration}});
-    }
-    chunks.push_back(
-        {{"placed", kLimbNames[LimbIndex(c.placed)]}, {"source", c.source}, {"nodes", nodes}});
-  }
-  return {{"format", kFormatName}, {"version", kFormatVersion}, {"chunks", chunks}};
-}
-
-ExperienceGraph ExperienceGraph::FromJson(const json& j, const std::string& source) {
-  const json& format = Field(j, "format", source, "");
-  if (format != kFormatName) Bad(source, "format", std::string("not \"") + kFormatName + "\"");
-  if (Field(j, "version", source, "") != kFormatVersion) {
-    Bad(source, "version", "not " + std::to_string(kFormatVersion));
-  }
-  const json& chunks = Field(j, "chunks", source, "");
-  if (!chunks.is_array()) Bad(source, "chunks", "not a list");
-  ExperienceGraph g;
-  const JointVector head = StandKeyframe().q;
-  for (std::size_t ci = 0; ci < chunks.size(); ++ci) {
-    const std::string at = "chunks[" + std::to_string(ci) + "].";
-    ExperienceChunk c;
-    c.placed = static_cast<Limb>(
-        LimbNamed(Field(chunks[ci], "placed", source, at), source, at + "placed"));
-    if (chunks[ci].contains("source") && chunks[ci]["source"].is_string()) {
-      c.source = chunks[ci]["source"].get<std::string>();
-    }
-    const json& nodes = Field(chunks[ci], "nodes", source, at);
-    if (!nodes.is_array() || nodes.size() < 2) Bad(source, at + "nodes", "not a list of 2 or more");
-    for (std::size_t ni = 0; ni < nodes.size(); ++ni) {
-      const std::string nat = at + "nodes[" + std::to_string(ni) + "].";
-      ExperienceNode n;
-      const json& root = Field(nodes[ni], "root", source, nat);
-      if (!root.is_array() || root.size() != 6) Bad(source, nat + "root", "not 6 numbers");
-      double r[6];
-      for (int k = 0; k < 6; ++k)
-        r[k] = Number(root[k], source, nat + "root[" + std::to_string(k) + "]");
-      n.pose.root = PoseFromRpy(Vector3d(r[0], r[1], r[2]), r[3], r[4], r[5]);
-      const json& joints = Field(nodes[ni], "joints", source, nat);
-      if (!joints.is_array() || joints.size() != kNumLimbJoints) {
-        Bad(source, nat + "joints", "not " + std::to_string(kNumLimbJoints) + " numbers");
-      }
-      n.pose.q = head;
-      for (int k = 0; k < kNumLimbJoints; ++k) {
-        n.pose.q[k] = Number(joints[k], source, nat + "joints[" + std::to_string(k) + "]");
-      }
-      n.contacts.sole = LimbsFrom(Field(nodes[ni], "soles", source, nat), source, nat + "soles");
-      n.contacts.hook = LimbsFrom(Field(nodes[ni], "hooks", source, nat), source, nat + "hooks");
-      n.duration = Number(Field(nodes[ni], "duration", source, nat), source, nat + "duration");
-      if (n.duration < 0.0) Bad(source, nat + "duration", "negative");
-      c.nodes.push_back(n);
-    }
-    if (!c.nodes.back().contacts.InContact(LimbIndex(c.placed)) ||
-        c.nodes[c.nodes.size() - 2].contacts.InContact(LimbIndex(c.placed))) {
-      Bad(source, at + "placed", "the limb is not placed by the chunk's last node");
-    }
-    g.chunks_.push_back(std::move(c));
-  }
-  return g;
-}
-
-ExperienceGraph ExperienceGraph::Load(const std::string& filename) {
-  std::ifstream in(filename);
-  if (!in) throw ExperienceGraphError(filename + ": cannot open");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw ExperienceGraphError(filename + ": not JSON: " + e.what());
-  }
-  return FromJson(j, filename);
-}
-
-void ExperienceGraph::Save(const std::string& filename) const {
-  std::ofstream out(filename);
-  if (!out) throw ExperienceGraphError(filename + ": cannot write");
-  out << ToJson().dump(1) << "\n";
 }
 
 PlacedExperience::PlacedExperience(const ExperienceGraph& graph, FullBodyRepresentation& rep,

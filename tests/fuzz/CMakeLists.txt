@@ -16,3 +16,6 @@ hmp_fuzz_target(starts_yaml SOURCES ${P}/sim/plan_starts.cc DEPS hmp_mujoco yaml
 hmp_fuzz_target(world_loader
   SOURCES ${P}/sim/world_loader.cc ${P}/sim/mujoco_model.cc ${P}/planner/world/world_model.cc
   DEPS hmp_mujoco Eigen3::Eigen spdlog::spdlog)
+hmp_fuzz_target(experience_graph
+  SOURCES ${P}/planner/egraph/experience_graph_json.cc ${P}/planner/fullbody/whole_body_motion.cc
+  DEPS hmp_kinematics nlohmann_json::nlohmann_json)

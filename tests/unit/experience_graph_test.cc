@@ -124,6 +124,27 @@ TEST(ExperienceGraph, RoundTripsThroughJsonAndNamesTheBadField) {
   bad = g.ToJson();
   bad["chunks"][0]["placed"] = "tail";
   EXPECT_THROW(ExperienceGraph::FromJson(bad), ExperienceGraphError);
+  // Finite but not sensible: each refused, naming the field and the accepted range.
+  const auto refused = [&](nlohmann::json value, const char* field, const std::string& range) {
+    nlohmann::json j = g.ToJson();
+    j["chunks"][0]["nodes"][1][field] = value;
+    try {
+      ExperienceGraph::FromJson(j, "e.json");
+      ADD_FAILURE() << field << " = " << value.dump() << " was accepted";
+    } catch (const ExperienceGraphError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("chunks[0].nodes[1].") + field),
+                std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(range), std::string::npos) << e.what();
+    }
+  };
+  nlohmann::json far = g.ToJson()["chunks"][0]["nodes"][1]["root"];
+  far[0] = 1e300;
+  refused(far, "root", "[-10, 10]");
+  nlohmann::json spun = g.ToJson()["chunks"][0]["nodes"][1]["joints"];
+  spun[3] = -40.0;
+  refused(spun, "joints", "[-6.28319, 6.28319]");
+  refused(-0.5, "duration", "[0, 60]");
+  refused(1e9, "duration", "[0, 60]");
 }
 
 // The steps demonstrated at the origin heading +x, reused on a tread 2 m away approached heading
