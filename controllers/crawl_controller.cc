@@ -156,6 +156,7 @@ ControllerResult CrawlController::Accept(const planner::Segment& segment, const 
   pending_yaw_ = start.yaw;
   com_desired_ = start.com;
   com_integral_.setZero();
+  heading_integral_ = 0.0;
   swing_ = -1;
   phase_ = Phase::kStart;  // the first tick begins the first creep cycle
   clock_ = {};
@@ -337,9 +338,13 @@ JointVector CrawlController::ComputeCommand(const RobotState& s, const Eigen::Ma
   // Tilt feedback: counter-rotate the commanded body by the measured tilt.
   const double counter = std::clamp(config_.tilt_kp * tilt.angle(), -config_.max_tilt_correction,
                                     config_.max_tilt_correction);
+  // Heading feedback (PI) on the commanded body's turn.
+  const double turn = gait::ClampedPi<double>(WrapAngle(yaw - CrawlHeading(measured)), 0.0,
+                                              config_.heading_kp, config_.heading_ki, dt,
+                                              config_.max_heading_correction, &heading_integral_);
   Eigen::Isometry3d torso = Eigen::Isometry3d::Identity();
   torso.linear() =
-      Eigen::AngleAxisd(-counter, tilt.axis()).toRotationMatrix() * CrawlOrientation(yaw);
+      Eigen::AngleAxisd(-counter, tilt.axis()).toRotationMatrix() * CrawlOrientation(yaw + turn);
   torso.translation() = com_desired_ + correction + Rz(yaw) * torso_offset_;
   const Eigen::Isometry3d torso_inv = torso.inverse();
 

@@ -19,11 +19,12 @@
 // 3 cm past the toe and stay clear with the soles flat); the tests check that from physics.
 //
 // Closed loop every tick on the measured state: PI on the measured COM (URDF FK of the measured
-// torso pose and joints) in x, y and z moves the commanded body; the measured body tilt against
-// the crawl orientation rotates the commanded body the other way (the limbs push it back); the
-// planned weight share of each supporting limb gives a servo-sag feedforward (tau/kp); a
-// swinging sole is oriented from the measured torso so that it lands flat (its hook has 7 mm of
-// clearance below a flat sole). Limb joints: analytic per-limb IK of planner/kinematics.
+// torso pose and joints) in x, y and z moves the commanded body, PI on the measured heading turns
+// it; a landed sole is re-anchored where it really is; a swinging sole is oriented from the
+// measured torso so that it lands flat (its hook has 7 mm of clearance below a flat sole). Off by
+// default, as options (CrawlConfig): a counter-rotation of the commanded body by the measured
+// tilt and a servo-sag feedforward (tau/kp) from each supporting limb's planned weight share,
+// both of which made the supports slide. Limb joints: analytic per-limb IK of planner/kinematics.
 //
 // Construct with CrawlController(CrawlConfig, const planner::RobotModel&); the model must outlive
 // the controller.
@@ -50,13 +51,24 @@ struct CrawlConfig {
   double final_hold_time = 1.0;         // s, settle before judging success
   double max_cycle_translation = 0.10;  // m per creep cycle
   double max_cycle_yaw = 0.3927;        // rad per creep cycle (22.5 deg)
-  // Balance feedback.
+  // Feedback on what the path plans, the COM (PI) and the heading (PI); none on the body's tilt
+  // and no sag feedforward by default. The tilt counter-rotation and the feedforward move the
+  // commanded limbs off where they hold the body (by the tilt, by the planned weight shares,
+  // which are not the real ones), and with four soles on the ground as a closed chain the
+  // difference is taken up by the soles, which slid: crawl_2m, 10 seeds, the worst limb slid
+  // 0.52 m over the 2 m with both and no heading feedback, 0.2 m now (README, "Supports that
+  // slide"). Without heading feedback the turns the supports slip through are lost: the planned
+  // facility crawl ended 0.11 rad short of its heading (its stand-up then missed).
   double com_kp = 0.3;
   double com_ki = 1.0;                // 1/s
   double max_com_correction = 0.05;   // m
-  double tilt_kp = 0.8;               // rad of commanded body counter-rotation per rad of tilt
+  double tilt_kp = 0.0;               // rad of commanded body counter-rotation per rad of tilt
   double max_tilt_correction = 0.15;  // rad
-  bool sag_feedforward = true;
+  // PI on the measured heading against the planned one, turning the commanded body.
+  double heading_kp = 0.5;                // rad/rad
+  double heading_ki = 0.5;                // 1/s
+  double max_heading_correction = 0.15;  // rad
+  bool sag_feedforward = false;
   std::array<double, 7> servo_kp = kModelServoKp;  // N m/rad; a file sets servo.kp
   double max_feedforward = 0.25;                                               // rad
   // Reachability (Accept/Append refuse with waypoint_unreachable beyond these).
@@ -143,6 +155,7 @@ class CrawlController : public SegmentController {
 
   Eigen::Vector3d com_desired_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d com_integral_ = Eigen::Vector3d::Zero();
+  double heading_integral_ = 0.0;
   Eigen::Vector3d com_measured_ = Eigen::Vector3d::Zero();
   std::array<Eigen::Vector3d, kNumLimbs> sole_measured_;
 };

@@ -1,5 +1,7 @@
 #include "controllers/walking_controller.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -498,6 +500,20 @@ ControllerResult WalkingController::Tick(RobotInterface& robot) {
   AdvancePhases(s.time);
   const JointVector command = ComputeCommand(s, dt);
   robot.CommandJointPositions(command);
+  if (spdlog::should_log(spdlog::level::debug) &&
+      std::fmod(s.time, 0.25) < robot.ControlPeriod()) {  // what a fall is read from
+    const Eigen::Vector3d up = s.torso_orientation * Eigen::Vector3d::UnitZ();
+    spdlog::debug(
+        "walking t={:.2f} phase {} swing {} waypoints left {} corrections {} com ({:.3f} {:.3f}) "
+        "desired ({:.3f} {:.3f}) torso up ({:.3f} {:.3f} {:.3f}) soles ({:.3f} {:.3f} {:.3f}) "
+        "({:.3f} {:.3f} {:.3f}) contacts {} {}",
+        s.time, static_cast<int>(phase_), swing_, queue_.size(), final_corrections_,
+        com_measured_.x(), com_measured_.y(), com_desired_.x(), com_desired_.y(), up.x(), up.y(),
+        up.z(), sole_measured_[0].translation().x(), sole_measured_[0].translation().y(),
+        sole_measured_[0].translation().z(), sole_measured_[1].translation().x(),
+        sole_measured_[1].translation().y(), sole_measured_[1].translation().z(),
+        s.contacts[0].in_contact, s.contacts[1].in_contact);
+  }
 
   if (phase_ == Phase::kFinalHold || phase_ == Phase::kDone) {
     const ControllerResult judged = gait::JudgeFinalHold(

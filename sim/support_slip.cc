@@ -7,7 +7,7 @@ namespace hmp::sim {
 using planner::Representation;
 
 nlohmann::json SupportSlide::ToJson() const {
-  nlohmann::json j = {{"distance", distance}, {"stances", stances}};
+  nlohmann::json j = {{"distance", distance}, {"stances", stances}, {"total", total}};
   if (time >= 0) {
     j["time"] = time;
     j["mode"] = planner::ToString(mode);
@@ -50,8 +50,13 @@ void SupportSlipMonitor::Sample(const Simulation& sim, Representation mode,
   for (int l = 0; l < kNumLimbs; ++l) {
     const double* p = sim.data()->site_xpos + 3 * sim.robot().sole_site[l];
     const Eigen::Vector2d sole(p[0], p[1]);
-    if (latched[l]) {
+    const auto end_stance = [&] {
       loaded_[l] = false;
+      ended_total_[l] += slide_[l];
+      slide_[l] = 0.0;
+    };
+    if (latched[l]) {
+      if (loaded_[l]) end_stance();
       continue;
     }
     if (!loaded_[l]) {
@@ -63,13 +68,15 @@ void SupportSlipMonitor::Sample(const Simulation& sim, Representation mode,
     } else if (load[l] < release_threshold_) {
       // Not measured while it carries nothing: a sole lifting into its swing moves freely.
       if (unloaded_since_[l] < 0) unloaded_since_[l] = sim.time();
-      if (sim.time() - unloaded_since_[l] >= release_time_) loaded_[l] = false;
+      if (sim.time() - unloaded_since_[l] >= release_time_) end_stance();
       continue;
     } else {
       unloaded_since_[l] = -1.0;
     }
     const double slid = (sole - anchor_[l]).norm();
     SupportSlide& s = result_.limbs[l];
+    slide_[l] = slid;
+    s.total = ended_total_[l] + slid;
     if (slid > s.distance || s.time < 0) {
       s.distance = std::max(s.distance, slid);
       s.time = sim.time();

@@ -25,6 +25,9 @@ struct SupportSlide {
   double time = -1.0;     // s, when that distance was reached; -1: the limb never carried load
   planner::Representation mode = planner::Representation::kBiped;
   int stances = 0;  // loaded periods of this limb over the run
+  // m, the slides of all its stances added (each stance's distance at its end): a gait that
+  // drags its supports a little every stance shows here, not in the largest.
+  double total = 0.0;
   nlohmann::json ToJson() const;
 };
 
@@ -59,6 +62,8 @@ class SupportSlipMonitor {
   std::array<bool, kNumLimbs> loaded_{};
   std::array<double, kNumLimbs> unloaded_since_{};  // s; while loaded_, when its load last dropped
   std::array<Eigen::Vector2d, kNumLimbs> anchor_{};
+  std::array<double, kNumLimbs> ended_total_{};  // m, the slides of the stances that ended
+  std::array<double, kNumLimbs> slide_{};        // m, the current stance's slide so far
   SupportSlip result_;
 };
 

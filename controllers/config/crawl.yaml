@@ -12,9 +12,14 @@ crawl:
   com_kp: 0.3
   com_ki: 1.0                 # 1/s
   max_com_correction: 0.05    # m
-  tilt_kp: 0.8
+  heading_kp: 0.5             # rad/rad, PI on the heading
+  heading_ki: 0.5             # 1/s
+  max_heading_correction: 0.15  # rad
+  # Off: the tilt counter-rotation and the sag feedforward made the closed chain of four soles
+  # slide (controllers/crawl_controller.h, CrawlConfig).
+  tilt_kp: 0.0
   max_tilt_correction: 0.15   # rad
-  sag_feedforward: true
+  sag_feedforward: false
   max_feedforward: 0.25
   max_translation: 0.15       # m between poses
   max_yaw: 0.87               # rad between poses (45 deg + margin)

@@ -125,9 +125,10 @@ TEST_P(CrawlTurnTest, HeadingIsNoTilt) {
   torso.pitch = r.final_torso_rpy.y();
   torso.yaw = r.final_torso_rpy.z();
   const Eigen::Vector3d forward = torso.Orientation() * Eigen::Vector3d::UnitZ();
-  // The crawl controller ends a half turn about 6 degrees short (its turn feedback, measured).
+  // Within 3 degrees of the turn (the crawl controller's heading feedback; without it a half
+  // turn ended 6 degrees short).
   EXPECT_NEAR(std::remainder(std::atan2(forward.y(), forward.x()) - GetParam(), 2 * kPi), 0.0,
-              0.15);
+              0.05);
 }
 
 INSTANTIATE_TEST_SUITE_P(QuarterAndHalfTurn, CrawlTurnTest, ::testing::Values(kPi / 2, kPi));

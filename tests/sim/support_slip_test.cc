@@ -53,6 +53,37 @@ TEST(SupportSlip, SolesDraggedOverASlipperyFloorAreMeasured) {
   }
   EXPECT_GT(s.max_by_mode[static_cast<int>(planner::Representation::kCrawl)], 0.5);
   EXPECT_EQ(s.ToJson()["max"].get<double>(), s.max_distance);
+  for (int l = 0; l < kNumLimbs; ++l) EXPECT_GE(s.limbs[l].total, s.limbs[l].distance);
+}
+
+// The total adds every stance's slide: the legs' stance is ended half-way by latching them for
+// a moment (a latched limb is not measured), and the second stance slides from where the legs
+// were then (the robot speeds up under the push: the second slides further). The largest is one
+// stance's; the total is both.
+TEST(SupportSlip, TheTotalAddsTheSlidesOfEveryStance) {
+  Simulation sim = Simulation::FromFile(test::SourcePath("worlds/flat.xml"));
+  sim.ResetToKeyframe("crawl");
+  mjModel* m = sim.mutable_model();
+  for (int g = 0; g < m->ngeom; ++g) m->geom_friction[3 * g] = 0.1;
+  SupportSlipMonitor monitor(sim);
+  double* wrench = sim.data()->xfrc_applied + 6 * sim.robot().root_body;
+  std::array<double, 2> start_x{};
+  for (int l = 0; l < 2; ++l) start_x[l] = sim.data()->site_xpos[3 * sim.robot().sole_site[l]];
+  const int steps = static_cast<int>(1.5 / m->opt.timestep);
+  for (int i = 0; i < steps; ++i) {
+    wrench[0] = 300.0;
+    EXPECT_TRUE(sim.Step().ok());
+    const bool break_stance = i == steps / 2;
+    monitor.Sample(sim, planner::Representation::kCrawl,
+                   {break_stance, break_stance, false, false});
+  }
+  const SupportSlip& s = monitor.result();
+  for (int l = 0; l < 2; ++l) {
+    const double travelled = sim.data()->site_xpos[3 * sim.robot().sole_site[l]] - start_x[l];
+    EXPECT_EQ(s.limbs[l].stances, 2) << kLimbNames[l];
+    EXPECT_GT(s.limbs[l].total, s.limbs[l].distance + 0.1) << kLimbNames[l];  // both stances
+    EXPECT_NEAR(s.limbs[l].total, travelled, 0.05) << kLimbNames[l];
+  }
 }
 
 // Latched limbs are the latch's to report (a hooked foot pivots about its rung): not measured.
