@@ -153,9 +153,21 @@ ControllerResult MetaController::Append(const Segment& segment) {
     reports_.back().waypoints += static_cast<int>(segment.size());
   } else {
     Enqueue(segment);
+    TellWhetherLast();
   }
   if (status_ != MetaStatus::kRunning) status_ = MetaStatus::kRunning;
   return ControllerResult::Running();
+}
+
+void MetaController::SetMoreComing(bool more_coming) {
+  if (more_coming == more_coming_) return;
+  more_coming_ = more_coming;
+  TellWhetherLast();
+}
+
+void MetaController::TellWhetherLast() {
+  if (!running_) return;
+  controllers_.at(running_representation_)->SetLastSegment(queue_.empty() && !more_coming_);
 }
 
 ControllerResult MetaController::AppendPath(const planner::HybridPath& path) {
@@ -202,6 +214,7 @@ ControllerResult MetaController::Tick(RobotInterface& robot) {
                          r.controller + ") refused: " + accepted.message;
       return Fail(std::move(accepted));
     }
+    TellWhetherLast();
   }
   SegmentController& controller = *controllers_.at(running_representation_);
   ControllerResult result = controller.Tick(robot);

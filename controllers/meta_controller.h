@@ -68,6 +68,10 @@ class MetaController {
   // nothing and does not stop the run. Refused when the run already failed.
   ControllerResult Append(const planner::Segment& segment);
   ControllerResult AppendPath(const planner::HybridPath& path);
+  // Whether an interleaved planner may still append (false by default: Start's path is all).
+  // The running controller hears whether its segment is the last (SegmentController::
+  // SetLastSegment).
+  void SetMoreComing(bool more_coming);
 
   // One control tick: dispatches the next segment when needed and ticks its controller.
   // Returns Running while segments remain, Succeeded when all are done, Failed at the first
@@ -87,6 +91,8 @@ class MetaController {
   ControllerResult CheckSegment(const planner::Segment& segment, const std::string& where) const;
   ControllerResult Fail(ControllerResult result);
   void Enqueue(const planner::Segment& segment);
+  // Tells the running controller whether its segment is the last one.
+  void TellWhetherLast();
 
   std::map<planner::Representation, std::shared_ptr<SegmentController>> controllers_;
   std::map<planner::Representation, SegmentValidator> validators_;
@@ -94,6 +100,7 @@ class MetaController {
   std::optional<planner::Segment> last_queued_;  // the last segment Start/Append took
   std::deque<planner::Segment> queue_;  // not yet dispatched
   bool running_ = false;                // reports_.back() is the running segment
+  bool more_coming_ = false;            // SetMoreComing
   planner::Representation running_representation_ = planner::Representation::kFullBody;
   MetaStatus status_ = MetaStatus::kIdle;
   std::vector<SegmentReport> reports_;

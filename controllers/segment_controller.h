@@ -53,6 +53,11 @@ class SegmentController {
   // Same checks for waypoints appended to the running segment.
   virtual ControllerResult Append(const planner::Segment& more) = 0;
 
+  // Told by the meta-controller after Accept and whenever it changes: true when nothing will
+  // follow the running segment (the path's last, and no more coming from an interleaved
+  // planner). Until told, a controller assumes that something follows.
+  virtual void SetLastSegment(bool last) { (void)last; }
+
   virtual ControllerResult Tick(RobotInterface& robot) = 0;
 };
 

@@ -177,6 +177,7 @@ ControllerResult WalkingController::Accept(const planner::Segment& segment,
   last_right_ = right;
   has_waypoints_ = true;
   final_corrections_ = 0;
+  last_segment_ = false;  // until the meta-controller tells
   landing_error_ = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   feet_ = feet;
   nominal_ = state.q;
@@ -222,8 +223,20 @@ ControllerResult WalkingController::Append(const planner::Segment& more) {
   return ControllerResult::Running();
 }
 
+void WalkingController::SetLastSegment(bool last) {
+  last_segment_ = last;
+  // Something follows after all, and the walk already waits on its last stance: correct it now.
+  const bool waiting =
+      phase_ == Phase::kFinal || phase_ == Phase::kFinalHold || phase_ == Phase::kDone;
+  if (!last && waiting && queue_.empty() && QueueFinalCorrection() && phase_ == Phase::kDone) {
+    phase_ = Phase::kFinalHold;
+  }
+}
+
 bool WalkingController::QueueFinalCorrection() {
-  if (!has_waypoints_ || final_corrections_ >= config_.max_final_corrections) return false;
+  if (last_segment_ || !has_waypoints_ || final_corrections_ >= config_.max_final_corrections) {
+    return false;
+  }
   // Measured: landing errors and a stance sole that turned with the body during turns in place
   // left both feet 4 cm and 4 degrees off the last stance (facility goal_top, at a ladder's foot).
   std::array<double, 2> off = {0.0, 0.0};

@@ -113,6 +113,10 @@ struct WalkingConfig {
   // Once the last waypoint has landed, each foot further than these from its planned final pose
   // steps onto it (worst first), in up to max_final_corrections rounds, aimed off by that foot's
   // last landing error (measured: steps landed 1.8 cm long, every time, on the same stance).
+  // Not after the path's last segment (SegmentController::SetLastSegment): the goal needs only
+  // goal_tolerance, and each round is two more weight shifts (measured: facility start 10 to
+  // goal_mid, seed 2, fell in its second round on the mid platform, the COM swaying 5 cm past
+  // its stance sole while the feet were 7 mm off).
   double final_correction_distance = 0.015;  // m
   double final_correction_yaw = 0.035;       // rad (2 deg)
   int max_final_corrections = 2;
@@ -134,6 +138,9 @@ class WalkingController : public SegmentController {
   planner::Representation Handles() const override { return planner::Representation::kBiped; }
   ControllerResult Accept(const planner::Segment& segment, const RobotState& state) override;
   ControllerResult Append(const planner::Segment& more) override;
+  // The final correction steps are for the segment that follows: none after the last.
+  void SetLastSegment(bool last) override;
+  int final_corrections() const { return final_corrections_; }  // rounds since Accept/Append
   ControllerResult Tick(RobotInterface& robot) override;
 
   // Torso xy target of the segment: the mid-point of the last waypoint's soles (world, m).
@@ -181,6 +188,7 @@ class WalkingController : public SegmentController {
   Foot last_left_, last_right_;                  // feet after the last accepted waypoint
   bool has_waypoints_ = false;
   int final_corrections_ = 0;  // correction rounds queued since the last Accept/Append
+  bool last_segment_ = false;  // nothing follows (SetLastSegment)
   // Each foot's last landing: where it measurably landed minus where it was sent (x, y, yaw).
   std::array<Eigen::Vector3d, 2> landing_error_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
 

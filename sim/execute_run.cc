@@ -537,6 +537,7 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
     if (options.feed && !finished) {
       FeedUpdate update = options.feed->Poll();
       more_coming = update.more_coming;
+      meta.SetMoreComing(more_coming);
       if (!update.failure.empty()) plan_failure = update.failure;
       if (awaiting_replan && !update.replacement && !update.more_coming) {
         result.reason = "replan_failed";

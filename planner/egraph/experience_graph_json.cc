@@ -46,9 +46,9 @@ double Number(const json& j, const std::string& source, const std::string& field
 // The sensible ranges of a node: its root within 10 m of the sole its chunk places (a chunk is
 // one limb placement: its root stays within a body length), angles within a turn either way,
 // and a demonstrated edge shorter than a minute.
-constexpr double kMaxRootOffset = 10.0;  // m
+constexpr double kMaxRootOffset = 10.0;   // m
 constexpr double kMaxAngle = 2.0 * M_PI;  // rad
-constexpr double kMaxDuration = 60.0;    // s
+constexpr double kMaxDuration = 60.0;     // s
 
 int LimbNamed(const json& j, const std::string& source, const std::string& field) {
   if (j.is_string()) {
@@ -140,8 +140,8 @@ ExperienceGraph ExperienceGraph::FromJson(const json& j, const std::string& sour
       }
       n.contacts.sole = LimbsFrom(Field(nodes[ni], "soles", source, nat), source, nat + "soles");
       n.contacts.hook = LimbsFrom(Field(nodes[ni], "hooks", source, nat), source, nat + "hooks");
-      n.duration = Number(Field(nodes[ni], "duration", source, nat), source, nat + "duration",
-                          0.0, kMaxDuration);
+      n.duration = Number(Field(nodes[ni], "duration", source, nat), source, nat + "duration", 0.0,
+                          kMaxDuration);
       c.nodes.push_back(n);
     }
     if (!c.nodes.back().contacts.InContact(LimbIndex(c.placed)) ||

@@ -57,6 +57,7 @@ struct WalkRun {
   double torso_yaw = 0.0;
   double sim_time = 0.0;
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();
+  int final_corrections = 0;  // rounds of final correction steps
 };
 
 const planner::RobotModel& Model() {
@@ -69,7 +70,8 @@ WalkingConfig Config() {
   return WalkingConfig::FromYamlFile(test::SourcePath("controllers/config/walking.yaml"));
 }
 
-WalkRun RunWalk(const planner::HybridPath& path, unsigned seed, double max_sim_time) {
+WalkRun RunWalk(const planner::HybridPath& path, unsigned seed, double max_sim_time,
+                bool last_segment = false) {
   sim::Simulation sim = sim::Simulation::FromFile(test::SourcePath("worlds/flat.xml"));
   sim.ResetToKeyframe("stand");
   const sim::FallCriteria criteria = sim::FallCriteriaForKeyframe(sim);
@@ -79,6 +81,7 @@ WalkRun RunWalk(const planner::HybridPath& path, unsigned seed, double max_sim_t
   WalkRun run;
   robot.Refresh();
   run.result = controller.Accept(path.segments.at(0), robot.State());
+  if (last_segment) controller.SetLastSegment(true);
   run.goal = controller.GoalFeetMidpoint();
   while (run.result.status == ControllerStatus::kRunning && sim.time() < max_sim_time) {
     robot.Refresh();
@@ -101,6 +104,7 @@ WalkRun RunWalk(const planner::HybridPath& path, unsigned seed, double max_sim_t
       }
     }
   }
+  run.final_corrections = controller.final_corrections();
   run.torso = sim.TorsoPosition();
   const Eigen::Matrix3d r = sim.TorsoOrientation().toRotationMatrix();
   run.torso_yaw = std::atan2(r(1, 0), r(0, 0));
@@ -108,9 +112,10 @@ WalkRun RunWalk(const planner::HybridPath& path, unsigned seed, double max_sim_t
   return run;
 }
 
-WalkRun RunWalk(const std::string& fixture, unsigned seed, double max_sim_time) {
+WalkRun RunWalk(const std::string& fixture, unsigned seed, double max_sim_time,
+                bool last_segment = false) {
   return RunWalk(planner::LoadPathFile(test::SourcePath("tests/data/paths/" + fixture)), seed,
-                 max_sim_time);
+                 max_sim_time, last_segment);
 }
 
 void ExpectSuccess(const WalkRun& run) {
@@ -136,6 +141,19 @@ TEST_P(WalkFixtureTest, WalkTurn90TurnsAndSteps) {
   const WalkRun run = RunWalk("walk_turn_90.json", GetParam(), 60.0);
   ExpectSuccess(run);
   EXPECT_NEAR(run.torso_yaw, M_PI / 2, 0.15) << "torso heading after the turn";
+}
+
+// The final correction steps put the feet where the next segment starts from: told that nothing
+// follows, the walk makes none and still ends at its goal; not told, it corrects feet that landed
+// off its last stance (measured: at least one round on walk_turn_90, every seed).
+TEST_P(WalkFixtureTest, NoFinalCorrectionsWhenNothingFollows) {
+  const WalkRun corrected = RunWalk("walk_turn_90.json", GetParam(), 60.0);
+  ExpectSuccess(corrected);
+  EXPECT_GE(corrected.final_corrections, 1);
+  const WalkRun last = RunWalk("walk_turn_90.json", GetParam(), 60.0, /*last_segment=*/true);
+  ExpectSuccess(last);
+  EXPECT_EQ(last.final_corrections, 0);
+  EXPECT_LT(last.sim_time, corrected.sim_time);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, WalkFixtureTest, ::testing::Values(0u, 1u, 2u));

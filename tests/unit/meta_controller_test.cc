@@ -74,10 +74,13 @@ class FakeController : public SegmentController {
     return ControllerResult::Running();
   }
 
+  void SetLastSegment(bool last) override { told_last.push_back(last); }
+
   int ticks_needed = 2;
   int fail_at = 0;
   bool refuse = false;
   int total_ticks = 0;
+  std::vector<bool> told_last;  // every SetLastSegment, in order
 
  private:
   std::string name_;
@@ -206,6 +209,29 @@ TEST(MetaControllerTest, AppendedWaypointsAreExecuted) {
   EXPECT_EQ(f.Run().status, ControllerStatus::kSucceeded);
   EXPECT_EQ(f.log.back(), "ladder:done");
   EXPECT_EQ(f.meta.reports().size(), 3u);
+}
+
+// The running controller hears whether anything follows its segment: the path's last segment
+// is, unless an interleaved planner may still append, and an append makes it not the last.
+TEST(MetaControllerTest, TellsTheRunningControllerWhetherItsSegmentIsTheLast) {
+  Fixture f;
+  f.meta.Start(PathOf({Walk(1), Fullbody(1)}));
+  f.meta.Tick(f.robot);
+  EXPECT_EQ(f.walk->told_last, std::vector<bool>{false});  // the full-body segment follows
+  EXPECT_EQ(f.Run().status, ControllerStatus::kSucceeded);
+  EXPECT_EQ(f.joints->told_last, std::vector<bool>{true});
+
+  Fixture g;  // interleaved: more may come, then it does, then the planner is done
+  g.meta.SetMoreComing(true);
+  g.meta.Start(PathOf({Crawl(3)}));
+  g.meta.Tick(g.robot);
+  EXPECT_EQ(g.crawl->told_last, std::vector<bool>{false});
+  g.meta.SetMoreComing(false);
+  EXPECT_EQ(g.crawl->told_last, (std::vector<bool>{false, true}));
+  ASSERT_EQ(g.meta.Append(Fullbody(1)).status, ControllerStatus::kRunning);
+  EXPECT_EQ(g.crawl->told_last, (std::vector<bool>{false, true, false}));
+  EXPECT_EQ(g.Run().status, ControllerStatus::kSucceeded);
+  EXPECT_EQ(g.joints->told_last, std::vector<bool>{true});
 }
 
 TEST(MetaControllerTest, EmptyPathIsRejectedBeforeAnythingMoves) {
