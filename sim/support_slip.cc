@@ -52,8 +52,7 @@ void SupportSlipMonitor::Sample(const Simulation& sim, Representation mode,
     const Eigen::Vector2d sole(p[0], p[1]);
     const auto end_stance = [&] {
       loaded_[l] = false;
-      ended_total_[l] += slide_[l];
-      slide_[l] = 0.0;
+      ended_total_[l] = result_.limbs[l].total;  // the stance's last slide is in it
     };
     if (latched[l]) {
       if (loaded_[l]) end_stance();
@@ -75,7 +74,6 @@ void SupportSlipMonitor::Sample(const Simulation& sim, Representation mode,
     }
     const double slid = (sole - anchor_[l]).norm();
     SupportSlide& s = result_.limbs[l];
-    slide_[l] = slid;
     s.total = ended_total_[l] + slid;
     if (slid > s.distance || s.time < 0) {
       s.distance = std::max(s.distance, slid);

@@ -63,7 +63,6 @@ class SupportSlipMonitor {
   std::array<double, kNumLimbs> unloaded_since_{};  // s; while loaded_, when its load last dropped
   std::array<Eigen::Vector2d, kNumLimbs> anchor_{};
   std::array<double, kNumLimbs> ended_total_{};  // m, the slides of the stances that ended
-  std::array<double, kNumLimbs> slide_{};        // m, the current stance's slide so far
   SupportSlip result_;
 };
 
