@@ -1,6 +1,5 @@
 #include "controllers/joint_trajectory_controller.h"
 
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,6 +9,7 @@
 #include "controllers/config_schema.h"
 #include "controllers/quasi_static_gait.h"
 #include "planner/kinematics/inverse_kinematics.h"
+#include "spdlog/spdlog.h"
 
 namespace hmp::controllers {
 namespace {
@@ -259,7 +259,14 @@ JointVector JointTrajectoryController::BalanceCorrection(const RobotState& s, do
   double pitch_total = pitch, roll_total = roll;
   if (planned != nullptr && config_.balance_com_gain != 0.0) {
     gait::MeasureBody(*model_, s, fk_.get());
-    const Eigen::Vector3d error = to_heading * (fk_->com - planned->com);
+    // Ahead by the velocity error only on one leg, where a push tips the body over the sole's
+    // edge within a second; on both, the lead answered command latency with a rocking that
+    // failed the kneel (stand_crawl_stand, two ticks late: 12/20 with it, 15/20 without).
+    const std::array<bool, 2> down = LegsDown(s);
+    const double lead = down[0] != down[1] ? config_.balance_com_lead : 0.0;
+    const Eigen::Vector3d error =
+        to_heading *
+        (fk_->com - planned->com + lead * (s.torso_linear_velocity - planned->com_velocity));
     double low_sole = std::numeric_limits<double>::infinity();
     for (Limb leg : {Limb::kLeftLeg, Limb::kRightLeg}) {
       low_sole = std::min(low_sole, fk_->SolePose(leg).translation().z());
@@ -328,6 +335,8 @@ ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
   if (!started_) {
     start_time_ = s.time;
     started_ = true;
+    next_log_time_ = 0.0;
+    last_planned_com_.reset();
   }
   const double t = s.time - start_time_;
   const JointVector q_ref = ReferenceAt(t);
@@ -345,6 +354,10 @@ ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
   std::optional<PlannedBody> planned;
   if (model_ != nullptr && arms_free && (com_feedback || sag || swing)) {
     planned = PlanBody(t, q_ref);
+    if (last_planned_com_) planned->com_velocity = (planned->com - *last_planned_com_) / dt;
+    last_planned_com_ = planned->com;
+  } else {
+    last_planned_com_.reset();
   }
   const PlannedBody* body = planned ? &*planned : nullptr;
   const JointVector sag_ff = SagFeedforward(s, sag ? body : nullptr, q_ref);
@@ -353,7 +366,18 @@ ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
                               swing_fix);
 
   // The root is checked against the interpolated waypoint roots, never commanded.
-  last_root_error_ = (s.torso_position - RootPositionAt(t)).norm();
+  const Eigen::Vector3d root_error = s.torso_position - RootPositionAt(t);
+  last_root_error_ = root_error.norm();
+  if (t >= next_log_time_ && spdlog::should_log(spdlog::level::debug)) {
+    next_log_time_ = t + 0.25;
+    const auto knot = std::upper_bound(knot_times_.begin(), knot_times_.end(), t);
+    spdlog::debug(
+        "joint_trajectory t={:.2f} knot {}/{} legs down {} {} root error ({:.3f} {:.3f} {:.3f}) "
+        "torso velocity ({:.3f} {:.3f} {:.3f})",
+        t, knot - knot_times_.begin(), knot_times_.size(), down[0], down[1], root_error.x(),
+        root_error.y(), root_error.z(), s.torso_linear_velocity.x(), s.torso_linear_velocity.y(),
+        s.torso_linear_velocity.z());
+  }
   if (t > knot_times_.front() && last_root_error_ > config_.abort_root_distance) {
     std::ostringstream m;
     m << "torso " << last_root_error_ << " m from the planned root at t=" << t

@@ -57,6 +57,12 @@ struct JointTrajectoryConfig {
   // catches the sideways drift that servo sag gives a body shifted over one foot, which the
   // tilt alone does not see (the legs sag as a parallelogram, the torso stays upright).
   double balance_com_gain = 1.0;
+  // s: the COM error is taken ahead by its velocity error (the torso's velocity against the
+  // planned COM's) times this: the divergent component of motion, with 1/omega = sqrt(height / g)
+  // = 0.3 s for the COM 0.9 m up, so that a push is answered while the COM is still near the
+  // plan. stairs_up under 100 N pushes of 0.2 s (20 seeds): 7/20 with 0 (the position error
+  // alone), 13/20 with 0.15, 18/20 with 0.3 and with 0.45; without pushes 20/20 with 0.3.
+  double balance_com_lead = 0.3;
   // Servo-sag feedforward for the legs while only they support the robot (needs the robot
   // model): a position servo needs tau/kp of offset to hold a static load; tau = -J^T F with F the
   // share of the weight each supporting sole carries (the planned COM between the planned soles,
@@ -135,6 +141,7 @@ class JointTrajectoryController : public SegmentController {
   struct PlannedBody {
     Eigen::Isometry3d torso;
     Eigen::Vector3d com;
+    Eigen::Vector3d com_velocity = Eigen::Vector3d::Zero();  // from the previous tick's plan
     std::array<Eigen::Isometry3d, 2> sole_pose;  // left, right leg
   };
   PlannedBody PlanBody(double t, const JointVector& q_ref) const;
@@ -161,6 +168,8 @@ class JointTrajectoryController : public SegmentController {
   JointVector swing_correction_ = JointVector::Zero();
   double last_joint_error_ = 0.0;
   double last_root_error_ = 0.0;
+  double next_log_time_ = 0.0;                       // s since Accept, of the next debug line
+  std::optional<Eigen::Vector3d> last_planned_com_;  // the previous tick's planned COM
 };
 
 }  // namespace hmp::controllers

@@ -237,4 +237,9 @@ ControllerResult MetaController::Tick(RobotInterface& robot) {
   return ControllerResult::Running();
 }
 
+void MetaController::Hold(RobotInterface& robot) {
+  if (status_ != MetaStatus::kSucceeded || reports_.empty()) return;
+  controllers_.at(running_representation_)->Tick(robot);
+}
+
 }  // namespace hmp::controllers

@@ -78,6 +78,13 @@ class MetaController {
   // failure (which is final: later segments are not run).
   ControllerResult Tick(RobotInterface& robot);
 
+  // After the whole path has succeeded: ticks the last segment's controller once more, so that
+  // the robot stays balanced where the path ended while the execution judge waits for it to hold
+  // still (a robot does not switch its controller off at the goal; frozen servo commands let a
+  // push in that window sway the body unchecked). The controller's verdict is not taken again:
+  // the judge decides from the physics. No-op unless status() is kSucceeded.
+  void Hold(RobotInterface& robot);
+
   MetaStatus status() const { return status_; }
   // Every dispatched segment so far, in order (plus a refused one on failure).
   const std::vector<SegmentReport>& reports() const { return reports_; }

@@ -443,8 +443,18 @@ JointVector WalkingController::ComputeCommand(const RobotState& s, double dt) {
   const double c = config_.max_tilt_correction;
   auto clamp = [c](double v) { return std::clamp(v, -c, c); };
   const double pitch_rate = s.torso_angular_velocity.y(), roll_rate = s.torso_angular_velocity.x();
-  const double ankle_pitch = clamp(config_.ankle_kp * pitch + config_.ankle_kd * pitch_rate);
-  const double ankle_roll = clamp(config_.ankle_kp * roll + config_.ankle_kd * roll_rate);
+  double ankle_lean_pitch = pitch, ankle_lean_roll = roll;
+  if (config_.ankle_com_damping != 0.0) {
+    // The COM's velocity error (measured minus planned) in the heading frame.
+    const Eigen::Vector2d moving = Rot2(-yaw) * -velocity_error;
+    const double com_height = std::max(0.3, com_measured_.z() - ground);
+    ankle_lean_pitch += config_.ankle_com_damping * moving.x() / com_height;
+    ankle_lean_roll -= config_.ankle_com_damping * moving.y() / com_height;
+  }
+  const double ankle_pitch =
+      clamp(config_.ankle_kp * ankle_lean_pitch + config_.ankle_kd * pitch_rate);
+  const double ankle_roll =
+      clamp(config_.ankle_kp * ankle_lean_roll + config_.ankle_kd * roll_rate);
   const double hip_pitch = clamp(config_.hip_kp * pitch + config_.hip_kd * pitch_rate);
   const double hip_roll = clamp(config_.hip_kp * roll + config_.hip_kd * roll_rate);
   for (int i = 0; i < 2; ++i) {

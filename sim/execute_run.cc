@@ -133,6 +133,12 @@ ReplanRequest MeasuredReplanRequest(const Simulation& sim, Representation mode,
   request.y = 0.5 * (d->site_xpos[3 * ls + 1] + d->site_xpos[3 * rs + 1]);
   request.yaw = std::atan2(d->site_xmat[9 * ls + 3] + d->site_xmat[9 * rs + 3],
                            d->site_xmat[9 * ls] + d->site_xmat[9 * rs]);
+  for (int i = 0; i < 2; ++i) {
+    const int site = i == 0 ? ls : rs;
+    request.soles[i] = {d->site_xpos[3 * site], d->site_xpos[3 * site + 1],
+                        d->site_xpos[3 * site + 2],
+                        std::atan2(d->site_xmat[9 * site + 3], d->site_xmat[9 * site])};
+  }
   request.time = sim.time();
   request.representation = planner::ToString(mode);
   request.reason = failure.reason;
@@ -594,7 +600,8 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
         break;
       }
     }
-    if (!finished && !awaiting_replan) {
+    const bool dispatching = !finished && !awaiting_replan;
+    if (dispatching) {
       status = meta.Tick(robot);
       if (meta.current_index() >= 0) {
         mode = planner::ParseRepresentation(meta.reports().back().representation).value();
@@ -630,6 +637,9 @@ ExecuteResult RunExecute(const ExecuteOptions& options) {
                          std::to_string(options.judge.hold_time) + " s)";
         break;
       }
+      // The last controller keeps the robot balanced while the judge waits (it was ticked
+      // above on the tick the path ended).
+      if (!dispatching) meta.Hold(robot);
     }
     ++ticks;
     ApplyPushes(pushes, &sim);

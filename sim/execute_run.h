@@ -55,7 +55,8 @@ struct FeedUpdate {
 // The robot as measured when a segment failed and it still stood (feet midpoint and heading of
 // the two sole sites, world frame): the start of a new plan.
 struct ReplanRequest {
-  double x = 0.0, y = 0.0, yaw = 0.0;  // m, m, rad
+  double x = 0.0, y = 0.0, yaw = 0.0;      // m, m, rad: the feet midpoint and mean heading
+  std::array<planner::FootPose, 2> soles;  // left, right sole sites (x, y, z, yaw) as measured
   double time = 0.0;                    // s of simulated time
   std::string representation;           // of the segment that failed
   std::string reason, message;          // its failure

@@ -106,6 +106,7 @@ class RunFeed : public PathFeed {
     query.x = request.x;
     query.y = request.y;
     query.yaw = request.yaw;
+    query.start_soles = request.soles;  // the stance it stands in, staggered or not
     planner::InterleaveOptions o;
     o.planner = options_.planner;
     o.planner.phase = planner::PlanPhase::kFull;

@@ -20,6 +20,7 @@ walking:
   hip_kp: 0.4
   hip_kd: 0.04
   max_tilt_correction: 0.2
+  ankle_com_damping: 0.3       # s, COM velocity error (over its height) as an ankle lean
   sag_feedforward: true
   max_feedforward: 0.25
   feedforward_scale: 0.8  # fraction of the modelled sag fed forward (over-compensation tips it)

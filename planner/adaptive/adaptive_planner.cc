@@ -95,6 +95,18 @@ bool CheckQuery(const WorldModel& world, const PlanQuery& q, const PlannerOption
       << "): must be finite, yaw within +-1000 rad, and inside " << where.str();
     return refuse(PlanStatus::kInvalidStart, m.str());
   }
+  if (q.start_soles) {
+    for (const FootPose& f : *q.start_soles) {
+      if (!std::isfinite(f.x) || !std::isfinite(f.y) || !std::isfinite(f.yaw) ||
+          std::abs(f.yaw) > 1e3 ||
+          !bounds.contains(Eigen::Vector3d(f.x, f.y, bounds.center().z()))) {
+        std::ostringstream m;
+        m << "start sole (" << f.x << ", " << f.y << ", yaw " << f.yaw
+          << "): must be finite, yaw within +-1000 rad, and inside " << where.str();
+        return refuse(PlanStatus::kInvalidStart, m.str());
+      }
+    }
+  }
   if (q.goal_name.empty() && (!q.goal_position.allFinite() || !bounds.contains(q.goal_position))) {
     std::ostringstream m;
     m << "goal (" << q.goal_position.transpose() << "): must be finite and inside " << where.str()
@@ -163,7 +175,9 @@ PlanResult AdaptivePlanner::Plan(const PlanQuery& query, const PlannerOptions& o
 
   MultiRepGraph graph(terrain_, geometry_, costs_, goal, options.graph);
   std::string why;
-  const StateId start = graph.AddStart(query.x, query.y, query.yaw, &why);
+  const StateId start = query.start_soles
+                            ? graph.AddStart((*query.start_soles)[0], (*query.start_soles)[1], &why)
+                            : graph.AddStart(query.x, query.y, query.yaw, &why);
   if (start == kInvalidStateId) {
     std::ostringstream m;
     m << "start (" << query.x << ", " << query.y << ", yaw " << query.yaw << "): " << why;

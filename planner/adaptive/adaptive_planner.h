@@ -47,6 +47,12 @@ int ExitCode(PlanStatus status);
 struct PlanQuery {
   // Standing start: feet midpoint (x, y) on the support there, heading yaw (rad).
   double x = 0.0, y = 0.0, yaw = 0.0;
+  // Optional: the start's soles themselves (left, right; x, y and yaw of each sole site, z is the
+  // support's), for a stance that is not the squared one x, y, yaw describe. A replan from where
+  // a walk stopped needs it: the robot stands staggered there, and the squared stance about its
+  // feet midpoint put both planned soles 0.10-0.14 m from the measured ones, beyond what the
+  // walking controller re-anchors. x, y, yaw stay the stance's midpoint and heading (messages).
+  std::optional<std::array<FootPose, 2>> start_soles;
   // Goal: a goal site of the world (e.g. "goal_top") or, if goal_name is empty, a position.
   std::string goal_name;
   Eigen::Vector3d goal_position = Eigen::Vector3d::Zero();

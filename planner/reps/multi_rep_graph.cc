@@ -62,9 +62,13 @@ StateId MultiRepGraph::AddStart(double x, double y, double yaw, std::string* why
   const Eigen::Vector2d mid(x, y);
   const Eigen::Vector2d left = mid + Eigen::Rotation2Dd(yaw) * Eigen::Vector2d(0, 0.5 * sep);
   const Eigen::Vector2d right = mid - Eigen::Rotation2Dd(yaw) * Eigen::Vector2d(0, 0.5 * sep);
+  return AddStart(FootPose{left.x(), left.y(), 0.0, yaw}, FootPose{right.x(), right.y(), 0.0, yaw},
+                  why);
+}
+
+StateId MultiRepGraph::AddStart(const FootPose& left, const FootPose& right, std::string* why) {
   const char* reason = nullptr;
-  auto s = biped_.MakeState({left.x(), left.y(), 0.0, yaw}, {right.x(), right.y(), 0.0, yaw},
-                            Foot::kLeft, /*free_pivot=*/true, &reason);
+  auto s = biped_.MakeState(left, right, Foot::kLeft, /*free_pivot=*/true, &reason);
   if (s && biped_.IsValid(*s, /*allow_crawl_zone=*/true, &reason)) return AddBiped(*s);
   if (why != nullptr) *why = reason != nullptr ? reason : "invalid stance";
   return kInvalidStateId;

@@ -68,6 +68,8 @@ class MultiRepGraph final : public Graph {
   // The start: standing squared with the feet midpoint at (x, y), heading yaw. Feet may be in a
   // crawl-only zone (the robot then must kneel first). kInvalidStateId and `why` if invalid.
   StateId AddStart(double x, double y, double yaw, std::string* why);
+  // A standing start on exactly these soles (a measured stance, which need not be squared).
+  StateId AddStart(const FootPose& left, const FootPose& right, std::string* why);
 
   planner::Representation RepresentationOf(StateId id) const {
     return static_cast<planner::Representation>(entries_[id].rep);

@@ -55,6 +55,24 @@ TEST(ExecutionJudgeTest, PushedRobotFallsAndFails) {
   EXPECT_EQ(r.ToJson()["pushes"][0]["force"][1], 1000.0);
 }
 
+// The last controller keeps balancing while the judge waits for the robot to hold still: a push
+// just after the walk ended is absorbed. (With the servo commands frozen at the path's end, as
+// before, the body swayed on for the whole settle time: `not_settled`, under 100 N pushes of
+// 0.2 s on 5 of 20 walk_3m seeds.)
+TEST(ExecutionJudgeTest, PushJustAfterThePathEndedIsAbsorbedByTheLastController) {
+  const ExecuteResult nominal = RunExecute(OptionsFor(Fixture("walk_3m"), "worlds/flat.xml"));
+  ASSERT_TRUE(nominal.success) << nominal.message;
+  ASSERT_FALSE(nominal.segments.empty());
+  const double end = nominal.segments.back().end_time;
+  ExecuteOptions o = OptionsFor(Fixture("walk_3m"), "worlds/flat.xml");
+  o.pushes.push_back(ParsePush(std::to_string(end + 0.3) + ":-150,0,0:0.2"));  // 30 Ns backwards
+  const ExecuteResult r = RunExecute(o);
+  EXPECT_TRUE(r.success) << r.reason << " " << r.message;
+  EXPECT_FALSE(r.fallen);
+  ASSERT_EQ(r.pushes.size(), 1u);
+  EXPECT_GT(r.sim_time, end + 0.5);  // judged after the push
+}
+
 TEST(ExecutionJudgeTest, PathStoppedShortByItsBudgetFails) {
   ExecuteOptions o = OptionsFor(Fixture("walk_3m"), "worlds/flat.xml");
   o.max_sim_time = 20.0;  // the walk needs about 60 s

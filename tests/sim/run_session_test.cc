@@ -133,6 +133,7 @@ class PerturbedContinuation : public PathFeed {
     q.x = request.x;
     q.y = request.y;
     q.yaw = request.yaw;
+    q.start_soles = request.soles;
     planner::PlannerOptions options;
     options.phase = planner::PlanPhase::kFull;
     options.max_expansions = 400000;

@@ -259,6 +259,35 @@ TEST(BipedRepresentation, StepsAwayFromAWallBeforeTurning) {
   EXPECT_EQ(paper.status, PlanStatus::kNoPathExists) << paper.message;
 }
 
+// A start on the soles themselves (a replan from where a walk stopped, mid-stride): the path's
+// first stance is that staggered one, not the squared stance about its midpoint (which put both
+// soles 0.1 m off the measured ones, beyond the walking controller's re-anchoring). Soles that
+// are not numbers are refused as an invalid start.
+TEST(BipedRepresentation, StartsFromTheGivenSoles) {
+  WorldModel w = testing::FlatWorld(-2, 2, -1.5, 1.5);
+  w.goals["goal"] = {1.2, 0.0, 0.0};
+  const AdaptivePlanner planner(w, /*robot=*/nullptr);
+  PlanQuery q;
+  q.goal_name = "goal";
+  q.start_soles =
+      std::array<FootPose, 2>{FootPose{0.10, 0.10, 0.0, 0.0}, FootPose{-0.10, -0.10, 0.0, 0.0}};
+  q.x = 0.0, q.y = 0.0, q.yaw = 0.0;
+  PlannerOptions o;
+  o.time_limit = 1e9;
+  o.max_expansions = 200000;
+  const PlanResult r = planner.Plan(q, o);
+  ASSERT_TRUE(r.ok()) << ToString(r.status) << ": " << r.message;
+  const auto& first = r.path.segments[0].As<FootstepWaypoint>().front();
+  EXPECT_NEAR(first.left.x, 0.10, 0.011);
+  EXPECT_NEAR(first.left.y, 0.10, 0.011);
+  EXPECT_NEAR(first.right.x, -0.10, 0.011);
+  EXPECT_NEAR(first.right.y, -0.10, 0.011);
+  q.start_soles->at(1).x = std::nan("");
+  const PlanResult bad = planner.Plan(q, o);
+  EXPECT_EQ(bad.status, PlanStatus::kInvalidStart);
+  EXPECT_NE(bad.message.find("start sole"), std::string::npos) << bad.message;
+}
+
 TEST(BipedRepresentation, StairStepsAreNotExecutable) {
   WorldModel w = testing::FlatWorld(-1, 2, -1, 1);
   testing::AddStairTread(&w, "step_1", 0.5, 0.0, 0.15, 0.6, 1.0 / 6.0);

@@ -234,6 +234,30 @@ TEST(MetaControllerTest, TellsTheRunningControllerWhetherItsSegmentIsTheLast) {
   EXPECT_EQ(g.joints->told_last, std::vector<bool>{true});
 }
 
+TEST(MetaControllerTest, HoldKeepsTickingTheLastControllerAfterThePathSucceeded) {
+  Fixture f;
+  f.meta.Hold(f.robot);  // nothing started: nothing to hold with
+  EXPECT_EQ(f.robot.commands, 0);
+  f.meta.Start(PathOf({Walk(1), Crawl(1)}));
+  ASSERT_EQ(f.Run().status, ControllerStatus::kSucceeded);
+  const int walk_ticks = f.walk->total_ticks, crawl_ticks = f.crawl->total_ticks;
+  const int commands = f.robot.commands;
+  for (int i = 0; i < 5; ++i) f.meta.Hold(f.robot);
+  // The crawl controller (the last segment's) keeps commanding; the walk's is done with.
+  EXPECT_EQ(f.crawl->total_ticks, crawl_ticks + 5);
+  EXPECT_EQ(f.walk->total_ticks, walk_ticks);
+  EXPECT_EQ(f.robot.commands, commands + 5);
+  EXPECT_EQ(f.meta.status(), MetaStatus::kSucceeded);
+
+  Fixture g;  // a failed run holds nothing: the judge has already stopped it
+  g.crawl->fail_at = 1;
+  g.meta.Start(PathOf({Crawl(2)}));
+  ASSERT_EQ(g.Run().status, ControllerStatus::kFailed);
+  const int failed_ticks = g.crawl->total_ticks;
+  g.meta.Hold(g.robot);
+  EXPECT_EQ(g.crawl->total_ticks, failed_ticks);
+}
+
 TEST(MetaControllerTest, EmptyPathIsRejectedBeforeAnythingMoves) {
   Fixture f;
   const ControllerResult r = f.meta.Start(HybridPath{});
