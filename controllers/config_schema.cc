@@ -90,6 +90,17 @@ std::vector<ParamInfo> MakeSchema() {
       HMP_PARAM(crawl, heading_kp, 0, 5, "rad/rad", "body turn per rad of heading error"),
       HMP_PARAM(crawl, heading_ki, 0, 10, "1/s", "integral of the heading correction"),
       HMP_PARAM(crawl, max_heading_correction, 0, 0.5, "rad", "clamp on the body turn"),
+      HMP_PARAM(crawl, joint_damping_time, 0, 0.5, "s",
+                "added joint damping per unit servo stiffness (kd = kp * this), on the limbs' "
+                "velocity error"),
+      HMP_PARAM(crawl, max_damping_offset, 0, 0.2, "rad", "clamp of the damping's command offset"),
+      HMP_PARAM(crawl, force_relax_rate, 0, 0.01, "m/(N s)",
+                "supporting soles' commanded positions follow their internal horizontal force"),
+      HMP_PARAM(crawl, ankle_admittance_rate, 0, 50, "1/s",
+                "a supporting sole's ankle pitch/roll targets follow the measured angles (its "
+                "torque to zero), so that the sole lies flat"),
+      HMP_PARAM(crawl, wrist_roll_admittance, 0, 0, "",
+                "the hands' wrist roll follows too (the legs' ankle roll always does)"),
       HMP_PARAM(crawl, sag_feedforward, 0, 0, "",
                 "static servo-sag feedforward from the planned load"),
       HMP_PARAM(crawl, max_feedforward, 0, 0.5, "rad", "clamp of the feedforward per joint"),

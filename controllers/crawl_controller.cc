@@ -158,6 +158,8 @@ ControllerResult CrawlController::Accept(const planner::Segment& segment, const 
   com_integral_.setZero();
   heading_integral_ = 0.0;
   swing_ = -1;
+  has_last_command_ = false;
+  ankle_offset_.setZero();
   phase_ = Phase::kStart;  // the first tick begins the first creep cycle
   clock_ = {};
   const double cycle = 4 * (config_.shift_time + config_.swing_time + config_.land_time);
@@ -311,6 +313,28 @@ void CrawlController::Measure(const RobotState& s) {
   }
 }
 
+void CrawlController::RelaxInternalForces(const RobotState& s, double dt) {
+  if (config_.force_relax_rate <= 0 || dt <= 0) return;
+  constexpr double kMinLoad = 50.0;  // N
+  double total_load = 0.0;
+  Eigen::Vector2d net = Eigen::Vector2d::Zero();
+  std::array<bool, kNumLimbs> relax{};
+  for (int i = 0; i < kNumLimbs; ++i) {
+    const Eigen::Vector3d& f = s.contacts[i].force_world;
+    relax[i] = i != swing_ && f.z() > kMinLoad;
+    if (!relax[i]) continue;
+    total_load += f.z();
+    net += f.head<2>();
+  }
+  if (total_load <= 0) return;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (!relax[i]) continue;
+    const Eigen::Vector3d& f = s.contacts[i].force_world;
+    const Eigen::Vector2d internal = f.head<2>() - net * (f.z() / total_load);
+    feet_[i].head<2>() += config_.force_relax_rate * dt * internal;
+  }
+}
+
 JointVector CrawlController::ComputeCommand(const RobotState& s, const Eigen::Matrix3d& measured,
                                             const Eigen::AngleAxisd& tilt, double dt) {
   const double duration = std::max(1e-6, PhaseDuration(phase_));
@@ -358,7 +382,42 @@ JointVector CrawlController::ComputeCommand(const RobotState& s, const Eigen::Ma
     if (i == swing_) target.linear() = measured.transpose() * sole.linear();
     gait::CommandLimbPose(model_, static_cast<Limb>(i), target, &nominal_, &command);
     support[i] = i != swing_;
+    if (config_.ankle_admittance_rate > 0) {
+      // Ankle pitch and roll of a supporting sole: the target creeps towards the measured angle
+      // (the servo's error, its torque, to zero), so that the sole settles flat on the floor
+      // whatever the body's tilt; a swinging sole returns to its kinematic target. A hand's
+      // wrist roll only if asked: a free wrist roll let the hands roll outwards and slide apart.
+      constexpr double kSwingReturnRate = 10.0;  // 1/s
+      const int last = IsLeg(static_cast<Limb>(i)) || config_.wrist_roll_admittance ? 5 : 4;
+      for (int j = 4; j <= last; ++j) {
+        const int k = i * kJointsPerLimb + j;
+        double& offset = ankle_offset_[k];
+        if (support[i]) {
+          offset += dt * config_.ankle_admittance_rate * (s.q[k] - (command[k] + offset));
+        } else {
+          offset -= std::min(1.0, dt * kSwingReturnRate) * offset;
+        }
+        offset = std::clamp(offset, -0.2, 0.2);
+        command[k] += offset;
+      }
+    }
   }
+
+  // Damping: the position servos have no velocity gain and the joints little damping, so the
+  // body rings on its limbs; offset each limb joint's target by kd/kp times its velocity error
+  // (commanded minus measured, from the encoders).
+  if (config_.joint_damping_time > 0 && has_last_command_ && dt > 0) {
+    for (int k = 0; k < kNumLimbJoints; ++k) {
+      const double qd_command = (command[k] - last_command_[k]) / dt;
+      const double offset = std::clamp(config_.joint_damping_time * (qd_command - s.qd[k]),
+                                       -config_.max_damping_offset, config_.max_damping_offset);
+      last_command_[k] = command[k];
+      command[k] += offset;
+    }
+  } else {
+    last_command_ = command;
+  }
+  has_last_command_ = true;
 
   // Servo sag feedforward from the planned weight share of each supporting sole.
   if (config_.sag_feedforward) {
@@ -392,6 +451,7 @@ ControllerResult CrawlController::Tick(RobotInterface& robot) {
                                         std::to_string(s.time - clock_.segment_start) + " s");
   }
   AdvancePhases(s.time);
+  RelaxInternalForces(s, dt);
   robot.CommandJointPositions(ComputeCommand(s, r, body_tilt, dt));
 
   if (phase_ == Phase::kFinalHold || phase_ == Phase::kDone) {

@@ -21,7 +21,10 @@
 // Closed loop every tick on the measured state: PI on the measured COM (URDF FK of the measured
 // torso pose and joints) in x, y and z moves the commanded body, PI on the measured heading turns
 // it; a landed sole is re-anchored where it really is; a swinging sole is oriented from the
-// measured torso so that it lands flat (its hook has 7 mm of clearance below a flat sole). Off by
+// measured torso so that it lands flat (its hook has 7 mm of clearance below a flat sole); a
+// supporting sole's ankle pitch and roll (a hand's wrist pitch) follow their measured angles so
+// that it lies flat, extra joint damping keeps the body from ringing on its limbs, and each
+// supporting sole's commanded position gives way to the chain's internal horizontal force. Off by
 // default, as options (CrawlConfig): a counter-rotation of the commanded body by the measured
 // tilt and a servo-sag feedforward (tau/kp) from each supporting limb's planned weight share,
 // both of which made the supports slide. Limb joints: analytic per-limb IK of planner/kinematics.
@@ -68,6 +71,21 @@ struct CrawlConfig {
   double heading_kp = 0.5;                // rad/rad
   double heading_ki = 0.5;                // 1/s
   double max_heading_correction = 0.15;  // rad
+  // Supports that slide less (README, "Supports that slide"). Measured on crawl_2m: the soles
+  // rested on an edge or corner for a third to a half of each stance (stiff ankles follow the
+  // body's roll and pitch), the body rang on its limbs at ~2.2 Hz (+-100 N at the soles between
+  // shifts), and the arms pushed apart. So: a supporting sole's ankle pitch/roll targets follow
+  // the measured angles at this rate (the ankle's torque to zero, the sole flat on its four
+  // corners); joint damping kd = kp * joint_damping_time on the velocity error (the servos
+  // have no velocity gain); each supporting sole's commanded position follows the part of its
+  // horizontal force that the others do not share by load (the closed chain's internal force).
+  // The hands keep a stiff wrist roll by default: free, it let them roll outwards and slide
+  // apart (crawl_2m, 10 seeds: the worst limb's total slide 0.30 m against 0.21 m before).
+  double ankle_admittance_rate = 10.0;  // 1/s
+  bool wrist_roll_admittance = false;   // the hands' wrist roll too (legs: pitch and roll)
+  double joint_damping_time = 0.05;     // s
+  double max_damping_offset = 0.03;     // rad
+  double force_relax_rate = 5e-4;       // m/(N s)
   bool sag_feedforward = false;
   std::array<double, 7> servo_kp = kModelServoKp;  // N m/rad; a file sets servo.kp
   double max_feedforward = 0.25;                                               // rad
@@ -121,6 +139,7 @@ class CrawlController : public SegmentController {
   void AdvancePhases(double now);
   double PhaseDuration(Phase phase) const;
   void Measure(const RobotState& s);
+  void RelaxInternalForces(const RobotState& s, double dt);
   Eigen::Vector3d SoleSpot(const Pose& pose, int limb) const;  // nominal sole for a body pose
   // `measured` is the torso orientation, `tilt` its rotation from the crawl orientation.
   JointVector ComputeCommand(const RobotState& s, const Eigen::Matrix3d& measured,
@@ -153,6 +172,9 @@ class CrawlController : public SegmentController {
   Eigen::Vector3d swing_from_ = Eigen::Vector3d::Zero(), swing_to_ = Eigen::Vector3d::Zero();
   double swing_yaw_from_ = 0.0, swing_yaw_to_ = 0.0;
 
+  JointVector last_command_ = JointVector::Zero();
+  JointVector ankle_offset_ = JointVector::Zero();
+  bool has_last_command_ = false;
   Eigen::Vector3d com_desired_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d com_integral_ = Eigen::Vector3d::Zero();
   double heading_integral_ = 0.0;

@@ -18,6 +18,13 @@ crawl:
   # Off: the tilt counter-rotation and the sag feedforward made the closed chain of four soles
   # slide (controllers/crawl_controller.h, CrawlConfig).
   tilt_kp: 0.0
+  # Supports that slide less (controllers/crawl_controller.h, CrawlConfig): flat soles (ankle
+  # pitch/roll admittance), damped limbs, the closed chain's internal horizontal force relaxed.
+  ankle_admittance_rate: 10.0  # 1/s
+  wrist_roll_admittance: false  # true: the hands spread more, the IMU estimate drifts less
+  joint_damping_time: 0.05     # s, kd = kp * this
+  max_damping_offset: 0.03     # rad
+  force_relax_rate: 0.0005     # m/(N s)
   max_tilt_correction: 0.15   # rad
   sag_feedforward: false
   max_feedforward: 0.25

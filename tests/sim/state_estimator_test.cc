@@ -147,5 +147,22 @@ TEST(StateEstimatorTest, WalksThreeMetresOnTheNoiselessEstimate) {
   EXPECT_LT(r.ToJson()["estimator"]["max_position_error"].get<double>(), 0.03);
 }
 
+// Crawling 2 m on the estimate. The leg odometry cannot see a support that slides while loaded;
+// the crawl's soles did, a few mm backwards every stance (on an edge or a corner as the body
+// rolled on stiff ankles, shaken by the body ringing on its limbs, pushed by the closed chain),
+// and on seed 1 the estimate ended 0.16 m ahead of the truth, each leg having slid 0.16-0.18 m
+// in all. With flat soles, damped limbs and the chain's internal force relaxed (CrawlConfig):
+// 0.095 m and 0.09-0.10 m. Still more than the 5 cm the crawl's goal asks (README, "Hook latch,
+// disturbances, state estimation").
+TEST(StateEstimatorTest, CrawlsTwoMetresWithLessDriftAndLessLegSlide) {
+  const ExecuteResult r = RunExecute(OnTheImuEstimator("crawl_2m.json"));
+  const nlohmann::json j = r.ToJson();
+  EXPECT_FALSE(r.fallen);
+  EXPECT_LT(j["estimator"]["max_position_error"].get<double>(), 0.12);
+  for (const char* leg : {"left_leg", "right_leg"}) {
+    EXPECT_LT(j["support_slip"]["limbs"][leg]["total"].get<double>(), 0.12) << leg;
+  }
+}
+
 }  // namespace
 }  // namespace hmp::sim
