@@ -444,7 +444,7 @@ JointVector WalkingController::ComputeCommand(const RobotState& s, double dt) {
   auto clamp = [c](double v) { return std::clamp(v, -c, c); };
   const double pitch_rate = s.torso_angular_velocity.y(), roll_rate = s.torso_angular_velocity.x();
   double ankle_lean_pitch = pitch, ankle_lean_roll = roll;
-  if (config_.ankle_com_damping != 0.0) {
+  if (config_.ankle_com_damping != 0.0 && swing_ >= 0) {
     // The COM's velocity error (measured minus planned) in the heading frame.
     const Eigen::Vector2d moving = Rot2(-yaw) * -velocity_error;
     const double com_height = std::max(0.3, com_measured_.z() - ground);

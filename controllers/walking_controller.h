@@ -84,13 +84,16 @@ struct WalkingConfig {
   double hip_kp = 0.4;
   double hip_kd = 0.04;
   double max_tilt_correction = 0.2;  // rad
-  // s: the COM's velocity error (measured minus planned) times this, over the COM's height, as
-  // an equivalent lean added to the tilt the ankles correct: it moves the centre of pressure
-  // under the soles as soon as a push sets the body moving (the torso feedback above moves the
-  // body, slower). walk_3m under 150 N pushes of 0.2 s (20 seeds): 7/20 without (0), 11/20 with
-  // 0.3; walk_turn_90 16 -> 17/20; no push 20/20 either way. Velocity only: with the COM's
-  // position error added as well (as the joint-trajectory controller does) the IMU estimator's
-  // drift reached the ankles (walk_3m on --estimator imu 15/20; 19/20 with this, 18/20 without).
+  // s: in single support, the COM's velocity error (measured minus planned) times this, over the
+  // COM's height, as an equivalent lean added to the tilt the ankles correct: it moves the centre
+  // of pressure under the stance sole as soon as a push sets the body moving (the torso feedback
+  // above moves the body, slower). 20 seeds each, walk_3m / walk_turn_90: under 150 N pushes of
+  // 0.2 s 7/20 / 16/20 without (0), 10/20 / 17/20 with 0.3; under 100 N 20/20 / 20/20 without,
+  // 19/20 / 20/20 with; no push 20/20 either way; walk_3m on --estimator imu 18/20 either way.
+  // Velocity only: with the COM's position error as well (as the joint-trajectory controller
+  // does) the IMU estimate's drift reached the ankles (imu walk_3m 15/20). Not in
+  // double support: there it rolled both soles onto an edge during the weight shifts and the
+  // sway grew (walk_3m, 100 N: 18/20).
   double ankle_com_damping = 0.3;
   bool sag_feedforward = true;       // static load compensation from the planned load share
   std::array<double, 7> servo_kp = kModelServoKp;  // N m/rad; a file sets servo.kp

@@ -1,4 +1,7 @@
 # hmp tune: best of 30 evaluations (record 17 of docs/tune/tune.jsonl)
+# A record of that run (2026-12): every key of then is written, so passed as --controller-config
+# it restores the defaults of then, e.g. the crawl's tilt_kp 0.8 and sag_feedforward true (both
+# off by default since 2026-12-23); keys added since keep today's defaults.
 # hmp controller configuration (controllers/config_schema.h); read by --controller-config.
 # Every key: value  # unit, range: meaning. Missing keys keep their defaults.
 walking:

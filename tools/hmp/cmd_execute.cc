@@ -43,7 +43,8 @@ Command AddExecuteCommand(CLI::App& app) {
       ->check(CLI::IsMember({"hook", "pin"}))
       ->capture_default_str();
   cmd->add_option("--controller-config", a->controller_config,
-                  "YAML with joint_trajectory:/ladder: sections (controllers/config/*.yaml)");
+                  "YAML overrides: walking:, crawl:, ladder:, joint_trajectory:, stand: and servo: "
+                  "sections (controllers/config/*.yaml)");
   cmd->add_option("--keyframe", a->keyframe, "start posture (default: the path's metadata)");
   AddVideoOptions(cmd, &a->video);
   AddRunConditionOptions(cmd, &a->conditions);
