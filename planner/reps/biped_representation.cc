@@ -149,6 +149,44 @@ bool BipedRepresentation::BodyFree(const BipedState& s, const std::vector<int>* 
          terrain_.BoxFree(mid, c, sn, -torso, torso, z_lo, z_hi, /*include_bars=*/true, only);
 }
 
+bool BipedRepresentation::LegsFree(const BipedState& s, const BipedState* from, int moving) {
+  const Eigen::Vector2d l = s.Foot(kLeft).head<2>(), r = s.Foot(kRight).head<2>();
+  const double grow = geometry_.sole_half.norm() + geometry_.legs_margin;
+  Eigen::Vector2d lo = l.cwiseMin(r), hi = l.cwiseMax(r);
+  if (from != nullptr) {
+    lo = lo.cwiseMin(from->Foot(moving).head<2>());
+    hi = hi.cwiseMax(from->Foot(moving).head<2>());
+  }
+  double z_lo = FromCell(std::min(s.z[0], s.z[1])), z_hi = FromCell(std::max(s.z[0], s.z[1]));
+  if (from != nullptr) {
+    z_lo = std::min(z_lo, FromCell(std::min(from->z[0], from->z[1])));
+    z_hi = std::max(z_hi, FromCell(std::max(from->z[0], from->z[1])));
+  }
+  z_lo += geometry_.legs_bottom;
+  z_hi += geometry_.stand_body_bottom;
+  terrain_.ObstaclesNear((lo.array() - grow).matrix(), (hi.array() + grow).matrix(), z_lo, z_hi,
+                         &near_obstacles_);
+  if (near_obstacles_.empty()) return true;  // almost always: nothing low nearby
+  const Eigen::Vector2d margin = Eigen::Vector2d::Constant(geometry_.legs_margin);
+  // The stance's soles' hull, in the heading frame of the mean heading.
+  const YawTrig& trig = HalfBinTrig();
+  const int h = MeanHalfBin(s);
+  const double c = trig.cos[h], sn = trig.sin[h];
+  const Eigen::Vector2d d = l - r;
+  const Eigen::Vector2d apart(std::abs(c * d.x() + sn * d.y()), std::abs(-sn * d.x() + c * d.y()));
+  const Eigen::Vector2d half = 0.5 * apart + geometry_.sole_half + margin;
+  if (!terrain_.BoxFree(0.5 * (l + r), c, sn, -half, half, z_lo, z_hi, /*include_bars=*/false,
+                        &near_obstacles_)) {
+    return false;
+  }
+  if (from == nullptr) return true;
+  const Eigen::Vector2d sole = geometry_.sole_half + margin;
+  const double yaw = FromYawBin(s.yaw[moving]);
+  return terrain_.SweptBoxFree(from->Foot(moving).head<2>(), s.Foot(moving).head<2>(),
+                               std::cos(yaw), std::sin(yaw), -sole, sole, z_lo, z_hi,
+                               /*include_bars=*/false, &near_obstacles_);
+}
+
 bool BipedRepresentation::SweepFree(const BipedState& s, const BipedState& n, int stay,
                                     bool include_bars, const std::vector<int>* only) const {
   const YawTrig& trig = HalfBinTrig();
@@ -224,6 +262,7 @@ bool BipedRepresentation::IsValid(const BipedState& s, bool allow_crawl_zone, co
     return fail("feet headings differ by more than 45 degrees");
   }
   if (!BodyFree(s)) return fail("the standing body collides with the world");
+  if (!LegsFree(s)) return fail("the legs meet a low obstacle");
   return true;
 }
 
@@ -324,7 +363,7 @@ std::optional<BipedState> BipedRepresentation::Apply(const BipedState& s, int mo
                             geometry_.stand_body_top,
                         &near_);
   }
-  if (!BodyFree(n, &near_)) return std::nullopt;
+  if (!BodyFree(n, &near_) || !LegsFree(n, &s, moving)) return std::nullopt;
   const bool flat = n.z[moving] == n.z[stay] && n.z[moving] == s.z[moving];
   // The walking body's sweep: free of everything for a walk; free of all but bars is a step that
   // phase 2 makes with the arms out of the way (flat: kBipedBarStep), or a stair step.

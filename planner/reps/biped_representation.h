@@ -153,6 +153,9 @@ class BipedRepresentation {
   // comment. Bars count only with include_bars.
   bool SweepFree(const BipedState& s, const BipedState& n, int stay, bool include_bars,
                  const std::vector<int>* only = nullptr) const;
+  // The legs of stance s, and (with `moving` >= 0) that sole's way from `from`, free of
+  // obstacles below the standing box (RobotGeometry::legs_margin).
+  bool LegsFree(const BipedState& s, const BipedState* from = nullptr, int moving = -1);
   // A footstep landing at p (sole centre, world frame) on a stair tread takes the tread's heading
   // (yaw_bin); false when yaw_bin is further than kTreadSnapYaw from it (no foot lands turned
   // on a tread: see the .cc). *slide is the unit direction along which a missed foothold is
@@ -169,6 +172,7 @@ class BipedRepresentation {
   // solids near one step (scratch: each query owns its representation).
   double reach_ = 0.0;
   std::vector<int> near_;
+  std::vector<int> near_obstacles_;
 };
 
 }  // namespace hmp::planner

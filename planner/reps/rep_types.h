@@ -115,6 +115,15 @@ struct RobotGeometry {
   Eigen::Vector2d stand_body_half{0.33, 0.37};
   Eigen::Vector2d stand_torso_half{0.16, 0.25};
   double stand_body_bottom = 0.35;                // above the lower foot
+  // Below the standing box only each sole's own leg band was checked (Terrain::Foothold), so a
+  // low obstacle between wide-apart feet or on a moving sole's way went unseen (a planned walk
+  // swung a foot past a post 0.3 m high and the knee hit it in physics). The legs: the hull of a
+  // stance's two soles, and the moving sole's way, grown by this, from legs_bottom above the
+  // lower foot up to the standing box, free of obstacles (class obstacle: treads and supports are
+  // what the soles stand on or next to). The knee link came 2.2 cm inside its sole's inner edge
+  // at that contact; plus 3 cm clearance.
+  double legs_margin = 0.05;
+  double legs_bottom = 0.02;
   double stand_body_top = 1.75;                   // above the higher foot
   // Crawling. Offsets from the COM (the crawl state) to things, heading frame.
   std::array<Eigen::Vector2d, 4> crawl_sole{{{-0.31, 0.11}, {-0.31, -0.11}, {0.23, 0.27},

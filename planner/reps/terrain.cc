@@ -92,6 +92,7 @@ Terrain::Terrain(const WorldModel& world) : world_(world) {
     Solid solid;
     solid.bar = object.semantic == SemanticClass::kRung ||
                 object.semantic == SemanticClass::kHandrail;
+    solid.obstacle = object.semantic == SemanticClass::kObstacle;
     auto footprint = UprightFootprint(object.shape);
     if (!footprint) footprint = BarFootprint(object.shape);
     if (footprint) {
@@ -196,6 +197,14 @@ void Terrain::SolidsNear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, d
     if ((lo.array() >= solid.hi.array()).any() || (hi.array() <= solid.lo.array()).any()) continue;
     out->push_back(i);
   }
+}
+
+void Terrain::ObstaclesNear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double z_lo,
+                            double z_hi, std::vector<int>* out) const {
+  SolidsNear(lo, hi, z_lo, z_hi, out);
+  out->erase(
+      std::remove_if(out->begin(), out->end(), [this](int i) { return !solids_[i].obstacle; }),
+      out->end());
 }
 
 bool Terrain::SweptBoxFree(const Eigen::Vector2d& c0, const Eigen::Vector2d& c1, double cos_yaw,

@@ -67,6 +67,9 @@ class Terrain {
   // the height range (z_lo, z_hi): the only ones any test inside that region can meet.
   void SolidsNear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double z_lo, double z_hi,
                   std::vector<int>* out) const;
+  // The same restricted to obstacles (class obstacle: no support, tread, rung or handrail).
+  void ObstaclesNear(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double z_lo, double z_hi,
+                     std::vector<int>* out) const;
 
   // The stair tread whose face is the highest face at (x, y), in its own frame: `step` is the
   // unit direction across the tread (its shorter horizontal axis, the direction one climbs or
@@ -92,6 +95,7 @@ class Terrain {
     Eigen::Vector2d lo, hi;   // its axis-aligned bounds, for a quick reject
     double z_min = 0.0, z_max = 0.0;
     bool bar = false;
+    bool obstacle = false;  // class obstacle
   };
   // Walkable faces (supports and treads) with precomputed axes: SupportAt is the hottest query.
   struct Face {

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <optional>
 #include <ostream>
+#include <string>
 
 #include "planner/adaptive/adaptive_planner.h"
 #include "sim/execute_run.h"
@@ -87,6 +88,33 @@ INSTANTIATE_TEST_SUITE_P(
                       // gains) that put waypoint 0 more than 5 cm from the
                       // measured pivot sole: refused before re-anchoring.
                       PlannedWalk{-1.0, 0.0, 32u}, PlannedWalk{-2.0, 1.0, 47u}));
+
+// A world not in worlds/ (tests/data/worlds/low_post.xml): a post 0.30 m high on the straight
+// line to the goal, under the planner's standing body box. The planned walk used to straddle it
+// and a knee hit it (fell, body contact with the post, at 32 s); the legs' check keeps the walk
+// round it, and in physics no body comes within 3 cm of it.
+TEST(PlannedWalkTest, GoesRoundALowPostWithoutTouchingIt) {
+  const std::string file = "tests/data/worlds/low_post.xml";
+  const PlanningWorld world = LoadPlanningWorld(test::SourcePath(file), test::SourcePath(""));
+  planner::PlanQuery query;
+  query.goal_name = "goal_ahead";
+  planner::PlannerOptions options;
+  options.max_expansions = kMaxExpansions;
+  options.time_limit = 1e9;
+  const planner::PlanResult plan = planner::Plan(world.world, world.robot.get(), query, options);
+  ASSERT_TRUE(plan.ok()) << planner::ToString(plan.status) << ": " << plan.message;
+
+  ExecuteOptions o;
+  o.world = test::SourcePath(file);
+  o.path = plan.path;
+  o.path->metadata.world_file = file;
+  o.source_dir = test::SourcePath("");
+  const ExecuteResult r = RunExecute(o);
+  EXPECT_TRUE(r.success) << r.reason << ": " << r.message << " (t=" << r.sim_time << " s)";
+  ASSERT_TRUE(r.clearance_obstacle.found());
+  EXPECT_EQ(r.clearance_obstacle.world_geom, "post");
+  EXPECT_GT(r.clearance_obstacle.distance, 0.03) << r.clearance_obstacle.robot_body;
+}
 
 }  // namespace
 }  // namespace hmp::sim

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "planner/adaptive/adaptive_planner.h"
@@ -120,6 +121,50 @@ TEST(BipedRepresentation, ToeKeepsOffWalls) {
   EXPECT_TRUE(biped.MakeState({0.79, 0.11, 0, 0}, {0.79, -0.11, 0, 0}, Foot::kLeft, true));
   // Turned away from the wall, the same sole position is fine.
   EXPECT_TRUE(biped.MakeState({0.83, 0.11, 0, M_PI}, {0.83, -0.11, 0, M_PI}, Foot::kLeft, true));
+}
+
+// Below the standing body box only each sole's own leg band was checked, so a low post between
+// wide-apart feet, or on the way of a moving sole, went unseen (a planned walk swung a foot past a
+// 0.3 m post and the knee hit it in physics). Now the legs of every stance (the soles' hull) and
+// every moving sole's way keep legs_margin from low obstacles.
+double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double t =
+      ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+TEST(BipedRepresentation, TheLegsKeepOffALowObstacle) {
+  WorldModel w = testing::FlatWorld(-1, 3, -1, 1);
+  testing::AddObstacle(&w, "post", 1.0, 0.0, 0.15, 0.01, 0.01, 0.15);
+  Terrain terrain(w);
+  const RobotGeometry g;
+  BipedRepresentation biped(terrain, g, CostModel{});
+  // Feet 0.28 m apart astride the post: each sole's leg band is clear of it, the legs are not.
+  const auto astride = biped.MakeState({1.0, 0.14, 0, 0}, {1.0, -0.14, 0, 0}, Foot::kLeft, true);
+  ASSERT_TRUE(astride);
+  const char* why = "";
+  EXPECT_FALSE(biped.IsValid(*astride, false, &why));
+  EXPECT_STREQ(why, "the legs meet a low obstacle");
+  const auto behind = biped.MakeState({0.6, 0.14, 0, 0}, {0.6, -0.14, 0, 0}, Foot::kLeft, true);
+  ASSERT_TRUE(behind);
+  EXPECT_TRUE(biped.IsValid(*behind));
+
+  // Planned through, no sole stands or moves within the legs' margin of it.
+  const PlanResult plan = Plan(w, nullptr, PlanQuery{0.0, 0.0, 0.0, {}, "", {2.5, 0.0, 0.0}});
+  ASSERT_TRUE(plan.ok()) << plan.message;
+  const auto& steps = plan.path.segments.front().As<FootstepWaypoint>();
+  const double keep = 0.01 + g.sole_half.y() + g.legs_margin;
+  const Eigen::Vector2d post(1.0, 0.0);
+  for (std::size_t k = 1; k < steps.size(); ++k) {
+    for (const auto side : {&FootstepWaypoint::left, &FootstepWaypoint::right}) {
+      const FootPose& a = steps[k - 1].*side;
+      const FootPose& b = steps[k].*side;
+      EXPECT_GT(DistanceToSegment(post, {a.x, a.y}, {b.x, b.y}), keep)
+          << "step " << k << ": (" << a.x << ", " << a.y << ") -> (" << b.x << ", " << b.y << ")";
+    }
+  }
 }
 
 // A handrail beside the way at 1 m height: the standing torso clears it, the walking body over
