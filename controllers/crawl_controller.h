@@ -11,7 +11,7 @@
 // cycles the body goes straight from the last support triangle to the next one; only after the
 // last cycle does it move onto the pose itself. About 8 s per 10 cm (0.7 m/min).
 // Steps the planner makes (10 cm forward/back, 45 degree turns in place) are split into creep
-// cycles of at most max_cycle_translation and max_cycle_yaw (10 cm, 22.5 degrees) each.
+// cycles of at most max_cycle_translation and max_cycle_yaw (11 cm, 22.5 degrees) each.
 // The body stays at the posture's height (torso frame ~0.66 m, top of the back ~0.8 m), below
 // the 1.0 m ceiling of worlds/crawl.xml.
 //
@@ -52,7 +52,10 @@ struct CrawlConfig {
   double land_time = 0.15;              // s, all four down before the next shift
   double body_time = 1.2;               // s, body onto the last pose after its four limbs
   double final_hold_time = 1.0;         // s, settle before judging success
-  double max_cycle_translation = 0.10;  // m per creep cycle
+  // m per creep cycle: the planner's 10 cm moves, which off the world's axes land on the 1 cm
+  // lattice up to 0.7 cm longer (with 0.10 every move of a crawl at 75 degrees took two cycles:
+  // 558 s instead of 290 s, beyond the run's time budget).
+  double max_cycle_translation = 0.11;
   double max_cycle_yaw = 0.3927;        // rad per creep cycle (22.5 deg)
   // Feedback on what the path plans, the COM (PI) and the heading (PI); none on the body's tilt
   // and no sag feedforward by default. The tilt counter-rotation and the feedforward move the

@@ -7,7 +7,7 @@ crawl:
   land_time: 0.15             # s
   body_time: 1.2              # s, body onto the last pose
   final_hold_time: 1.0        # s
-  max_cycle_translation: 0.10 # m per creep cycle
+  max_cycle_translation: 0.11 # m per creep cycle (the planner's 10 cm moves, lattice-rounded)
   max_cycle_yaw: 0.3927       # rad per creep cycle (22.5 deg)
   com_kp: 0.3
   com_ki: 1.0                 # 1/s
