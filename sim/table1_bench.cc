@@ -81,6 +81,8 @@ nlohmann::json RunQuery(const planner::AdaptivePlanner& planner, const Table1Opt
   rec["modes"] = r.ok() ? nlohmann::json(r.modes) : nlohmann::json::array();
   rec["planning_time"] = r.planning_time;
   rec["track_time"] = r.tracking ? r.tracking->time : 0.0;
+  rec["iterations"] = r.iterations;
+  rec["hd_regions"] = r.hd_regions.size();
   rec["total_planning_time"] = r.planning_time + (r.tracking ? r.tracking->time : 0.0);
   rec["execution"] = nullptr;
   rec["sim_time"] = 0.0;

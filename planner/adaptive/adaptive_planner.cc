@@ -1,9 +1,13 @@
 #include "planner/adaptive/adaptive_planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <initializer_list>
 #include <sstream>
+#include <type_traits>
+#include <variant>
 
 #include "planner/kinematics/robot_model.h"
 #include "planner/search/mr_mha_star.h"
@@ -79,6 +83,12 @@ bool CheckQuery(const WorldModel& world, const PlanQuery& q, const PlannerOption
   if (o.max_expansions && *o.max_expansions < 0) {
     return refuse(PlanStatus::kInvalidOptions, "expansion budget must be >= 0");
   }
+  if (o.max_iterations < 1 || !std::isfinite(o.hd_region_margin) || o.hd_region_margin < 0.0 ||
+      !(o.replan_time_limit >= 0.0)) {
+    return refuse(PlanStatus::kInvalidOptions,
+                  "plan/track iterations must be >= 1, the region margin and the replan time "
+                  "limit numbers >= 0");
+  }
   if (!(o.w1 >= 1.0 && o.w2 >= 1.0 && std::isfinite(o.w1) && std::isfinite(o.w2))) {
     return refuse(PlanStatus::kInvalidOptions, "heuristic weights w1, w2 must be finite and >= 1");
   }
@@ -138,7 +148,121 @@ std::shared_ptr<const GoalHeuristicGrids> AdaptivePlanner::GoalGrids(const GoalR
   return slot;
 }
 
+namespace {
+
+// The region round phase-1 segment i of `path` (and the stance it starts from) that tracking could
+// not make executable, barring the kinds of edge that made it.
+HdRegion RegionAround(const HybridPath& path, int i, double margin, const std::string& reason) {
+  std::vector<Eigen::Vector3d> points;
+  auto add = [&points](const Segment& s, bool last_only) {
+    std::visit(
+        [&](const auto& list) {
+          using W = typename std::decay_t<decltype(list)>::value_type;
+          for (std::size_t k = last_only && !list.empty() ? list.size() - 1 : 0; k < list.size();
+               ++k) {
+            const W& w = list[k];
+            if constexpr (std::is_same_v<W, FootstepWaypoint>) {
+              points.emplace_back(0.5 * (w.left.x + w.right.x), 0.5 * (w.left.y + w.right.y),
+                                  0.5 * (w.left.z + w.right.z));
+            } else if constexpr (std::is_same_v<W, CrawlPose>) {
+              points.emplace_back(w.x, w.y, w.z);
+            } else if constexpr (std::is_same_v<W, LadderGrasp>) {
+              points.push_back(0.5 * (w.targets[0].position + w.targets[1].position));
+            } else {
+              points.push_back(w.root.Position());
+            }
+          }
+        },
+        s.waypoints);
+  };
+  const Segment& s = path.segments[i];
+  if (i > 0) add(path.segments[i - 1], /*last_only=*/true);
+  add(s, false);
+  HdRegion r;
+  r.reason = reason;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points) mean += p / static_cast<double>(points.size());
+  r.center = mean.head<2>();
+  r.z_lo = r.z_hi = mean.z();
+  for (const auto& p : points) {
+    r.radius = std::max(r.radius, (p.head<2>() - r.center).norm());
+    r.z_lo = std::min(r.z_lo, p.z());
+    r.z_hi = std::max(r.z_hi, p.z());
+  }
+  r.radius += margin;
+  r.z_lo -= 2.0 * margin;  // a crawl pose's z is its COM's, the graph's reference its support's
+  r.z_hi += 2.0 * margin;
+  const Representation previous =
+      i > 0 ? path.segments[i - 1].representation() : s.representation();
+  using K = ActionKind;
+  auto bits = [](std::initializer_list<K> ks) {
+    std::uint32_t b = 0;
+    for (K k : ks) b |= HdRegion::Bit(k);
+    return b;
+  };
+  switch (s.representation()) {
+    case Representation::kBiped:
+      r.kinds = previous == Representation::kCrawl    ? bits({K::kStandUp})
+                : previous == Representation::kLadder ? bits({K::kDismountTop, K::kDismountBottom})
+                : s.executable                        ? bits({K::kBipedStep, K::kBipedTurn})
+                               : bits({K::kBipedStairStep, K::kBipedBarStep});
+      break;
+    case Representation::kCrawl:
+      r.kinds = bits({K::kKneel, K::kSquareUp});
+      break;
+    case Representation::kLadder:
+      r.kinds = previous == Representation::kLadder
+                    ? bits({K::kLadderUp, K::kLadderDown})
+                    : bits({K::kMount, K::kLadderStance, K::kCrawlLadderStance, K::kLadderUp,
+                            K::kLadderDown});
+      break;
+    default:
+      break;
+  }
+  return r;
+}
+
+}  // namespace
+
 PlanResult AdaptivePlanner::Plan(const PlanQuery& query, const PlannerOptions& options) const {
+  PlannerOptions o = options;
+  std::vector<HdRegion> regions = options.graph.hd_regions;
+  double phase1_time = 0.0, cpu_time = 0.0, tracking_time = 0.0;
+  std::optional<PlanResult> failed;  // the last iteration whose tracking failed
+  for (int iteration = 1;; ++iteration) {
+    o.graph.hd_regions = regions;
+    o.time_limit = std::max(0.0, options.time_limit - phase1_time);
+    if (iteration > 1) o.time_limit = std::min(o.time_limit, options.replan_time_limit);
+    o.tracking.time_limit = std::max(0.0, options.tracking.time_limit - tracking_time);
+    PlanResult r = PlanOnce(query, o);
+    phase1_time += r.planning_time;
+    cpu_time += r.cpu_time;
+    if (r.tracking) tracking_time += r.tracking->time;
+    const bool no_way_round =
+        failed && r.status != PlanStatus::kSuccess && r.status != PlanStatus::kTrackingFailed;
+    if (no_way_round) {  // the query fails as tracking did, and says so
+      const std::string phase1 = ToString(r.status);
+      r = std::move(*failed);
+      r.message += "; then phase 1 found no path round the " + std::to_string(regions.size()) +
+                   " high-dimensional region(s) (" + phase1 + ")";
+    }
+    r.iterations = iteration;
+    r.hd_regions = regions;
+    r.planning_time = phase1_time;
+    r.cpu_time = cpu_time;
+    if (r.tracking) r.tracking->time = tracking_time;
+    if (no_way_round || r.status != PlanStatus::kTrackingFailed ||
+        iteration >= options.max_iterations || r.tracking->failed_segment < 0 ||
+        r.tracking->failed_segment >= static_cast<int>(r.path.segments.size())) {
+      return r;
+    }
+    regions.push_back(RegionAround(r.path, r.tracking->failed_segment, options.hd_region_margin,
+                                   r.tracking->message));
+    failed = r;
+  }
+}
+
+PlanResult AdaptivePlanner::PlanOnce(const PlanQuery& query, const PlannerOptions& options) const {
   const auto start_time = std::chrono::steady_clock::now();
   const double cpu_start = ThreadCpuSeconds();
   PlanResult result;

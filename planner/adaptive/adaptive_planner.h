@@ -2,9 +2,12 @@
 // Planning with adaptive dimensionality, phase 1 (paper, Sections "Planning with Adaptive
 // Dimensionality" and "MR-MHA*"): MR-MHA* over the multi-representation graph (biped, crawl,
 // ladder and their transitions) with the paper's heuristic lists, returning the adaptively-
-// dimensional path as a HybridPath. Phase 2 (tracking in a tunnel with full-body states) plugs in
-// here later: AdaptivePlanner keeps the world-level data (terrain, heuristic grids per goal) that
-// both phases share.
+// dimensional path as a HybridPath; with PlanPhase::kFull, phase 2 (tracking.h) then makes every
+// segment executable. Where tracking fails, the plan/track iteration (sbpl_adaptive's) adds a
+// high-dimensional region round the phase-1 segment it failed at (planner/reps/hd_region.h) and
+// plans again, up to max_iterations, phase 1 and tracking each within their own total budget
+// (time_limit, tracking.time_limit, over all iterations). AdaptivePlanner keeps the world-level
+// data (terrain, heuristic grids per goal) that both phases share.
 //
 // Threading: an AdaptivePlanner is immutable apart from its goal-grid cache (mutex-guarded), so
 // many threads may call Plan() on one instance at once; each call owns its graph and search.
@@ -73,6 +76,15 @@ struct PlannerOptions {
   const std::atomic<bool>* stop_flag = nullptr;
   double goal_radius = 0.3;
   MultiRepGraphOptions graph;
+  // The plan/track iteration (kFull): at most this many phase-1 searches; each tracking failure
+  // adds a region round the failed segment's waypoints, this much wider than they spread.
+  int max_iterations = 4;
+  double hd_region_margin = 0.3;  // m
+  // s, each phase-1 search after the first at most (and within what time_limit leaves). Where no
+  // way round a region exists, phase 1 searches until its budget ends: facility goal_top, whose
+  // dismount does not track, used all 80 s (the heuristics do not know the regions); the
+  // bar-gap world's way round took 3 s (265k expansions, 0.1 s through the gap).
+  double replan_time_limit = 10.0;
 };
 
 struct PlanResult {
@@ -94,6 +106,10 @@ struct PlanResult {
   double suboptimality_bound = 0.0;
   // Phase 2, when asked for (PlanPhase::kFull): its outcome; `path` is then the tracked path.
   std::optional<TrackingResult> tracking;
+  // The plan/track iteration: phase-1 searches run and the regions they planned round (with the
+  // tracking failure that made each). planning_time, cpu_time and tracking->time sum them all.
+  int iterations = 1;
+  std::vector<HdRegion> hd_regions;
   bool ok() const { return status == PlanStatus::kSuccess; }
 };
 
@@ -114,6 +130,8 @@ class AdaptivePlanner {
   const CostModel& costs() const { return costs_; }
 
  private:
+  // One phase-1 search (round options.graph.hd_regions), then tracking when asked for.
+  PlanResult PlanOnce(const PlanQuery& query, const PlannerOptions& options) const;
   // Phase 2 on a phase-1 result: replaces its path by the tracked one, or fails it.
   void Track(const TrackingOptions& options, PlanResult* result) const;
 

@@ -113,6 +113,8 @@ class Tracker {
     if (done_) return;
     const std::size_t i = next_++;
     if (!TrackSegment(i)) {
+      if (result_.status != TrackingStatus::kTimeLimit)
+        result_.failed_segment = static_cast<int>(i);
       done_ = true;
       return;
     }

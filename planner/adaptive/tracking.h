@@ -17,9 +17,10 @@
 // and handrails (planner/fullbody/ladder_mounting.h). Where no stepping parameter set is valid
 // (or with the generator off), the full-body search in a tunnel around the phase-1 path makes the
 // steps (planner/fullbody/fullbody_search.h), optionally through an experience graph
-// (planner/egraph). Not yet here (docs/planner.md "Phase 2"): high-dimensional regions and
-// re-planning iterations; a mount from anything but standing at the ladder's foot fails with
-// `ladder_not_tracked`, and `pass_ladders` keeps ladder segments as phase 1 made them.
+// (planner/egraph). Where tracking fails, `failed_segment` names the phase-1 segment, from which
+// the adaptive planner makes a high-dimensional region and plans again (adaptive_planner.h). A
+// mount from anything but standing at the ladder's foot fails with `ladder_not_tracked`, and
+// `pass_ladders` keeps ladder segments as phase 1 made them.
 
 #include <cstdint>
 #include <memory>
@@ -61,6 +62,9 @@ const char* ToString(TrackingStatus status);  // "success", "failed", "time_limi
 struct TrackingResult {
   TrackingStatus status = TrackingStatus::kFailed;
   std::string message;  // where and why tracking failed
+  // The phase-1 segment tracking failed at (into which it could make no executable motion, or
+  // whose transition from the previous one it could not make); -1 on success or out of time.
+  int failed_segment = -1;
   HybridPath path;      // executable segments (on success)
   double time = 0.0;    // s, wall clock
   int motions = 0;      // full-body motions generated (kneel, stand up, stair flights)

@@ -1,5 +1,6 @@
 #include "planner/reps/multi_rep_graph.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -121,6 +122,7 @@ void MultiRepGraph::GetSuccessors(StateId id, std::vector<Successor>* successors
 }
 
 void MultiRepGraph::Generate(StateId id, std::vector<Successor>* out) {
+  const std::size_t begin = out->size();  // `out` holds other states' successors before that
   // Copies: adding states may reallocate the state vectors.
   switch (RepresentationOf(id)) {
     case Representation::kBiped: BipedSuccessors(BipedState(biped(id)), out); break;
@@ -128,6 +130,17 @@ void MultiRepGraph::Generate(StateId id, std::vector<Successor>* out) {
     case Representation::kLadder: LadderSuccessors(LadderState(ladder(id)), out); break;
     default: break;
   }
+  if (options_.hd_regions.empty()) return;
+  const Eigen::Vector3d from = Reference(id);
+  out->erase(std::remove_if(out->begin() + static_cast<std::ptrdiff_t>(begin), out->end(),
+                            [&](const Successor& s) {
+                              const auto kind = static_cast<ActionKind>(s.action_id);
+                              for (const HdRegion& r : options_.hd_regions) {
+                                if (r.Covers(from, kind)) return true;
+                              }
+                              return false;
+                            }),
+             out->end());
 }
 
 void MultiRepGraph::BipedSuccessors(const BipedState& s, std::vector<Successor>* out) {

@@ -15,6 +15,7 @@
 #include "planner/path/hybrid_path.h"
 #include "planner/reps/biped_representation.h"
 #include "planner/reps/crawl_representation.h"
+#include "planner/reps/hd_region.h"
 #include "planner/reps/ladder_representation.h"
 #include "planner/reps/rep_types.h"
 #include "planner/reps/transitions.h"
@@ -48,6 +49,9 @@ struct MultiRepGraphOptions {
   // wherever any of the paper's steps met something (the first try), they tripled the Table I
   // benchmark's median expansions; 5 cm recovers the wall starts that 0 does not.
   double short_step_reach = 0.05;
+  // Edges of the stated kinds are not taken out of states inside these (the plan/track
+  // iteration adds them where tracking failed: planner/reps/hd_region.h).
+  std::vector<HdRegion> hd_regions;
 };
 
 class MultiRepGraph final : public Graph {

@@ -116,5 +116,31 @@ TEST(PlannedWalkTest, GoesRoundALowPostWithoutTouchingIt) {
   EXPECT_GT(r.clearance_obstacle.distance, 0.03) << r.clearance_obstacle.robot_body;
 }
 
+// The plan/track iteration in physics (tests/data/worlds/rail_gap.xml, not in worlds/): two
+// handrails at shoulder height 0.54 m apart on the way to the goal. Tracking refuses the first
+// phase-1 path (facing the goal, the torso shell meets a rail), the second turns sideways and
+// side-steps through; that path executes with every body 3 cm or more from the rails.
+TEST(PlannedWalkTest, TurnsSidewaysThroughARailGap) {
+  const std::string file = "tests/data/worlds/rail_gap.xml";
+  const PlanningWorld world = LoadPlanningWorld(test::SourcePath(file), test::SourcePath(""));
+  planner::PlanQuery query;
+  query.goal_name = "goal_ahead";
+  planner::PlannerOptions options;
+  options.phase = planner::PlanPhase::kFull;
+  const planner::PlanResult plan = planner::Plan(world.world, world.robot.get(), query, options);
+  ASSERT_TRUE(plan.ok()) << planner::ToString(plan.status) << ": " << plan.message;
+  EXPECT_EQ(plan.iterations, 2);
+
+  ExecuteOptions o;
+  o.world = test::SourcePath(file);
+  o.path = plan.path;
+  o.path->metadata.world_file = file;
+  o.source_dir = test::SourcePath("");
+  const ExecuteResult r = RunExecute(o);
+  EXPECT_TRUE(r.success) << r.reason << ": " << r.message << " (t=" << r.sim_time << " s)";
+  EXPECT_GT(r.clearance_body.distance, 0.03)
+      << r.clearance_body.robot_body << " / " << r.clearance_body.world_geom;
+}
+
 }  // namespace
 }  // namespace hmp::sim

@@ -407,6 +407,55 @@ TEST(LadderMounting, ClimbIsRefusedWhenAHooksWayToTheNextRungIsBlocked) {
   EXPECT_NE(why.find("shelf"), std::string::npos) << why;
 }
 
+// The plan/track iteration (planner/reps/hd_region.h): two handrails at shoulder height, 0.54 m
+// apart, on the straight way to the goal (tests/data/worlds/rail_gap.xml). Phase 1's torso box
+// (0.5 m wide) passes between them facing the goal, the robot's torso shell does not: tracking
+// fails at those steps. The region round them bars the steps that need full-body motion there,
+// and the second phase 1 turns the robot sideways and side-steps through the gap, which tracks
+// (and executes in physics: PlannedWalkTest.TurnsSidewaysThroughARailGap). With no time for
+// the second search, the query fails with tracking's reason and says why.
+TEST(PlanTrackIteration, PlansAgainRoundWhereTrackingFailed) {
+  WorldModel world = testing::FlatWorld(-1, 4, -2, 2);
+  testing::AddHandrail(&world, "rail_left", {1.0, 0.27, 1.3}, {2.0, 0.27, 1.3});
+  testing::AddHandrail(&world, "rail_right", {1.0, -0.27, 1.3}, {2.0, -0.27, 1.3});
+  PlanQuery query;
+  query.goal_position = {3.0, 0.0, 0.0};
+  PlannerOptions options;
+  options.phase = PlanPhase::kFull;
+  options.max_iterations = 1;
+  const PlanResult once = Plan(world, &Robot(), query, options);
+  ASSERT_EQ(once.status, PlanStatus::kTrackingFailed) << once.message;
+  ASSERT_TRUE(once.tracking);
+  EXPECT_GE(once.tracking->failed_segment, 0);
+  EXPECT_NE(once.message.find("rail_"), std::string::npos) << once.message;
+  EXPECT_TRUE(once.hd_regions.empty());
+
+  options.max_iterations = 4;
+  const PlanResult again = Plan(world, &Robot(), query, options);
+  ASSERT_TRUE(again.ok()) << again.message;
+  EXPECT_EQ(again.iterations, 2);
+  ASSERT_EQ(again.hd_regions.size(), 1u);
+  EXPECT_EQ(again.hd_regions[0].reason, once.tracking->message);
+  EXPECT_TRUE(again.path.AllExecutable());
+  EXPECT_EQ(again.modes, std::vector<std::string>{"biped"});
+  int between = 0;
+  for (const FootstepWaypoint& w : again.path.segments.front().As<FootstepWaypoint>()) {
+    const double mid_x = 0.5 * (w.left.x + w.right.x);
+    if (mid_x < 1.1 || mid_x > 1.9) continue;
+    ++between;
+    EXPECT_NEAR(std::abs(std::sin(w.left.yaw)), 1.0, 0.15) << "at x " << mid_x;  // sideways
+  }
+  EXPECT_GT(between, 0);
+
+  options.replan_time_limit = 0.0;
+  const PlanResult no_time = Plan(world, &Robot(), query, options);
+  EXPECT_EQ(no_time.status, PlanStatus::kTrackingFailed);
+  EXPECT_EQ(no_time.iterations, 2);
+  EXPECT_NE(no_time.message.find("then phase 1 found no path round the 1 high-dimensional region"),
+            std::string::npos)
+      << no_time.message;
+}
+
 TEST(SegmentContract, TrackedSegmentsMeetAndPhaseOneJumpsAreRefused) {
   using controllers::CheckHandOver;
   using controllers::ControllerStatus;

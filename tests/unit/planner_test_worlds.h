@@ -64,6 +64,24 @@ inline void AddObstacle(WorldModel* w, const std::string& name, double cx, doubl
   w->collision_geometry.push_back({name, SemanticClass::kObstacle, o.shape});
 }
 
+// A straight handrail (class handrail) of radius 0.02 from a to b.
+inline void AddHandrail(WorldModel* w, const std::string& name, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& b) {
+  Bar rail;
+  rail.name = name;
+  rail.a = a;
+  rail.b = b;
+  rail.radius = 0.02;
+  w->handrails.push_back(rail);
+  Shape shape;
+  shape.type = ShapeType::kCylinder;
+  shape.position = 0.5 * (a + b);
+  shape.rotation =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), b - a).toRotationMatrix();
+  shape.size = {0.02, 0.5 * (b - a).norm(), 0.0};
+  w->collision_geometry.push_back({name, SemanticClass::kHandrail, shape});
+}
+
 // A stair tread (class stair): a support face the biped snaps its steps onto.
 inline void AddStairTread(WorldModel* w, const std::string& name, double cx, double cy, double hx,
                           double hy, double top) {

@@ -30,6 +30,8 @@ struct PlanArgs {
   std::string source_dir = ".";
   std::string phase = "full";
   double track_time_limit = 180.0;
+  int max_iterations = 4;
+  double replan_time_limit = 10.0;
   bool pass_ladders = false;
   TrackingArgs tracking;
 };
@@ -62,6 +64,8 @@ int Report(const PlanArgs& a, const nlohmann::json& j, int code) {
                   << " snap motions taken";
       }
       std::cout << ")\n";
+      std::cout << "iterations: " << j["iterations"] << " (" << j["hd_regions"].size()
+                << " high-dimensional regions planned round)\n";
     }
     if (j.contains("segments")) std::cout << "segments: " << j["segments"].dump() << "\n";
     if (j.contains("out")) std::cout << "out: " << j["out"].get<std::string>() << "\n";
@@ -97,6 +101,15 @@ Command AddPlanCommand(CLI::App& app) {
       ->check(CLI::IsMember({"low", "full"}))
       ->capture_default_str();
   cmd->add_option("--track-time-limit", a->track_time_limit, "tracking time limit (s)")
+      ->check(FiniteRange(0.0, 1e6, "s"))
+      ->capture_default_str();
+  cmd->add_option("--max-iterations", a->max_iterations,
+                  "plan/track iterations: where tracking fails, a high-dimensional region there "
+                  "and phase 1 again (1: none)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  cmd->add_option("--replan-time-limit", a->replan_time_limit,
+                  "phase-1 time limit of each iteration after the first (s)")
       ->check(FiniteRange(0.0, 1e6, "s"))
       ->capture_default_str();
   cmd->add_flag("--pass-ladders", a->pass_ladders,
@@ -141,6 +154,8 @@ Command AddPlanCommand(CLI::App& app) {
     options.phase = a->phase == "low" ? planner::PlanPhase::kLow : planner::PlanPhase::kFull;
     options.tracking.time_limit = a->track_time_limit;
     options.tracking.pass_ladders = a->pass_ladders;
+    options.max_iterations = a->max_iterations;
+    options.replan_time_limit = a->replan_time_limit;
     try {
       ApplyTrackingArgs(a->tracking, &options.tracking);
     } catch (const sim::InputError& e) {

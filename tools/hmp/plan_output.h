@@ -28,6 +28,8 @@ inline nlohmann::json PlanResultJson(const planner::PlanResult& r) {
   if (r.tracking) {
     j["track_time"] = r.tracking->time;
     j["tracking"] = planner::TrackingStatsJson(*r.tracking);
+    j["iterations"] = r.iterations;
+    j["hd_regions"] = planner::HdRegionsJson(r.hd_regions);
   }
   if (r.ok()) {
     j["suboptimality_bound"] = r.suboptimality_bound;
