@@ -210,11 +210,9 @@ HdRegion RegionAround(const HybridPath& path, int i, double margin, const std::s
     case Representation::kCrawl:
       r.kinds = bits({K::kKneel, K::kSquareUp});
       break;
-    case Representation::kLadder:
-      r.kinds = previous == Representation::kLadder
-                    ? bits({K::kLadderUp, K::kLadderDown})
-                    : bits({K::kMount, K::kLadderStance, K::kCrawlLadderStance, K::kLadderUp,
-                            K::kLadderDown});
+    case Representation::kLadder:  // the mount and the climb are tracked as one motion
+      r.kinds =
+          bits({K::kMount, K::kLadderStance, K::kCrawlLadderStance, K::kLadderUp, K::kLadderDown});
       break;
     default:
       break;
@@ -225,6 +223,10 @@ HdRegion RegionAround(const HybridPath& path, int i, double margin, const std::s
 }  // namespace
 
 PlanResult AdaptivePlanner::Plan(const PlanQuery& query, const PlannerOptions& options) const {
+  {
+    PlanResult refused;  // before the budgets below are taken apart
+    if (!CheckQuery(world_, query, options, &refused)) return refused;
+  }
   PlannerOptions o = options;
   std::vector<HdRegion> regions = options.graph.hd_regions;
   double phase1_time = 0.0, cpu_time = 0.0, tracking_time = 0.0;
@@ -238,8 +240,9 @@ PlanResult AdaptivePlanner::Plan(const PlanQuery& query, const PlannerOptions& o
     phase1_time += r.planning_time;
     cpu_time += r.cpu_time;
     if (r.tracking) tracking_time += r.tracking->time;
-    const bool no_way_round =
-        failed && r.status != PlanStatus::kSuccess && r.status != PlanStatus::kTrackingFailed;
+    const bool stopped = options.stop_flag != nullptr && options.stop_flag->load();
+    const bool no_way_round = failed && !stopped && r.status != PlanStatus::kSuccess &&
+                              r.status != PlanStatus::kTrackingFailed;
     if (no_way_round) {  // the query fails as tracking did, and says so
       const std::string phase1 = ToString(r.status);
       r = std::move(*failed);
@@ -251,9 +254,11 @@ PlanResult AdaptivePlanner::Plan(const PlanQuery& query, const PlannerOptions& o
     r.planning_time = phase1_time;
     r.cpu_time = cpu_time;
     if (r.tracking) r.tracking->time = tracking_time;
-    if (no_way_round || r.status != PlanStatus::kTrackingFailed ||
+    // Done unless tracking failed at a segment, for a reason no region has yet been made for.
+    if (no_way_round || r.status != PlanStatus::kTrackingFailed || !r.tracking ||
         iteration >= options.max_iterations || r.tracking->failed_segment < 0 ||
-        r.tracking->failed_segment >= static_cast<int>(r.path.segments.size())) {
+        r.tracking->failed_segment >= static_cast<int>(r.path.segments.size()) ||
+        (!regions.empty() && regions.back().reason == r.tracking->message)) {
       return r;
     }
     regions.push_back(RegionAround(r.path, r.tracking->failed_segment, options.hd_region_margin,

@@ -167,23 +167,31 @@ bool BipedRepresentation::LegsFree(const BipedState& s, const BipedState* from, 
   terrain_.ObstaclesNear((lo.array() - grow).matrix(), (hi.array() + grow).matrix(), z_lo, z_hi,
                          &near_obstacles_);
   if (near_obstacles_.empty()) return true;  // almost always: nothing low nearby
-  const Eigen::Vector2d margin = Eigen::Vector2d::Constant(geometry_.legs_margin);
-  // The stance's soles' hull, in the heading frame of the mean heading.
-  const YawTrig& trig = HalfBinTrig();
-  const int h = MeanHalfBin(s);
-  const double c = trig.cos[h], sn = trig.sin[h];
-  const Eigen::Vector2d d = l - r;
-  const Eigen::Vector2d apart(std::abs(c * d.x() + sn * d.y()), std::abs(-sn * d.x() + c * d.y()));
-  const Eigen::Vector2d half = 0.5 * apart + geometry_.sole_half + margin;
-  if (!terrain_.BoxFree(0.5 * (l + r), c, sn, -half, half, z_lo, z_hi, /*include_bars=*/false,
-                        &near_obstacles_)) {
+  // A sole box grown by the margin, in a frame turned `off` from the sole's own heading: the
+  // half extents that hold it whatever that turn (feet may be up to 45 degrees apart).
+  const auto held = [this](double off) -> Eigen::Vector2d {  // (not an Eigen expression)
+    const double c = std::abs(std::cos(off)), sn = std::abs(std::sin(off));
+    const Eigen::Vector2d& h = geometry_.sole_half;
+    return Eigen::Vector2d(c * h.x() + sn * h.y(), sn * h.x() + c * h.y()) +
+           Eigen::Vector2d::Constant(geometry_.legs_margin);
+  };
+  // The stance's soles' hull: that box carried from the right sole to the left, in the frame of
+  // their mean heading.
+  const double mean = 0.5 * kYawStep * MeanHalfBin(s);  // half yaw bins
+  const Eigen::Vector2d stance =
+      held(std::abs(WrapAngle(FromYawBin(s.yaw[kLeft]) - mean)))
+          .cwiseMax(held(std::abs(WrapAngle(FromYawBin(s.yaw[kRight]) - mean))));
+  if (!terrain_.SweptBoxFree(r, l, std::cos(mean), std::sin(mean), -stance, stance, z_lo, z_hi,
+                             /*include_bars=*/false, &near_obstacles_)) {
     return false;
   }
   if (from == nullptr) return true;
-  const Eigen::Vector2d sole = geometry_.sole_half + margin;
+  // The moving sole's way, in the frame of its landing heading, held at every heading between.
   const double yaw = FromYawBin(s.yaw[moving]);
+  const Eigen::Vector2d way =
+      held(std::abs(WrapAngle(yaw - FromYawBin(from->yaw[moving])))).cwiseMax(held(0.0));
   return terrain_.SweptBoxFree(from->Foot(moving).head<2>(), s.Foot(moving).head<2>(),
-                               std::cos(yaw), std::sin(yaw), -sole, sole, z_lo, z_hi,
+                               std::cos(yaw), std::sin(yaw), -way, way, z_lo, z_hi,
                                /*include_bars=*/false, &near_obstacles_);
 }
 

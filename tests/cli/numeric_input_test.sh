@@ -49,6 +49,9 @@ plan|NaN w1|--w1|$W --start 0,0,0 --goal goal_top --w1 nan
 plan|w2 below 1|finite number in [1, 1000000]|$W --start 0,0,0 --goal goal_top --w2 0.5
 plan|negative tracking limit|--track-time-limit|$W --start 0,0,0 --goal goal_top --track-time-limit -1
 plan|NaN tracking limit|--track-time-limit|$W --start 0,0,0 --goal goal_top --track-time-limit nan
+plan|zero plan/track iterations|--max-iterations|$W --start 0,0,0 --goal goal_top --max-iterations 0
+plan|NaN replan time limit|--replan-time-limit|$W --start 0,0,0 --goal goal_top --replan-time-limit nan
+plan|negative replan time limit|--replan-time-limit|$W --start 0,0,0 --goal goal_top --replan-time-limit -1
 plan|NaN epsilon-e|--epsilon-e|$W --start 0,0,0 --goal goal_top --epsilon-e nan
 plan|epsilon-e below 1|--epsilon-e|$W --start 0,0,0 --goal goal_top --epsilon-e 0.5
 sim|NaN duration|--duration|$F --duration nan

@@ -15,7 +15,8 @@ reasons, closest approach of a non-effector body) goes to stdout, progress with 
 (tools/worlds/transform_world.py; yaw uniform in [-180, 180) degrees, offsets uniform in [-3, 3] m,
 drawn from random.Random(--turn-seed)), each planned from the copy of (0, 0, heading 0): worlds
 the planner and controllers have not been tuned on, at any position and heading. Their records
-carry "transform": {"yaw_deg", "dx", "dy"}; --turned 0 (default) runs the worlds as they are only.
+carry "transform": {"yaw_deg", "dx", "dy"} and, as "world", a label (name@yaw) instead of the
+world's path; --turned 0 (default) runs the worlds as they are only.
 Run from the project root.
 """
 import argparse
@@ -41,15 +42,15 @@ def turned_copies(worlds, k, seed, out_dir):
     """(label, world file, start "x,y,yaw", transform) for each world and k turned copies of it."""
     rng = random.Random(seed)
     variants = []
-    for w in worlds:
+    for n, w in enumerate(worlds):
         name = os.path.basename(w)[:-4]
         variants.append((name, w, "0,0,0", None))
         for i in range(k):
             yaw, dx, dy = rng.uniform(-180, 180), rng.uniform(-3, 3), rng.uniform(-3, 3)
-            copy = os.path.join(out_dir, f"{name}_turned{i + 1}.xml")
+            copy = os.path.join(out_dir, f"{n}_{name}_turned{i + 1}.xml")  # unique per world
             subprocess.run([sys.executable, "tools/worlds/transform_world.py", w, "--yaw",
                             str(yaw), "--dx", str(dx), "--dy", str(dy), "--out", copy], check=True,
-                           capture_output=True)
+                           stdout=subprocess.DEVNULL)
             variants.append((f"{name}@{yaw:.0f}deg", copy, f"{dx},{dy},{math.radians(yaw)}",
                              {"yaw_deg": yaw, "dx": dx, "dy": dy}))
     return variants
@@ -135,13 +136,13 @@ def main():
             rate = done / max(time.time() - start, 1e-9)
             print(f"[e2e] {done}/{len(jobs)} executions, {rate:.2f}/s, "
                   f"ETA {(len(jobs) - done) / rate:.0f} s", file=sys.stderr)
-    print(f"{'world':<16} {'goal':<14} {'plan':<16} {'executed':>9}  closest body  failures")
+    print(f"{'world':<24} {'goal':<14} {'plan':<16} {'executed':>9}  closest body  failures")
     for (w, g), result in plans.items():
         rs = runs.get((w, g), [])
         ok = sum(r["success"] for r in rs)
         reasons = collections.Counter(r["reason"] for r in rs if not r["success"])
         near = [r["body_clearance"] for r in rs if r.get("body_clearance") is not None]
-        print(f"{labels[w][0]:<16} {g:<14} {result.get('status', '?'):<16} "
+        print(f"{labels[w][0]:<24} {g:<14} {result.get('status', '?'):<16} "
               f"{ok:>4}/{len(rs):<4}  {min(near) if near else float('nan'):>8.3f} m  "
               f"{dict(reasons) if reasons else ''}")
 
