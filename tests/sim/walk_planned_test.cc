@@ -127,6 +127,8 @@ TEST(PlannedWalkTest, TurnsSidewaysThroughARailGap) {
   query.goal_name = "goal_ahead";
   planner::PlannerOptions options;
   options.phase = planner::PlanPhase::kFull;
+  options.max_expansions = 2000000;  // bounded by expansions, not wall time
+  options.time_limit = options.replan_time_limit = options.tracking.time_limit = 1e9;
   const planner::PlanResult plan = planner::Plan(world.world, world.robot.get(), query, options);
   ASSERT_TRUE(plan.ok()) << planner::ToString(plan.status) << ": " << plan.message;
   EXPECT_EQ(plan.iterations, 2);

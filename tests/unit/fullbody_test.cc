@@ -422,6 +422,9 @@ TEST(PlanTrackIteration, PlansAgainRoundWhereTrackingFailed) {
   query.goal_position = {3.0, 0.0, 0.0};
   PlannerOptions options;
   options.phase = PlanPhase::kFull;
+  // Bounded by expansions, not wall time (the way round takes 265k; sanitizer builds are slow).
+  options.max_expansions = 2000000;
+  options.time_limit = options.replan_time_limit = options.tracking.time_limit = 1e9;
   options.max_iterations = 1;
   const PlanResult once = Plan(world, &Robot(), query, options);
   ASSERT_EQ(once.status, PlanStatus::kTrackingFailed) << once.message;
