@@ -89,27 +89,38 @@ INSTANTIATE_TEST_SUITE_P(
                       // measured pivot sole: refused before re-anchoring.
                       PlannedWalk{-1.0, 0.0, 32u}, PlannedWalk{-2.0, 1.0, 47u}));
 
+// Plans `file` (a world of tests/data/worlds) from the origin to its goal_ahead, bounded by
+// expansions, not wall time, and executes the plan in physics when there is one.
+struct PlannedRun {
+  planner::PlanResult plan;
+  ExecuteResult run;
+};
+PlannedRun PlanAndExecute(const std::string& file, planner::PlannerOptions options) {
+  const PlanningWorld world = LoadPlanningWorld(test::SourcePath(file), test::SourcePath(""));
+  planner::PlanQuery query;
+  query.goal_name = "goal_ahead";
+  options.max_expansions = 2000000;
+  options.time_limit = options.replan_time_limit = options.tracking.time_limit = 1e9;
+  PlannedRun out;
+  out.plan = planner::Plan(world.world, world.robot.get(), query, options);
+  if (!out.plan.ok()) return out;
+  ExecuteOptions o;
+  o.world = test::SourcePath(file);
+  o.path = out.plan.path;
+  o.path->metadata.world_file = file;
+  o.source_dir = test::SourcePath("");
+  out.run = RunExecute(o);
+  return out;
+}
+
 // A world not in worlds/ (tests/data/worlds/low_post.xml): a post 0.30 m high on the straight
 // line to the goal, under the planner's standing body box. The planned walk used to straddle it
 // and a knee hit it (fell, body contact with the post, at 32 s); the legs' check keeps the walk
 // round it, and in physics no body comes within 3 cm of it.
 TEST(PlannedWalkTest, GoesRoundALowPostWithoutTouchingIt) {
-  const std::string file = "tests/data/worlds/low_post.xml";
-  const PlanningWorld world = LoadPlanningWorld(test::SourcePath(file), test::SourcePath(""));
-  planner::PlanQuery query;
-  query.goal_name = "goal_ahead";
-  planner::PlannerOptions options;
-  options.max_expansions = kMaxExpansions;
-  options.time_limit = 1e9;
-  const planner::PlanResult plan = planner::Plan(world.world, world.robot.get(), query, options);
-  ASSERT_TRUE(plan.ok()) << planner::ToString(plan.status) << ": " << plan.message;
-
-  ExecuteOptions o;
-  o.world = test::SourcePath(file);
-  o.path = plan.path;
-  o.path->metadata.world_file = file;
-  o.source_dir = test::SourcePath("");
-  const ExecuteResult r = RunExecute(o);
+  const PlannedRun p = PlanAndExecute("tests/data/worlds/low_post.xml", {});
+  ASSERT_TRUE(p.plan.ok()) << planner::ToString(p.plan.status) << ": " << p.plan.message;
+  const ExecuteResult& r = p.run;
   EXPECT_TRUE(r.success) << r.reason << ": " << r.message << " (t=" << r.sim_time << " s)";
   ASSERT_TRUE(r.clearance_obstacle.found());
   EXPECT_EQ(r.clearance_obstacle.world_geom, "post");
@@ -121,24 +132,12 @@ TEST(PlannedWalkTest, GoesRoundALowPostWithoutTouchingIt) {
 // phase-1 path (facing the goal, the torso shell meets a rail), the second turns sideways and
 // side-steps through; that path executes with every body 3 cm or more from the rails.
 TEST(PlannedWalkTest, TurnsSidewaysThroughARailGap) {
-  const std::string file = "tests/data/worlds/rail_gap.xml";
-  const PlanningWorld world = LoadPlanningWorld(test::SourcePath(file), test::SourcePath(""));
-  planner::PlanQuery query;
-  query.goal_name = "goal_ahead";
   planner::PlannerOptions options;
   options.phase = planner::PlanPhase::kFull;
-  options.max_expansions = 2000000;  // bounded by expansions, not wall time
-  options.time_limit = options.replan_time_limit = options.tracking.time_limit = 1e9;
-  const planner::PlanResult plan = planner::Plan(world.world, world.robot.get(), query, options);
-  ASSERT_TRUE(plan.ok()) << planner::ToString(plan.status) << ": " << plan.message;
-  EXPECT_EQ(plan.iterations, 2);
-
-  ExecuteOptions o;
-  o.world = test::SourcePath(file);
-  o.path = plan.path;
-  o.path->metadata.world_file = file;
-  o.source_dir = test::SourcePath("");
-  const ExecuteResult r = RunExecute(o);
+  const PlannedRun p = PlanAndExecute("tests/data/worlds/rail_gap.xml", options);
+  ASSERT_TRUE(p.plan.ok()) << planner::ToString(p.plan.status) << ": " << p.plan.message;
+  EXPECT_EQ(p.plan.iterations, 2);
+  const ExecuteResult& r = p.run;
   EXPECT_TRUE(r.success) << r.reason << ": " << r.message << " (t=" << r.sim_time << " s)";
   EXPECT_GT(r.clearance_body.distance, 0.03)
       << r.clearance_body.robot_body << " / " << r.clearance_body.world_geom;
