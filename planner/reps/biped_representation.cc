@@ -167,12 +167,16 @@ bool BipedRepresentation::LegsFree(const BipedState& s, const BipedState* from, 
   terrain_.ObstaclesNear((lo.array() - grow).matrix(), (hi.array() + grow).matrix(), z_lo, z_hi,
                          &near_obstacles_);
   if (near_obstacles_.empty()) return true;  // almost always: nothing low nearby
-  // A sole box grown by the margin, in a frame turned `off` from the sole's own heading: the
-  // half extents that hold it whatever that turn (feet may be up to 45 degrees apart).
+  // Half extents, in a frame, of the sole box grown by the margin when the sole is turned by any
+  // angle up to `off` (<= pi/2) from it: each extent's largest value over [0, off] (feet may be
+  // up to 45 degrees apart, a sole turns up to 30 degrees on its way).
   const auto held = [this](double off) -> Eigen::Vector2d {  // (not an Eigen expression)
-    const double c = std::abs(std::cos(off)), sn = std::abs(std::sin(off));
     const Eigen::Vector2d& h = geometry_.sole_half;
-    return Eigen::Vector2d(c * h.x() + sn * h.y(), sn * h.x() + c * h.y()) +
+    auto extent = [off, &h](double along, double across) {  // max of cos t along + sin t across
+      return off >= std::atan2(across, along) ? h.norm()
+                                              : std::cos(off) * along + std::sin(off) * across;
+    };
+    return Eigen::Vector2d(extent(h.x(), h.y()), extent(h.y(), h.x())) +
            Eigen::Vector2d::Constant(geometry_.legs_margin);
   };
   // The stance's soles' hull: that box carried from the right sole to the left, in the frame of
@@ -188,8 +192,7 @@ bool BipedRepresentation::LegsFree(const BipedState& s, const BipedState* from, 
   if (from == nullptr) return true;
   // The moving sole's way, in the frame of its landing heading, held at every heading between.
   const double yaw = FromYawBin(s.yaw[moving]);
-  const Eigen::Vector2d way =
-      held(std::abs(WrapAngle(yaw - FromYawBin(from->yaw[moving])))).cwiseMax(held(0.0));
+  const Eigen::Vector2d way = held(std::abs(WrapAngle(yaw - FromYawBin(from->yaw[moving]))));
   return terrain_.SweptBoxFree(from->Foot(moving).head<2>(), s.Foot(moving).head<2>(),
                                std::cos(yaw), std::sin(yaw), -way, way, z_lo, z_hi,
                                /*include_bars=*/false, &near_obstacles_);
