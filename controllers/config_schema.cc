@@ -170,6 +170,8 @@ std::vector<ParamInfo> MakeSchema() {
       HMP_PARAM(joint_trajectory, sag_feedforward, 0, 0, "",
                 "servo-sag feedforward of the legs in legs-only support"),
       HMP_PARAM(joint_trajectory, max_feedforward, 0, 0.5, "rad", "clamp of the feedforward"),
+      HMP_PARAM(joint_trajectory, support_fade_time, 0.002, 5, "s",
+                "legs-only terms fade in and out as the arms leave or touch the world"),
       HMP_PARAM(joint_trajectory, swing_placement, 0, 0, "",
                 "swing sole to its planned world pose from the measured torso"),
       HMP_PARAM(joint_trajectory, max_swing_correction, 0, 1, "rad", "clamp per joint"),

@@ -162,6 +162,7 @@ ControllerResult JointTrajectoryController::Accept(const planner::Segment& segme
   AddWaypoints(list);
   started_ = false;
   swing_correction_.setZero();
+  legs_only_weight_ = ArmsFree(state) ? 1.0 : 0.0;
   return ControllerResult::Running();
 }
 
@@ -245,7 +246,7 @@ JointVector JointTrajectoryController::SwingPlacement(const RobotState& s,
 JointVector JointTrajectoryController::BalanceCorrection(const RobotState& s, double t,
                                                          const PlannedBody* planned) const {
   JointVector c = JointVector::Zero();
-  if (!ArmsFree(s)) return c;
+  if (legs_only_weight_ <= 0.0) return c;
   const Eigen::Quaterniond plan = PlannedRootOrientation(t);
   const Eigen::Vector3d forward = plan * Eigen::Vector3d::UnitX();
   const double heading = std::atan2(forward.y(), forward.x());
@@ -344,13 +345,18 @@ ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
   const double dt = robot.ControlPeriod();
   const JointVector proportional =
       gait::ClampAbs(JointVector(config_.error_gain * error), config_.max_correction);
+  // The legs-only terms ramp with the arms' contact, so that a hand's touch-down or lift-off
+  // does not step the legs' commands.
+  const double fade_step = dt / config_.support_fade_time;
+  legs_only_weight_ =
+      std::clamp(legs_only_weight_ + (ArmsFree(s) ? fade_step : -fade_step), 0.0, 1.0);
+  const bool arms_free = legs_only_weight_ > 0.0;
   // One FK of the planned body per tick, shared by the COM feedback and the sag feedforward.
-  const bool arms_free = ArmsFree(s);
   const std::array<bool, 2> down = LegsDown(s);
   const bool legs_down = down[0] || down[1];
   const bool com_feedback = config_.balance_com_gain != 0.0;
   const bool sag = config_.sag_feedforward && legs_down;
-  const bool swing = config_.swing_placement && legs_down;
+  const bool swing = config_.swing_placement && legs_down && ArmsFree(s);
   std::optional<PlannedBody> planned;
   if (model_ != nullptr && arms_free && (com_feedback || sag || swing)) {
     planned = PlanBody(t, q_ref);
@@ -362,7 +368,8 @@ ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
   const PlannedBody* body = planned ? &*planned : nullptr;
   const JointVector sag_ff = SagFeedforward(s, sag ? body : nullptr, q_ref);
   const JointVector swing_fix = SwingPlacement(s, swing ? body : nullptr, q_ref, dt);
-  robot.CommandJointPositions(q_ref + proportional + BalanceCorrection(s, t, body) + sag_ff +
+  robot.CommandJointPositions(q_ref + proportional +
+                              legs_only_weight_ * (BalanceCorrection(s, t, body) + sag_ff) +
                               swing_fix);
 
   // The root is checked against the interpolated waypoint roots, never commanded.

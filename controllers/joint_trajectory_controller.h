@@ -68,6 +68,12 @@ struct JointTrajectoryConfig {
   // share of the weight each supporting sole carries (the planned COM between the planned soles,
   // all of it on a single support). Model-based, not the measured contact force, which rings.
   bool sag_feedforward = true;
+  // s: the legs-only terms (balance feedback, sag feedforward) fade in and out over this time as
+  // the arms leave or touch the world, instead of switching in one tick. Switched, the hands'
+  // touch-down of the kneel dropped up to 0.25 rad of feedforward from the legs at once: the
+  // body bounced on its hands, both soles lifted 7-10 mm and slid 3 cm (stand_crawl_stand,
+  // every seed).
+  double support_fade_time = 0.5;
   std::array<double, 7> servo_kp = kModelServoKp;  // N m/rad; a file sets servo.kp
   double max_feedforward = 0.25;                                               // rad per joint
   // Swing-sole placement in the world (needs the robot model): while one leg supports and the
@@ -145,9 +151,10 @@ class JointTrajectoryController : public SegmentController {
     std::array<Eigen::Isometry3d, 2> sole_pose;  // left, right leg
   };
   PlannedBody PlanBody(double t, const JointVector& q_ref) const;
-  // `planned` is null when the COM feedback is off (no model, zero gain) or the arms support.
+  // `planned` is null when the COM feedback is off (no model, zero gain) or the arms support;
+  // the caller weighs the result by legs_only_weight_.
   JointVector BalanceCorrection(const RobotState& s, double t, const PlannedBody* planned) const;
-  // `planned` is null when no feedforward is due (off, no model, arms or no leg supporting).
+  // `planned` is null when no feedforward is due (off, no model, no leg supporting).
   JointVector SagFeedforward(const RobotState& s, const PlannedBody* planned,
                              const JointVector& q_ref) const;
   // The swing leg's joint correction (zero unless exactly one leg is down); fades the last one
@@ -166,6 +173,9 @@ class JointTrajectoryController : public SegmentController {
   double start_time_ = 0.0;
   bool started_ = false;
   JointVector swing_correction_ = JointVector::Zero();
+  // Weight of the legs-only terms: 1 while the arms are free, 0 while one supports, ramped
+  // between over support_fade_time.
+  double legs_only_weight_ = 1.0;
   double last_joint_error_ = 0.0;
   double last_root_error_ = 0.0;
   double next_log_time_ = 0.0;                       // s since Accept, of the next debug line

@@ -13,6 +13,7 @@ joint_trajectory:
   max_balance_correction: 0.2  # rad
   balance_com_gain: 1.0        # COM error (URDF FK, measured vs planned) as an equivalent lean
   balance_com_lead: 0.3        # s, the COM error taken ahead by its velocity error (1/omega)
+  support_fade_time: 0.5       # s, legs-only terms fade as the arms touch or leave the world
   swing_placement: true        # swing sole to its planned world pose from the measured torso
   max_swing_correction: 0.3    # rad per joint
   swing_release_time: 0.5      # s, fade-out after touch-down

@@ -46,6 +46,23 @@ TEST(ExecuteTest, StandCrawlStandSucceedsOnThreeSeeds) {
   ExpectSucceedsOnSeeds("stand_crawl_stand");
 }
 
+// The hands' touch-down in the kneel hands weight from the legs to the arms. When the legs-only
+// feedback of the joint-trajectory controller switched off in one tick there, the body bounced on
+// its hands: both soles lifted 7-10 mm and each slid 3.1-3.2 cm (seed 1); faded over 0.5 s, they
+// stay down and slide under 1 cm.
+TEST(ExecuteTest, KneelingDownTheFeetStayWhereTheyStand) {
+  for (std::uint64_t seed : {1u, 2u}) {
+    ExecuteOptions o = Options("stand_crawl_stand");
+    o.seed = seed;
+    const ExecuteResult r = RunExecute(o);
+    ASSERT_TRUE(r.success) << "seed " << seed << ": " << r.reason << " " << r.message;
+    for (Limb leg : {Limb::kLeftLeg, Limb::kRightLeg}) {
+      EXPECT_LT(r.support_slip.limbs[LimbIndex(leg)].distance, 0.015)
+          << "seed " << seed << " " << kLimbNames[LimbIndex(leg)];
+    }
+  }
+}
+
 TEST(ExecuteTest, StairsUpSucceedsOnThreeSeeds) { ExpectSucceedsOnSeeds("stairs_up"); }
 
 // Floor -> mount -> climb -> over the top rung onto the platform, standing there holding the
