@@ -136,14 +136,15 @@ AdaptivePlanner::AdaptivePlanner(const WorldModel& world, const RobotModel* robo
       costs_(costs),
       grid_(MakeLayeredGrid(terrain_, geometry_, costs_)) {}
 
-std::shared_ptr<const GoalHeuristicGrids> AdaptivePlanner::GoalGrids(const GoalRegion& goal,
-                                                                     double* seconds) const {
+std::shared_ptr<const GoalHeuristicGrids> AdaptivePlanner::GoalGrids(
+    const GoalRegion& goal, double* seconds, const std::vector<HdRegion>& regions) const {
   const auto start = std::chrono::steady_clock::now();
-  const std::array<double, 4> key = {goal.position.x(), goal.position.y(), goal.position.z(),
-                                     goal.radius};
+  const std::array<double, 4> where = {goal.position.x(), goal.position.y(), goal.position.z(),
+                                       goal.radius};
+  const LadderBars bars = BarLadders(grid_->ladders(), regions);
   std::lock_guard<std::mutex> lock(mutex_);
-  auto& slot = goal_grids_[key];
-  if (!slot) slot = MakeGoalHeuristicGrids(grid_, costs_, goal);
+  auto& slot = goal_grids_[{where, bars}];
+  if (!slot) slot = MakeGoalHeuristicGrids(grid_, costs_, goal, {}, bars);
   if (seconds != nullptr) *seconds = Seconds(start);
   return slot;
 }
@@ -293,7 +294,7 @@ PlanResult AdaptivePlanner::PlanOnce(const PlanQuery& query, const PlannerOption
   } else {
     goal.position = query.goal_position;
   }
-  const auto grids = GoalGrids(goal, &result.heuristic_time);
+  const auto grids = GoalGrids(goal, &result.heuristic_time, options.graph.hd_regions);
   if (grids->goal_nodes.empty()) {
     std::ostringstream m;
     m << "goal (" << goal.position.transpose() << ") is not on a walkable surface";

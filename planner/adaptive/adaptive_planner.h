@@ -121,9 +121,11 @@ class AdaptivePlanner {
 
   PlanResult Plan(const PlanQuery& query, const PlannerOptions& options = {}) const;
 
-  // The goal's shared heuristic grids (computed on first use; thread-safe).
-  std::shared_ptr<const GoalHeuristicGrids> GoalGrids(const GoalRegion& goal,
-                                                      double* seconds = nullptr) const;
+  // The goal's shared heuristic grids (computed on first use; thread-safe), with the ladders
+  // `regions` close priced as closed (LadderBars).
+  std::shared_ptr<const GoalHeuristicGrids> GoalGrids(
+      const GoalRegion& goal, double* seconds = nullptr,
+      const std::vector<HdRegion>& regions = {}) const;
 
   const Terrain& terrain() const { return terrain_; }
   const RobotGeometry& geometry() const { return geometry_; }
@@ -142,7 +144,9 @@ class AdaptivePlanner {
   CostModel costs_;
   std::shared_ptr<const LayeredGrid> grid_;
   mutable std::mutex mutex_;
-  mutable std::map<std::array<double, 4>, std::shared_ptr<const GoalHeuristicGrids>> goal_grids_;
+  mutable std::map<std::pair<std::array<double, 4>, LadderBars>,
+                   std::shared_ptr<const GoalHeuristicGrids>>
+      goal_grids_;
 };
 
 // One-shot convenience: builds an AdaptivePlanner and plans one query.

@@ -74,7 +74,38 @@ std::pair<std::vector<float>, std::vector<float>> TwoLayerDijkstra(
   return out;
 }
 
+// Whether the robot may use edge e of `from` the way the goal Dijkstras price it: from e.to to
+// `from` (the node nearer the goal).
+bool LinkOpen(const LayeredGrid& gr, int from, const LayeredGrid::Edge& e, const LadderBars& bars) {
+  if (e.ladder < 0) return true;
+  const bool up = gr.NodePosition(from).z() > gr.NodePosition(e.to).z();
+  return !bars.Closes(e.ladder, up);
+}
+
 }  // namespace
+
+LadderBars BarLadders(const std::vector<Ladder>& ladders, const std::vector<HdRegion>& regions) {
+  LadderBars bars;
+  bars.up.assign(ladders.size(), false);
+  bars.down.assign(ladders.size(), false);
+  auto covered = [&regions](const Eigen::Vector3d& p, ActionKind kind) {
+    return std::any_of(regions.begin(), regions.end(),
+                       [&](const HdRegion& r) { return r.Covers(p, kind); });
+  };
+  for (std::size_t l = 0; l < ladders.size(); ++l) {
+    const Ladder& ladder = ladders[l];
+    bool any_top = false, all_top = true;
+    for (int k = 0; k < ladder.num_rungs(); ++k) {
+      if (!ladder.CanDismountTop(k)) continue;
+      any_top = true;
+      all_top = all_top && covered(ladder.rung_mid[k], ActionKind::kDismountTop);
+    }
+    bars.up[l] = any_top && all_top;
+    bars.down[l] =
+        ladder.num_rungs() > 0 && covered(ladder.rung_mid[0], ActionKind::kDismountBottom);
+  }
+  return bars;
+}
 
 std::shared_ptr<const LayeredGrid> MakeLayeredGrid(const Terrain& terrain,
                                                    const RobotGeometry& geometry,
@@ -109,17 +140,19 @@ std::shared_ptr<const LayeredGrid> MakeLayeredGrid(const Terrain& terrain,
 
 std::shared_ptr<const GoalHeuristicGrids> MakeGoalHeuristicGrids(
     std::shared_ptr<const LayeredGrid> grid, const CostModel& costs, const GoalRegion& goal,
-    const HeuristicOptions& options) {
+    const HeuristicOptions& options, const LadderBars& ladder_bars) {
   auto g = std::make_shared<GoalHeuristicGrids>();
   g->grid = grid;
   g->costs = costs;
   g->options = options;
   g->goal = goal;
+  g->ladder_bars = ladder_bars;
   g->goal_nodes = grid->NodesNear(goal.position, goal.radius);
   const CostModel c = costs;
   const HeuristicOptions o = options;
 
-  auto anchor = [c](const LayeredGrid& gr, int from, const LayeredGrid::Edge& e) {
+  auto anchor = [c, ladder_bars](const LayeredGrid& gr, int from, const LayeredGrid::Edge& e) {
+    if (!LinkOpen(gr, from, e, ladder_bars)) return kInf;
     if (e.ladder >= 0) {
       // Every way through a ladder mounts, climbs the rungs to the top exit and dismounts, and
       // each of those edges costs at least its nominal time.
@@ -134,7 +167,8 @@ std::shared_ptr<const GoalHeuristicGrids> MakeGoalHeuristicGrids(
   };
   // Standing edges of the guiding fields: walking 0.35 m/s, stairs 0.125 m/s, ladder links
   // their climb; crawl-only zones are reached only through the crawling layer.
-  auto nominal = [c, o](const LayeredGrid& gr, int from, const LayeredGrid::Edge& e) {
+  auto nominal = [c, o, ladder_bars](const LayeredGrid& gr, int from, const LayeredGrid::Edge& e) {
+    if (!LinkOpen(gr, from, e, ladder_bars)) return kInf;
     if (e.ladder >= 0) {
       return c.mount_time + RungsToTop(gr.ladders()[e.ladder]) * c.rung_time + c.dismount_time;
     }
@@ -206,12 +240,13 @@ double AnchorHeuristic::Value(StateId id) {
   const Eigen::Vector3d ref = graph_->Reference(id);
   if (graph_->RepresentationOf(id) != Representation::kLadder) return grids_->AnchorAt(ref);
   const Ladder& ladder = graph_->ladder_rep().ladders()[graph_->ladder(id).ladder];
+  const int l = graph_->ladder(id).ladder;
   double best = kInf;
-  if (ladder.top_height) {
+  if (ladder.top_height && !grids_->ladder_bars.Closes(l, /*going_up=*/true)) {
     const Eigen::Vector3d e(ladder.top_stance.x(), ladder.top_stance.y(), *ladder.top_height);
     best = std::min(best, (ref - e).norm() / grids_->costs.max_speed + grids_->AnchorAt(e));
   }
-  if (ladder.base_height) {
+  if (ladder.base_height && !grids_->ladder_bars.Closes(l, /*going_up=*/false)) {
     const Eigen::Vector3d e(ladder.base_stance.x(), ladder.base_stance.y(), *ladder.base_height);
     best = std::min(best, (ref - e).norm() / grids_->costs.max_speed + grids_->AnchorAt(e));
   }

@@ -18,9 +18,11 @@
 // cells instead of footprints), which is why h0 exists.
 
 #include <memory>
+#include <tuple>
 #include <vector>
 
 #include "planner/heuristics/grid_dijkstra.h"
+#include "planner/reps/hd_region.h"
 #include "planner/reps/multi_rep_graph.h"
 #include "planner/search/heuristic.h"
 #include "planner/search/mr_mha_star.h"
@@ -43,12 +45,30 @@ std::shared_ptr<const LayeredGrid> MakeLayeredGrid(const Terrain& terrain,
                                                    const CostModel& costs,
                                                    const LayeredGridOptions& options = {});
 
+// Ladders that high-dimensional regions (the plan/track iteration) close in one direction: up
+// when every rung it can be left from at the top lies in a region barring the top dismount there,
+// down when its lowest rung lies in one barring the bottom dismount. Per ladder of the grid; empty
+// vectors close none. The grid's ladder link is then no way in that direction, so the fields (the
+// anchor too: no edge of the graph leaves the ladder there) price it +inf, and a goal that only a
+// closed ladder leads to is +inf from the start: phase 1 fails at once instead of searching the
+// rest of the world until its time limit.
+struct LadderBars {
+  std::vector<bool> up, down;
+  bool Closes(int ladder, bool going_up) const {
+    const std::vector<bool>& v = going_up ? up : down;
+    return ladder >= 0 && ladder < static_cast<int>(v.size()) && v[ladder];
+  }
+  bool operator<(const LadderBars& o) const { return std::tie(up, down) < std::tie(o.up, o.down); }
+};
+LadderBars BarLadders(const std::vector<Ladder>& ladders, const std::vector<HdRegion>& regions);
+
 // Goal part: the four cost fields' Dijkstras from one goal region (immutable, shared).
 struct GoalHeuristicGrids {
   std::shared_ptr<const LayeredGrid> grid;
   CostModel costs;
   HeuristicOptions options;
   GoalRegion goal;
+  LadderBars ladder_bars;
   std::vector<int> goal_nodes;
   std::unique_ptr<GridDistances> anchor;      // lower-bound field
   std::unique_ptr<GridDistances> nominal;     // h1: standing layer of the nominal field
@@ -68,11 +88,11 @@ struct GoalHeuristicGrids {
 // Builds all four fields; empty goal_nodes (goal off every face) leaves every value +inf.
 std::shared_ptr<const GoalHeuristicGrids> MakeGoalHeuristicGrids(
     std::shared_ptr<const LayeredGrid> grid, const CostModel& costs, const GoalRegion& goal,
-    const HeuristicOptions& options = {});
+    const HeuristicOptions& options = {}, const LadderBars& ladder_bars = {});
 
 // h0. Biped and crawl states: AnchorAt(reference point). Ladder states: every path off a ladder
-// leaves through its top or bottom stance, so min over those exits e of
-// |ref - e| / max_speed + AnchorAt(e).
+// leaves through its top or bottom stance (unless ladder_bars closes it), so min over those exits e
+// of |ref - e| / max_speed + AnchorAt(e).
 class AnchorHeuristic final : public Heuristic {
  public:
   AnchorHeuristic(const MultiRepGraph* graph, const GoalHeuristicGrids* grids)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <tuple>
 
+#include "planner/adaptive/adaptive_planner.h"
 #include "planner/heuristics/heuristic_lists.h"
 #include "planner/search/weighted_a_star.h"
 #include "tests/unit/planner_test_worlds.h"
@@ -166,6 +167,70 @@ TEST(AnchorHeuristic, NoWayThroughWallsTouchingAlongAnEdge) {
     EXPECT_FALSE(std::isfinite(grids->AnchorAt({far_side.x(), far_side.y(), 0.0})))
         << "yaw " << yaw;
   }
+}
+
+// The plan/track iteration's regions close a ladder for the fields when they bar its every exit
+// in one direction: a goal only that ladder leads up to is then +inf from the floor, and phase 1
+// fails at once (it searched the rest of the world until its limit, 10 s on the facility), while
+// the way down stays open. A region barring another kind, or missing the top rungs, closes
+// nothing.
+TEST(LadderBars, ARegionBarringTheTopDismountClosesTheLadderUpwardsOnly) {
+  auto ladder_world = [] {
+    WorldModel w = testing::FlatWorld(-2, 2, -2, 3);
+    testing::AddPlatform(&w, "top", 0.0, 2.0, 1.5, 1.0, 1.5);
+    testing::AddLadder(&w, -0.3, 0.3, 0.82, 0.3, 0.3, 5);
+    return w;
+  };
+  GoalRegion top, floor;
+  top.position = {0.0, 1.4, 1.5};
+  floor.position = {0.0, -1.5, 0.0};
+  Fixture f(ladder_world(), top);
+  ASSERT_EQ(f.grid->ladders().size(), 1u);
+  const Ladder& ladder = f.grid->ladders()[0];
+  HdRegion region;
+  region.center = ladder.rung_mid.back().head<2>();
+  region.radius = 0.4;
+  region.z_lo = ladder.rung_mid.back().z() - 0.7;
+  region.z_hi = ladder.rung_mid.back().z() + 0.7;
+  region.kinds =
+      HdRegion::Bit(ActionKind::kDismountTop) | HdRegion::Bit(ActionKind::kDismountBottom);
+  const LadderBars bars = BarLadders(f.grid->ladders(), {region});
+  EXPECT_TRUE(bars.Closes(0, /*going_up=*/true));
+  EXPECT_FALSE(bars.Closes(0, /*going_up=*/false));
+
+  const Eigen::Vector3d on_floor = floor.position, on_top = top.position;
+  EXPECT_TRUE(std::isfinite(f.grids->AnchorAt(on_floor)));
+  const auto closed = MakeGoalHeuristicGrids(f.grid, CostModel{}, top, {}, bars);
+  EXPECT_FALSE(std::isfinite(closed->AnchorAt(on_floor)));
+  EXPECT_FALSE(std::isfinite(closed->FieldAt(*closed->nominal, on_floor)));
+  const auto down = MakeGoalHeuristicGrids(f.grid, CostModel{}, floor, {}, bars);
+  EXPECT_TRUE(std::isfinite(down->AnchorAt(on_top)));
+
+  HdRegion other_kind = region;
+  other_kind.kinds = HdRegion::Bit(ActionKind::kBipedStep);
+  HdRegion below = region;
+  below.z_hi = ladder.rung_mid.front().z() + 0.1;
+  for (const HdRegion& r : {other_kind, below}) {
+    const LadderBars none = BarLadders(f.grid->ladders(), {r});
+    EXPECT_FALSE(none.Closes(0, true));
+    EXPECT_FALSE(none.Closes(0, false));
+  }
+
+  // Phase 1 with the region: no path, and found at once, by the anchor at the start.
+  const WorldModel world = ladder_world();
+  PlanQuery query;
+  query.x = 0.0;
+  query.y = -1.5;
+  query.goal_position = top.position;
+  PlannerOptions options;
+  options.phase = PlanPhase::kLow;
+  options.max_expansions = 200000;
+  options.time_limit = 1e9;
+  ASSERT_TRUE(Plan(world, nullptr, query, options).ok());
+  options.graph.hd_regions = {region};
+  const PlanResult barred = Plan(world, nullptr, query, options);
+  EXPECT_EQ(barred.status, PlanStatus::kNoPathExists) << barred.message;
+  EXPECT_LE(barred.expansions, 1);
 }
 
 TEST(HeuristicLists, EachRepresentationGetsThePapersList) {
