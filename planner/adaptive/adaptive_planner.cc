@@ -151,6 +151,29 @@ std::shared_ptr<const GoalHeuristicGrids> AdaptivePlanner::GoalGrids(
 
 namespace {
 
+// Why the anchor is +inf at the start: no way to the goal on the heuristics' grid. Names the
+// ladders that lead nowhere there, which a user can fix in the world.
+std::string NoWayMessage(const GoalHeuristicGrids& grids) {
+  std::ostringstream m;
+  m << "no way from the start to the goal on the heuristics' grid (walls, crawl-only zones, "
+       "stairs and ladders)";
+  const std::vector<Ladder>& ladders = grids.grid->ladders();
+  for (std::size_t l = 0; l < ladders.size(); ++l) {
+    const Ladder& ladder = ladders[l];
+    const Eigen::Vector3d top = ladder.rung_mid.back();
+    if (ladder.blocked_top_height) {
+      m << "; ladder " << l << " (top rung at " << top.x() << ", " << top.y() << ", " << top.z()
+        << ") leads nowhere: no stance fits on its top exit at (" << ladder.top_stance.x() << ", "
+        << ladder.top_stance.y() << ", " << *ladder.blocked_top_height << ")";
+    }
+    if (grids.ladder_bars.Closes(static_cast<int>(l), /*going_up=*/true)) {
+      m << "; ladder " << l << " (top rung at " << top.x() << ", " << top.y() << ", " << top.z()
+        << ") is closed upwards by the high-dimensional regions";
+    }
+  }
+  return m.str();
+}
+
 // The region round phase-1 segment i of `path` (and the stance it starts from) that tracking could
 // not make executable, barring the kinds of edge that made it.
 HdRegion RegionAround(const HybridPath& path, int i, double margin, const std::string& reason) {
@@ -338,6 +361,10 @@ PlanResult AdaptivePlanner::PlanOnce(const PlanQuery& query, const PlannerOption
   for (const auto& n : heuristics.names) result.queue_names.push_back(n);
   result.generated = stats.generated;
   result.message = found.message;
+  if (found.status == SearchStatus::kNoPathExists &&
+      !std::isfinite(heuristics.anchor->Value(start))) {
+    result.message = NoWayMessage(*grids);
+  }
   switch (found.status) {
     case SearchStatus::kSuccess:
       result.status = PlanStatus::kSuccess;

@@ -135,7 +135,20 @@ std::shared_ptr<const LayeredGrid> MakeLayeredGrid(const Terrain& terrain,
   o.body_probe = 0.5 * (lo + hi);
   o.body_window = std::max(0.0, 0.5 * (hi - lo));
   if (hi <= lo) o.reference_clearance = 0.0;
-  return std::make_shared<const LayeredGrid>(terrain, FindLadders(terrain, geometry), costs, o);
+  std::vector<Ladder> ladders = FindLadders(terrain, geometry);
+  // Where no stance fits on a ladder's top exit (a bar across it), no edge of the graph leaves
+  // the ladder there (Transitions::DismountTop) and none enters it from the top (mounts are at
+  // the foot): the ladder leads nowhere for the fields. Without this a goal up there was
+  // reachable for every heuristic and phase 1 searched the world until its time limit.
+  BipedRepresentation biped(terrain, geometry, costs);
+  for (Ladder& ladder : ladders) {
+    if (ladder.top_height &&
+        !SquaredStance(&biped, ladder.top_stance, ladder.heading(), /*allow_zone=*/false)) {
+      ladder.blocked_top_height = ladder.top_height;
+      ladder.top_height.reset();
+    }
+  }
+  return std::make_shared<const LayeredGrid>(terrain, ladders, costs, o);
 }
 
 std::shared_ptr<const GoalHeuristicGrids> MakeGoalHeuristicGrids(

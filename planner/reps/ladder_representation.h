@@ -27,6 +27,9 @@ struct Ladder {
   // The platform the ladder leads to, if any: where the feet midpoint lands after dismounting.
   std::optional<double> top_height;
   Eigen::Vector2d top_stance = Eigen::Vector2d::Zero();
+  // The heuristics' copy only (MakeLayeredGrid): the platform's height where no stance fits at
+  // top_stance, whose top_height is then reset (the ladder leads nowhere).
+  std::optional<double> blocked_top_height;
   // Per feet rung k: the four hook targets (limb order) and whether each holds a bar.
   std::vector<std::optional<LadderGrasp>> grasps;
   double heading() const { return std::atan2(behind.y(), behind.x()); }

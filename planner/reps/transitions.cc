@@ -37,14 +37,14 @@ std::optional<CrawlState> Transitions::Kneel(const BipedState& squared, double* 
   return crawl;
 }
 
-std::optional<BipedState> Transitions::StanceAt(const Eigen::Vector2d& mid, double yaw,
-                                                bool allow_zone) {
-  const double sep = biped_->geometry().foot_separation;
+std::optional<BipedState> SquaredStance(BipedRepresentation* biped, const Eigen::Vector2d& mid,
+                                        double yaw, bool allow_zone) {
+  const double sep = biped->geometry().foot_separation;
   const Eigen::Vector2d left = mid + Eigen::Rotation2Dd(yaw) * Eigen::Vector2d(0, 0.5 * sep);
   const Eigen::Vector2d right = mid - Eigen::Rotation2Dd(yaw) * Eigen::Vector2d(0, 0.5 * sep);
   FootPose l{left.x(), left.y(), 0.0, yaw}, r{right.x(), right.y(), 0.0, yaw};
-  auto s = biped_->MakeState(l, r, Foot::kLeft, /*free_pivot=*/true);
-  if (!s || !biped_->IsValid(*s, allow_zone)) return std::nullopt;
+  auto s = biped->MakeState(l, r, Foot::kLeft, /*free_pivot=*/true);
+  if (!s || !biped->IsValid(*s, allow_zone)) return std::nullopt;
   return s;
 }
 

@@ -21,6 +21,11 @@
 
 namespace hmp::planner {
 
+// Squared biped stance with feet midpoint `mid` (x, y), heading yaw, valid in `biped`'s terrain
+// (nullopt if not): where kneeling, a ladder's foot and its top exit put the feet.
+std::optional<BipedState> SquaredStance(BipedRepresentation* biped, const Eigen::Vector2d& mid,
+                                        double yaw, bool allow_zone);
+
 class Transitions {
  public:
   Transitions(BipedRepresentation* biped, CrawlRepresentation* crawl,
@@ -38,8 +43,9 @@ class Transitions {
   std::optional<BipedState> DismountTop(const LadderState& s, double* cost);
   std::optional<BipedState> DismountBottom(const LadderState& s, double* cost);
 
-  // Squared biped stance with feet midpoint `mid` (x, y), heading yaw; not validated.
-  std::optional<BipedState> StanceAt(const Eigen::Vector2d& mid, double yaw, bool allow_zone);
+  std::optional<BipedState> StanceAt(const Eigen::Vector2d& mid, double yaw, bool allow_zone) {
+    return SquaredStance(biped_, mid, yaw, allow_zone);
+  }
 
   static constexpr double kStanceReach = 0.6;  // m, how far a stance may be from the state
 

@@ -233,6 +233,31 @@ TEST(LadderBars, ARegionBarringTheTopDismountClosesTheLadderUpwardsOnly) {
   EXPECT_LE(barred.expansions, 1);
 }
 
+// A bar across a ladder's top exit at hip height (worlds/ladder.xml's grab bar): no stance fits
+// there, so nothing leaves the ladder at the top. Phase 1 used to search the world for its whole
+// time limit (80 s on ladder.xml); the fields now know the ladder leads nowhere, and the query
+// fails at once, naming the ladder and its exit.
+TEST(LadderExit, ABarAcrossTheTopExitLeavesTheLadderLeadingNowhere) {
+  WorldModel world = testing::FlatWorld(-2, 2, -2, 3);
+  testing::AddPlatform(&world, "top", 0.0, 2.0, 1.5, 1.0, 1.5);
+  testing::AddLadder(&world, -0.3, 0.3, 0.82, 0.3, 0.3, 5);
+  testing::AddHandrail(&world, "grab_bar", {-0.55, 1.27, 2.3}, {0.55, 1.27, 2.3});
+  PlanQuery query;
+  query.x = 0.0;
+  query.y = -1.5;
+  query.goal_position = {0.0, 2.4, 1.5};
+  PlannerOptions options;
+  options.phase = PlanPhase::kLow;
+  options.max_expansions = 200000;
+  options.time_limit = 1e9;
+  const PlanResult r = Plan(world, nullptr, query, options);
+  EXPECT_EQ(r.status, PlanStatus::kNoPathExists) << r.message;
+  EXPECT_LE(r.expansions, 1);
+  EXPECT_NE(r.message.find("ladder 0"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("leads nowhere: no stance fits on its top exit"), std::string::npos)
+      << r.message;
+}
+
 TEST(HeuristicLists, EachRepresentationGetsThePapersList) {
   WorldModel w = testing::FlatWorld(-1, 3, -1, 1);
   GoalRegion goal;
