@@ -160,7 +160,12 @@ bool QuasiStaticStepper::Pose(int stance, const Isometry3d& swing, const LimbCon
       Vector3d(pose_.root.translation().x(), pose_.root.translation().y(), z), 0.0, p_.lean, yaw);
   const std::string label = std::string(what) + " (waypoint " + std::to_string(motion_.poses.size()) + ")";
   auto solve = [&](const Isometry3d& r) {
+    // The legs seeded from the stand posture, not the last pose: the IK takes the swivel (the
+    // knee's turn about the hip-ankle line) nearest its seed, and waypoint after waypoint the
+    // bent swing leg twisted 0.35-0.5 rad (hip yaw against ankle yaw) until the thighs met
+    // (stairs with 0.35 m treads). From the stand posture the knees point where the feet do.
     JointVector seed = pose_.q;
+    seed.head<2 * kJointsPerLimb>() = body_.stand().q.head<2 * kJointsPerLimb>();
     return body_.Solve(r, {{Limb::kLeftLeg, feet[0]}, {Limb::kRightLeg, feet[1]}}, {}, seed,
                        &failure_);
   };

@@ -161,10 +161,13 @@ std::optional<FootholdCheck> Terrain::Foothold(double x, double y, double yaw,
   }
   // The lower leg beside the sole, up to where the body box begins (RobotGeometry's
   // stand_body_bottom): a knee swings a few centimetres outside its sole (measured: a right knee
-  // touched a 0.2 m curb that its sole passed 5 mm from). Sideways only: ahead and behind, the
-  // treads' risers stand closer than this on purpose.
-  constexpr double kLegSideMargin = 0.04, kLegBandTop = 0.35;
-  if (!BoxFree({x, y}, yaw, {-sole_half.x(), -sole_half.y() - kLegSideMargin},
+  // touched a 0.2 m curb that its sole passed 5 mm from). Behind the heel too: the ankle and shin
+  // stand over the back of the plate, and a riser rising behind the sole (the step a descending
+  // robot came down from) met the shin as the body moved over the lower foot (0.8 cm from the
+  // landing with the heel at its riser; tracking keeps 3 cm). Not ahead: there the riser of the
+  // tread above stands close on purpose (the hook's own check follows).
+  constexpr double kLegSideMargin = 0.04, kLegBackMargin = 0.05, kLegBandTop = 0.35;
+  if (!BoxFree({x, y}, yaw, {-sole_half.x() - kLegBackMargin, -sole_half.y() - kLegSideMargin},
                {sole_half.x(), sole_half.y() + kLegSideMargin}, *z + 0.02, *z + kLegBandTop,
                false)) {
     return std::nullopt;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -141,6 +142,36 @@ TEST(PlannedWalkTest, TurnsSidewaysThroughARailGap) {
   EXPECT_TRUE(r.success) << r.reason << ": " << r.message << " (t=" << r.sim_time << " s)";
   EXPECT_GT(r.clearance_body.distance, 0.03)
       << r.clearance_body.robot_body << " / " << r.clearance_body.world_geom;
+}
+
+// Stairs the planner was not tuned on (tests/data/worlds, from tools/worlds/make_stairs_world.py),
+// planned with both phases and executed in physics, every body 3 cm or more from the world.
+void ExpectStairsPlannedAndExecuted(const std::string& file, int full_body_segments) {
+  planner::PlannerOptions options;
+  options.phase = planner::PlanPhase::kFull;
+  const PlannedRun p = PlanAndExecute(file, options);
+  ASSERT_TRUE(p.plan.ok()) << planner::ToString(p.plan.status) << ": " << p.plan.message;
+  EXPECT_EQ(std::count(p.plan.modes.begin(), p.plan.modes.end(), "fullbody"), full_body_segments);
+  const ExecuteResult& r = p.run;
+  EXPECT_TRUE(r.success) << r.reason << ": " << r.message << " (t=" << r.sim_time << " s)";
+  EXPECT_GT(r.clearance_body.distance, 0.03)
+      << r.clearance_body.robot_body << " / " << r.clearance_body.world_geom;
+}
+
+// Five risers of 0.15 m, treads of 0.35 m: phase 1 steps both feet onto every tread. The stepping
+// generator seeded each waypoint's leg IK from the last one, and the bent swing leg twisted
+// (hip yaw -0.35..-0.5 rad against the ankle's yaw) until the thighs met on every parameter set:
+// tracking_failed. Seeded from the stand posture the knees point where the feet do.
+TEST(PlannedWalkTest, ClimbsStairsWithLongTreads) {
+  ExpectStairsPlannedAndExecuted("tests/data/worlds/stairs_long_treads.xml", 1);
+}
+
+// Up five risers of 0.15 m, across a landing, down five to the floor beyond, no way round. Going
+// down, a foot set with its heel at the riser it came down from put the shin 0.8 cm from that
+// riser as the body moved over it (tracking keeps 3 cm): every parameter set failed. Footholds
+// keep the lower leg 5 cm clear of a riser behind the heel now.
+TEST(PlannedWalkTest, ClimbsUpAndDownAFlight) {
+  ExpectStairsPlannedAndExecuted("tests/data/worlds/stairs_up_and_down.xml", 2);
 }
 
 }  // namespace
