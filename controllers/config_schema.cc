@@ -48,6 +48,23 @@ std::vector<ParamInfo> MakeSchema() {
                 "COM velocity error as an equivalent lean of the ankles"),
       HMP_PARAM(walking, sag_feedforward, 0, 0, "",
                 "static servo-sag feedforward from the planned load"),
+      HMP_PARAM(walking, push_recovery, 0, 0, "",
+                "capture-point push recovery: COM integral anti-windup, early landing with a "
+                "bounded step adjustment (walking_controller.h)"),
+      HMP_PARAM(walking, sole_half_length, 0.05, 0.2, "m",
+                "support polygon of a sole (the plate is 0.24 m long)"),
+      HMP_PARAM(walking, sole_half_width, 0.03, 0.1, "m",
+                "support polygon of a sole (the plate is 0.13 m wide)"),
+      HMP_PARAM(walking, com_integral_band, 0, 1, "m",
+                "with push_recovery the COM integral integrates only errors below this (it is "
+                "for the servo sag's static error; a push's wound-up integral drove the rebound)"),
+      HMP_PARAM(walking, recovery_cp_margin, 0, 0.05, "m",
+                "the swing lands early once the capture point is this close to the stance "
+                "sole's inner, front or back edge (or past it)"),
+      HMP_PARAM(walking, recovery_swing_time, 0.2, 1.5, "s",
+                "early landing time (xi diverges as e^(omega t), omega ~3.3 1/s)"),
+      HMP_PARAM(walking, max_step_adjustment, 0, 0.15, "m",
+                "bound on a recovery step's distance from its planned footprint"),
       HMP_PARAM(walking, max_feedforward, 0, 0.5, "rad", "clamp of the feedforward per joint"),
       HMP_PARAM(walking, feedforward_scale, 0, 1.5, "",
                 "fraction of the modelled sag fed forward (over 1 tips the stance)"),

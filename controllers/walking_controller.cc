@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "controllers/config_schema.h"
 #include "controllers/quasi_static_gait.h"
@@ -194,6 +196,11 @@ ControllerResult WalkingController::Accept(const planner::Segment& segment,
   height_to_ = config_.torso_height;
   phase_ = Phase::kLower;
   clock_ = {};
+  com_velocity_.setZero();
+  com_velocity_valid_ = false;
+  aborted_before_ = false;
+  recovering_ = aborted_ = false;
+  recoveries_ = 0;
   allowed_time_ = config_.timeout_factor * PlannedTime() + config_.timeout_margin;
   return ControllerResult::Running();
 }
@@ -330,7 +337,9 @@ void WalkingController::AdvancePhases(double now) {
         const double pivot_yaw = feet_[1 - swing_].yaw;
         const double mean = pivot_yaw + 0.5 * WrapAngle(swing_to_.yaw - pivot_yaw);
         yaw_to_ = yaw_from_ + WrapAngle(mean - yaw_from_);
+        swinging_ = w;
         queue_.pop_front();
+        recovering_ = aborted_ = false;
         StartPhase(Phase::kSwing, end);
         break;
       }
@@ -339,6 +348,9 @@ void WalkingController::AdvancePhases(double now) {
         break;
       case Phase::kSwing:
         feet_[swing_] = swing_to_;  // down where planned; re-anchored to the measure below
+        if (aborted_) queue_.push_front(swinging_);  // put back down: the step again, anew
+        aborted_before_ = aborted_;
+        recovering_ = aborted_ = false;
         landed_ = swing_;
         swing_ = -1;
         StartPhase(Phase::kLand, end);
@@ -374,6 +386,85 @@ void WalkingController::AdvancePhases(double now) {
   }
 }
 
+void WalkingController::MaybeAdjustStep(const RobotState& s) {
+  if (!config_.push_recovery || phase_ != Phase::kSwing || swing_ < 0 || recovering_) return;
+  const double u = (s.time - phase_start_) / config_.swing_time;
+  if (u >= 0.8) return;  // landing anyway
+  const int stance = 1 - swing_;
+  const Eigen::Vector2d ps = sole_measured_[stance].translation().head<2>();
+  const double stance_yaw = HeadingOf(sole_measured_[stance].linear());
+  const Eigen::Vector2d d = Rot2(-stance_yaw) * (capture_point_ - ps);
+  const double side = stance == 0 ? 1.0 : -1.0;  // outward of the stance sole, its frame's y
+  const double m = config_.recovery_cp_margin;
+  const bool inward = -side * d.y() > config_.sole_half_width - m;
+  const bool ahead = d.x() > config_.sole_half_length - m;
+  const bool behind = d.x() < -(config_.sole_half_length - m);
+  if (!inward && !ahead && !behind) return;
+  // Where the swing sole is sent now (the nominal profile at u).
+  const gait::SwingProfile profile = gait::SwingAt(u);
+  Foot now;
+  now.p = swing_from_.p + profile.travel * (swing_to_.p - swing_from_.p);
+  now.p.z() += config_.lift_height * profile.lift;
+  now.yaw = swing_from_.yaw + profile.travel * WrapAngle(swing_to_.yaw - swing_from_.yaw);
+  const Eigen::Vector2d planned = Rot2(-stance_yaw) * (swing_to_.p.head<2>() - ps);
+  const Eigen::Vector2d from = Rot2(-stance_yaw) * (swing_from_.p.head<2>() - ps);
+  Eigen::Vector2d target = planned;
+  // Not yet on its way and nothing ahead to catch: put the sole back where it lifted.
+  // Once per step: a step put back down is taken again anew, and a second push on it lands.
+  aborted_ = !aborted_before_ && profile.travel < 0.2 && !ahead &&
+             (behind ? d.x() >= from.x() - 0.05 : true);
+  if (aborted_) {
+    target = from;
+  } else {
+    if (ahead) target.x() = std::max(target.x(), d.x());
+    if (behind) target.x() = std::min(target.x(), d.x());
+    if (inward && -side * d.y() > -side * target.y()) target.y() = d.y();
+    Eigen::Vector2d change = target - planned;
+    if (change.norm() > config_.max_step_adjustment) {
+      change *= config_.max_step_adjustment / change.norm();
+    }
+    target = planned + change;
+    // Within the step limits of CheckWaypoint, relative to the stance sole.
+    const double lateral =
+        std::clamp(-side * target.y(), config_.min_foot_separation, config_.max_foot_separation);
+    target.y() = -side * lateral;
+    const Eigen::Vector2d nominal(0.0, -side * config_.nominal_width);
+    const Eigen::Vector2d step = target - nominal;
+    if (step.norm() > config_.max_step_length) {
+      target = nominal + step * (config_.max_step_length / step.norm());
+    }
+  }
+  const Foot sent = swing_to_;
+  swing_to_.p.head<2>() = ps + Rot2(stance_yaw) * target;
+  if (aborted_) swing_to_.yaw = swing_from_.yaw;
+  recovery_from_ = now;
+  recovery_yaw_from_ = yaw_from_ + Blend(u) * WrapAngle(yaw_to_ - yaw_from_);
+  if (aborted_) yaw_to_ = yaw_from_;
+  recovering_ = true;
+  recovery_start_ = s.time;
+  const double left = config_.swing_time * (1.0 - u);
+  recovery_duration_ = std::max(0.05, std::min(left, config_.recovery_swing_time));
+  phase_start_ = s.time + recovery_duration_ - config_.swing_time;  // the swing ends then
+  ++recoveries_;
+  const char* where = inward
+                          ? (ahead ? "inward and ahead" : (behind ? "inward and behind" : "inward"))
+                          : (ahead ? "ahead" : "behind");
+  if (aborted_) {
+    spdlog::info(
+        "walking t={:.2f}: push recovery: capture point ({:.3f} {:.3f}) {} of the stance sole; "
+        "the {} sole goes back down where it lifted in {:.2f} s, the step is taken again",
+        s.time, capture_point_.x(), capture_point_.y(), where, swing_ == 0 ? "left" : "right",
+        recovery_duration_);
+  } else {
+    spdlog::info(
+        "walking t={:.2f}: push recovery: capture point ({:.3f} {:.3f}) {} of the stance sole; "
+        "the {} sole lands in {:.2f} s at ({:.3f} {:.3f}), {:.3f} m from its planned footprint",
+        s.time, capture_point_.x(), capture_point_.y(), where, swing_ == 0 ? "left" : "right",
+        recovery_duration_, swing_to_.p.x(), swing_to_.p.y(),
+        (swing_to_.p - sent.p).head<2>().norm());
+  }
+}
+
 void WalkingController::Measure(const RobotState& s) {
   gait::MeasureBody(model_, s, &kin_);
   com_measured_ = kin_.com;
@@ -394,14 +485,28 @@ JointVector WalkingController::ComputeCommand(const RobotState& s, double dt) {
   } else {
     com_desired_ = com_to_;
   }
-  const double yaw =
+  double yaw =
       phase_ == Phase::kSwing ? yaw_from_ + blend * WrapAngle(yaw_to_ - yaw_from_) : yaw_to_;
+  if (phase_ == Phase::kSwing && recovering_) {
+    const double r = std::clamp((s.time - recovery_start_) / recovery_duration_, 0.0, 1.0);
+    yaw = recovery_yaw_from_ + Blend(r) * WrapAngle(yaw_to_ - recovery_yaw_from_);
+  }
   const double height =
       phase_ == Phase::kLower ? height_from_ + blend * (height_to_ - height_from_) : height_to_;
 
   // Sole targets: stance feet hold; the swing foot lifts, travels, turns and lands flat.
   std::array<Foot, 2> feet = feet_;
-  if (phase_ == Phase::kSwing && swing_ >= 0) {
+  if (phase_ == Phase::kSwing && swing_ >= 0 && recovering_) {
+    // Early landing: from where the sole was sent when the recovery started straight to its new
+    // target, clearing the floor by what is left of the lift height on the way.
+    const double r = std::clamp((s.time - recovery_start_) / recovery_duration_, 0.0, 1.0);
+    const double b = Blend(r);
+    Foot& f = feet[swing_];
+    f.p = recovery_from_.p + b * (swing_to_.p - recovery_from_.p);
+    const double lifted = recovery_from_.p.z() - swing_to_.p.z();
+    f.p.z() += 4.0 * r * (1.0 - r) * std::max(0.0, 0.5 * config_.lift_height - lifted);
+    f.yaw = recovery_from_.yaw + b * WrapAngle(swing_to_.yaw - recovery_from_.yaw);
+  } else if (phase_ == Phase::kSwing && swing_ >= 0) {
     const gait::SwingProfile swing = gait::SwingAt(u);
     Foot& f = feet[swing_];
     f.p = swing_from_.p + swing.travel * (swing_to_.p - swing_from_.p);
@@ -414,8 +519,12 @@ JointVector WalkingController::ComputeCommand(const RobotState& s, double dt) {
   const Eigen::Vector2d error = com_desired_ - com_measured_.head<2>();
   const Eigen::Vector2d velocity_error =
       (com_desired_ - com_before) / std::max(dt, 1e-4) - s.torso_linear_velocity.head<2>();
+  // Anti-windup: a push leaves centimetres of COM error for a second; integrated, it keeps
+  // pushing the body after the sway has turned (measured: the rebound rolled it over the other
+  // sole). The integral is for the servo sag's small static error, so it integrates only that.
+  const bool integrate = !config_.push_recovery || error.norm() < config_.com_integral_band;
   const Eigen::Vector2d correction = gait::ClampedPi<Eigen::Vector2d>(
-      error, config_.com_kd * velocity_error, config_.com_kp, config_.com_ki, dt,
+      error, config_.com_kd * velocity_error, config_.com_kp, integrate ? config_.com_ki : 0.0, dt,
       config_.max_com_correction, &com_integral_);
   const Eigen::Vector2d torso_xy = com_desired_ - Rot2(yaw) * com_offset_ + correction;
   // Height: the same PI on the measured torso height above the stance soles, so that the
@@ -520,7 +629,19 @@ ControllerResult WalkingController::Tick(RobotInterface& robot) {
                                     std::to_string(queue_.size()) + " waypoints left after " +
                                         std::to_string(s.time - clock_.segment_start) + " s");
   }
+  // The measured COM's velocity (filtered difference, 20 ms) and capture point.
+  if (com_velocity_valid_ && dt > 0.0) {
+    const Eigen::Vector2d raw = (com_measured_.head<2>() - com_previous_) / dt;
+    com_velocity_ += dt / (0.02 + dt) * (raw - com_velocity_);
+  }
+  com_velocity_valid_ = true;
+  com_previous_ = com_measured_.head<2>();
+  const double sole_z =
+      0.5 * (sole_measured_[0].translation().z() + sole_measured_[1].translation().z());
+  const double omega = std::sqrt(kGravity / std::max(0.3, com_measured_.z() - sole_z));
+  capture_point_ = com_measured_.head<2>() + com_velocity_ / omega;
   AdvancePhases(s.time);
+  MaybeAdjustStep(s);
   const JointVector command = ComputeCommand(s, dt);
   robot.CommandJointPositions(command);
   if (spdlog::should_log(spdlog::level::debug) &&
@@ -529,13 +650,13 @@ ControllerResult WalkingController::Tick(RobotInterface& robot) {
     spdlog::debug(
         "walking t={:.2f} phase {} swing {} waypoints left {} corrections {} com ({:.3f} {:.3f}) "
         "desired ({:.3f} {:.3f}) torso up ({:.3f} {:.3f} {:.3f}) soles ({:.3f} {:.3f} {:.3f}) "
-        "({:.3f} {:.3f} {:.3f}) contacts {} {}",
+        "({:.3f} {:.3f} {:.3f}) contacts {} {} capture point ({:.3f} {:.3f})",
         s.time, static_cast<int>(phase_), swing_, queue_.size(), final_corrections_,
         com_measured_.x(), com_measured_.y(), com_desired_.x(), com_desired_.y(), up.x(), up.y(),
         up.z(), sole_measured_[0].translation().x(), sole_measured_[0].translation().y(),
         sole_measured_[0].translation().z(), sole_measured_[1].translation().x(),
         sole_measured_[1].translation().y(), sole_measured_[1].translation().z(),
-        s.contacts[0].in_contact, s.contacts[1].in_contact);
+        s.contacts[0].in_contact, s.contacts[1].in_contact, capture_point_.x(), capture_point_.y());
   }
 
   if (phase_ == Phase::kFinalHold || phase_ == Phase::kDone) {

@@ -73,7 +73,7 @@ struct WalkingConfig {
   double land_time = 0.3;           // both feet down before the next weight shift
   double final_time = 1.2;          // COM back between the feet
   double final_hold_time = 1.5;     // settle before judging success
-  double com_inward_offset = 0.01;  // m, COM target in single support, towards the other foot
+  double com_inward_offset = 0.02;  // m, COM target in single support, towards the other foot
   // Balance feedback.
   double com_kp = 0.3;               // m of torso correction per m of COM error
   double com_ki = 1.0;               // 1/s, integral of the same
@@ -95,6 +95,36 @@ struct WalkingConfig {
   // double support: there it rolled both soles onto an edge during the weight shifts and the
   // sway grew (walk_3m, 100 N: 18/20).
   double ankle_com_damping = 0.3;
+  // Push recovery (capture point xi = c + c'/omega, omega = sqrt(g / COM height), from the
+  // measured COM). A declared 150 N, 0.2 s push on the 150 kg robot moves xi by ~6 cm, about the
+  // 6.5 cm half-width of a sole. Without recovery (walk_3m / walk_turn_90, push150, seeds 1-40:
+  // 19/40 / 30/40) every fall was sideways, over a sole's outer edge, 2-6 s after the push:
+  // (a) the COM integral wound up on the push's centimetres of error and drove the rebound over
+  // the other sole; (b) in single support xi went past the stance sole towards the swinging foot,
+  // which landed up to 1 s later; (c) outward pushes late in the weight shift, which only the
+  // ankle can stop (the other foot is on the wrong side). Responses, bounded and logged at info:
+  //   (a) the COM integral integrates only errors below com_integral_band (it is there for the
+  //       servo sag's static error);
+  //   (b) xi beyond the stance sole less recovery_cp_margin, towards the swing side, ahead or
+  //       behind: the swing foot lands within recovery_swing_time, its target moved towards xi
+  //       along the stance sole's axes by at most max_step_adjustment and within the step limits
+  //       below; a foot not yet under way (travel < 20%) with nothing ahead to catch goes back
+  //       down where it lifted and the step is taken again (once per step). The later waypoints
+  //       are unchanged: the foot rejoins its planned footprints on its next step, so the walk
+  //       leaves its plan by at most max_step_adjustment, for one step;
+  //   (c) com_inward_offset 0.02 (was 0.01): the single-support COM keeps more of the sole's
+  //       outer half; the inner half is what (b) defends.
+  // Measured, push150, seeds 1-40: 38/40 / 40/40; without (a) 30/40 / 34/40, without (b)
+  // 23/40 / 39/40; (c) at 0.01 30/40 / 37/40, 0.015 33/40 / 38/40, 0.025 31/40 / 40/40 (a
+  // narrow optimum: the outcome of a push is sensitive to the sway it meets). false: the
+  // controller as it was, bit for bit (equal trajectory hashes).
+  bool push_recovery = true;
+  double sole_half_length = 0.12;     // m, the sole plate (0.24 x 0.13, models/mhi_humanoid.urdf)
+  double sole_half_width = 0.065;     // m
+  double com_integral_band = 0.01;    // m
+  double recovery_cp_margin = 0.02;   // m
+  double recovery_swing_time = 0.45;  // s
+  double max_step_adjustment = 0.10;  // m
   bool sag_feedforward = true;       // static load compensation from the planned load share
   std::array<double, 7> servo_kp = kModelServoKp;  // N m/rad; a file sets servo.kp
   double max_feedforward = 0.25;  // rad, clamp per joint
@@ -161,6 +191,7 @@ class WalkingController : public SegmentController {
   Eigen::Vector2d DesiredCom() const { return com_desired_; }
   Eigen::Vector3d MeasuredCom() const { return com_measured_; }
   int PhaseIndex() const { return static_cast<int>(phase_); }
+  int recoveries() const { return recoveries_; }  // push recovery actions since Accept
 
  private:
   enum class Phase { kIdle, kLower, kShift, kHold, kSwing, kLand, kFinal, kFinalHold, kDone };
@@ -186,6 +217,9 @@ class WalkingController : public SegmentController {
   void Measure(const RobotState& s);
   JointVector ComputeCommand(const RobotState& s, double dt);
   double PlannedTime() const;
+  // Push recovery (see WalkingConfig::push_recovery): the swing's early landing and step
+  // adjustment.
+  void MaybeAdjustStep(const RobotState& s);
   // Queues steps that put feet that ended off the last waypoint's stance back onto it (see
   // WalkingConfig::final_correction_distance); false if none is needed or allowed.
   bool QueueFinalCorrection();
@@ -220,6 +254,21 @@ class WalkingController : public SegmentController {
   Eigen::Vector2d com_integral_ = Eigen::Vector2d::Zero();
   double height_integral_ = 0.0;
   Eigen::Vector2d com_desired_ = Eigen::Vector2d::Zero();
+
+  // Push recovery (WalkingConfig::push_recovery).
+  Eigen::Vector2d com_velocity_ = Eigen::Vector2d::Zero();   // m/s, filtered, measured COM
+  Eigen::Vector2d capture_point_ = Eigen::Vector2d::Zero();  // m, world
+  bool com_velocity_valid_ = false;
+  bool recovering_ = false;  // the swing foot is landing early (step adjustment)
+  double recovery_start_ = 0.0;
+  double recovery_duration_ = 0.0;
+  Foot recovery_from_;  // commanded swing sole when the recovery started (z with its lift)
+  double recovery_yaw_from_ = 0.0;
+  int recoveries_ = 0;                  // recovery actions since Accept (diagnostics, tests)
+  bool aborted_ = false;                // the recovery puts the foot back where it lifted
+  bool aborted_before_ = false;         // the last swing was put back down (at most once per step)
+  planner::FootstepWaypoint swinging_;  // the waypoint being stepped (re-queued on abort)
+  Eigen::Vector2d com_previous_ = Eigen::Vector2d::Zero();
 
   // Measured this tick.
   Eigen::Vector3d com_measured_ = Eigen::Vector3d::Zero();

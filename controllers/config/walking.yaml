@@ -10,7 +10,7 @@ walking:
   land_time: 0.3          # s
   final_time: 1.2         # s
   final_hold_time: 1.5    # s
-  com_inward_offset: 0.01 # m
+  com_inward_offset: 0.02 # m, single support: keeps more of the sole's outer half (push recovery)
   com_kp: 0.3
   com_ki: 1.0             # 1/s
   com_kd: 0.3             # s
@@ -21,6 +21,14 @@ walking:
   hip_kd: 0.04
   max_tilt_correction: 0.2
   ankle_com_damping: 0.3       # s, COM velocity error (over its height) as an ankle lean
+  # Push recovery (walking_controller.h, WalkingConfig::push_recovery): capture-point driven.
+  push_recovery: true
+  sole_half_length: 0.12      # m, the sole plate is 0.24 x 0.13
+  sole_half_width: 0.065      # m
+  com_integral_band: 0.01     # m, anti-windup: a push's error must not wind the COM integral up
+  recovery_cp_margin: 0.02    # m, xi this close to the stance sole's inner/front/back edge: land
+  recovery_swing_time: 0.45   # s, early landing (xi diverges with omega ~3.3 1/s)
+  max_step_adjustment: 0.10   # m, bound on a recovery step's distance from its planned footprint
   sag_feedforward: true
   max_feedforward: 0.25
   feedforward_scale: 0.8  # fraction of the modelled sag fed forward (over-compensation tips it)
