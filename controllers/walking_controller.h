@@ -114,15 +114,19 @@ struct WalkingConfig {
   //       leaves its plan by at most max_step_adjustment, for one step;
   //   (c) com_inward_offset 0.02 (was 0.01): the single-support COM keeps more of the sole's
   //       outer half; the inner half is what (b) defends.
-  // Measured, push150, seeds 1-40: 38/40 / 40/40; without (a) 30/40 / 34/40, without (b)
-  // 23/40 / 39/40; (c) at 0.01 30/40 / 37/40, 0.015 33/40 / 38/40, 0.025 31/40 / 40/40 (a
-  // narrow optimum: the outcome of a push is sensitive to the sway it meets). false: the
+  // Measured with recovery_cp_margin 0.02, push150, seeds 1-40: 38/40 / 40/40; without (a) 30/40 /
+  // 34/40, without (b) 23/40 / 39/40; (c) at 0.01 30/40 / 37/40, 0.015 33/40 / 38/40, 0.025 31/40 /
+  // 40/40 (a narrow optimum: the outcome of a push is sensitive to the sway it meets). false: the
   // controller as it was, bit for bit (equal trajectory hashes).
   bool push_recovery = true;
   double sole_half_length = 0.12;     // m, the sole plate (0.24 x 0.13, models/mhi_humanoid.urdf)
   double sole_half_width = 0.065;     // m
   double com_integral_band = 0.01;    // m
-  double recovery_cp_margin = 0.02;   // m
+  // m: 0, xi past the sole's edge itself. At 0.02 the undisturbed sway of planned walks crossed
+  // it (Table I goal_mid sample: early landings without a push on most paths, and two walks on
+  // the mid platform fell after a retaken step); at 0, none do, and push150 seeds 1-40 gave
+  // 39/40 / 40/40 (38/40 / 40/40 at 0.02).
+  double recovery_cp_margin = 0.0;
   double recovery_swing_time = 0.45;  // s
   double max_step_adjustment = 0.10;  // m
   bool sag_feedforward = true;       // static load compensation from the planned load share

@@ -26,7 +26,7 @@ walking:
   sole_half_length: 0.12      # m, the sole plate is 0.24 x 0.13
   sole_half_width: 0.065      # m
   com_integral_band: 0.01     # m, anti-windup: a push's error must not wind the COM integral up
-  recovery_cp_margin: 0.02    # m, xi this close to the stance sole's inner/front/back edge: land
+  recovery_cp_margin: 0.0     # m, xi this close to the stance sole's inner/front/back edge: land
   recovery_swing_time: 0.45   # s, early landing (xi diverges with omega ~3.3 1/s)
   max_step_adjustment: 0.10   # m, bound on a recovery step's distance from its planned footprint
   sag_feedforward: true
