@@ -161,14 +161,16 @@ std::string NoWayMessage(const GoalHeuristicGrids& grids) {
   for (std::size_t l = 0; l < ladders.size(); ++l) {
     const Ladder& ladder = ladders[l];
     const Eigen::Vector3d top = ladder.rung_mid.back();
+    auto name = [&]() -> std::ostream& {
+      return m << "; ladder " << l << " (top rung at " << top.x() << ", " << top.y() << ", "
+               << top.z() << ")";
+    };
     if (ladder.blocked_top_height) {
-      m << "; ladder " << l << " (top rung at " << top.x() << ", " << top.y() << ", " << top.z()
-        << ") leads nowhere: no stance fits on its top exit at (" << ladder.top_stance.x() << ", "
-        << ladder.top_stance.y() << ", " << *ladder.blocked_top_height << ")";
+      name() << " leads nowhere: no stance fits on its top exit at (" << ladder.top_stance.x()
+             << ", " << ladder.top_stance.y() << ", " << *ladder.blocked_top_height << ")";
     }
     if (grids.ladder_bars.Closes(static_cast<int>(l), /*going_up=*/true)) {
-      m << "; ladder " << l << " (top rung at " << top.x() << ", " << top.y() << ", " << top.z()
-        << ") is closed upwards by the high-dimensional regions";
+      name() << " is closed upwards by the high-dimensional regions";
     }
   }
   return m.str();
