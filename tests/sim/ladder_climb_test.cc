@@ -49,7 +49,8 @@ TEST(LadderClimbTest, MountAndClimbReachTheTopRungOnTwoSeeds) {
 // bar's normals; the body hangs behind the ladder, so the feet push towards it, which a level
 // foot hook holds only by friction (README, Reliability). Here the climb's foot hooks sit toe up
 // by 0.5 rad (what the fixture generator's --foot-tilt -0.5 writes), and the controller keeps
-// each hook's load inside it (controllers/config/ladder_hook.yaml). Measured 19 of seeds 0-19.
+// each hook's load inside it (controllers/config/ladder_hook.yaml). Measured 20 of seeds 0-19
+// (the generator's toe-up climb; 19 before ladder_hook.yaml's hold_axial 0.3).
 TEST(LadderClimbTest, MountAndClimbOnTheHookLatchWithToeUpFeet) {
   for (std::uint64_t seed : {1u, 2u}) {
     planner::HybridPath path = MountAndClimb();
