@@ -11,10 +11,11 @@ using Eigen::Isometry3d;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 
-std::vector<CollisionShape> CollisionShapesOf(const WorldModel& world) {
+std::vector<CollisionShape> CollisionShapesOf(const WorldModel& world, bool obstacles_only) {
   std::vector<CollisionShape> shapes;
   for (std::size_t i = 0; i < world.collision_geometry.size(); ++i) {
     const CollisionObject& o = world.collision_geometry[i];
+    if (obstacles_only && o.semantic != SemanticClass::kObstacle) continue;
     Isometry3d pose = Isometry3d::Identity();
     pose.translation() = o.shape.position;
     pose.linear() = o.shape.rotation;
@@ -46,8 +47,19 @@ std::vector<CollisionShape> CollisionShapesOf(const WorldModel& world) {
 
 FullBodyValidity::FullBodyValidity(const RobotModel& model, const WorldModel& world,
                                    ValidityOptions options)
-    : model_(model), options_(options), checker_(model, CollisionShapesOf(world)), fk_(model) {
+    : model_(model),
+      options_(options),
+      checker_(model, CollisionShapesOf(world)),
+      obstacle_checker_(model, CollisionShapesOf(world, /*obstacles_only=*/true)),
+      fk_(model) {
   collision_data_ = std::make_unique<CollisionData>(checker_);
+  obstacle_data_ = std::make_unique<CollisionData>(obstacle_checker_);
+  for (int link = 0; link < model.num_links(); ++link) {
+    bool end = false;
+    for (int l = 0; l < kNumLimbs; ++l)
+      end = end || link == checker_.LimbEndLink(static_cast<Limb>(l));
+    if (!end) non_end_links_.push_back(link);
+  }
   for (int l = 0; l < kNumLimbs; ++l) {
     const std::string limb = kLimbNames[l];
     sole_plate_[l] = checker_.GeometryIndex(limb + "_sole_plate");
@@ -130,6 +142,18 @@ double FullBodyValidity::BodyClearance(const BodyPose& pose, std::string* closes
   return d;
 }
 
+double FullBodyValidity::EffectorClearance(const BodyPose& pose, std::string* closest) const {
+  if (obstacle_checker_.world().empty()) return std::numeric_limits<double>::infinity();
+  ForwardKinematics(model_, pose.root, pose.q, &fk_);
+  CollisionQuery query;
+  query.check_self = false;
+  query.allowed_world_links = non_end_links_;
+  CollisionContact pair;
+  const double d = obstacle_checker_.WorldDistance(fk_, query, obstacle_data_.get(), &pair);
+  if (closest != nullptr) *closest = pair.first + " vs " + pair.second;
+  return d;
+}
+
 ValidityReport FullBodyValidity::Check(const BodyPose& pose, const LimbContacts& contacts) const {
   std::ostringstream why;
   for (int i = 0; i < kNumLimbJoints; ++i) {
@@ -160,6 +184,12 @@ ValidityReport FullBodyValidity::Check(const BodyPose& pose, const LimbContacts&
   if (clearance < options_.body_clearance) {
     why << "too close to the world: " << closest << " at " << clearance << " m (less than "
         << options_.body_clearance << ")";
+    return {false, why.str()};
+  }
+  const double effector = EffectorClearance(pose, &closest);
+  if (effector < options_.effector_clearance) {
+    why << "an end link too close to an obstacle: " << closest << " at " << effector
+        << " m (less than " << options_.effector_clearance << ")";
     return {false, why.str()};
   }
   const double margin = StabilityMargin(pose, contacts);

@@ -51,6 +51,11 @@ struct ValidityOptions {
   // this far from the world: the executing robot lags and sways around its plan (measured: a
   // kneel's head went 4 cm further forward than planned).
   double body_clearance = 0.03;  // m
+  // The end links keep this far from obstacles (class obstacle: walls, posts, boxes). They touch
+  // supports, treads and bars on purpose, never an obstacle: planned with no such margin, a
+  // hand swinging past a stair's rail post on the first tread touched it in physics (1-2 mm
+  // planned clearance, 18 cm risers in a generated world, 2 of 2 seeds).
+  double effector_clearance = 0.03;  // m
   // Straight motions are checked at this spacing of root travel / joint change.
   double motion_step = 0.03;  // m (root) and rad (largest joint change)
   // Links against each other (MuJoCo's model does not collide them: only this check does).
@@ -62,8 +67,9 @@ struct ValidityReport {
   std::string message;  // what is wrong, naming the joint, the colliding pair or the COM margin
 };
 
-// The world's collision geometry as the collision checker sees it (planes as halfspaces).
-std::vector<CollisionShape> CollisionShapesOf(const WorldModel& world);
+// The world's collision geometry as the collision checker sees it (planes as halfspaces);
+// only the objects of class obstacle with `obstacles_only`.
+std::vector<CollisionShape> CollisionShapesOf(const WorldModel& world, bool obstacles_only = false);
 
 class FullBodyValidity {
  public:
@@ -77,6 +83,8 @@ class FullBodyValidity {
                              const LimbContacts& contacts) const;
   // Smallest distance (m) of a link other than the end links to the world; `closest` names it.
   double BodyClearance(const BodyPose& pose, std::string* closest = nullptr) const;
+  // Smallest distance (m) of an end link (foot or hand) to an obstacle; +inf without obstacles.
+  double EffectorClearance(const BodyPose& pose, std::string* closest = nullptr) const;
   // Signed distance (m) of the COM projection inside the support polygon (negative: outside).
   double StabilityMargin(const BodyPose& pose, const LimbContacts& contacts) const;
 
@@ -86,10 +94,14 @@ class FullBodyValidity {
   const RobotModel& model_;
   ValidityOptions options_;
   CollisionChecker checker_;
+  // The world's obstacles alone, and every link but the end links (EffectorClearance).
+  CollisionChecker obstacle_checker_;
+  std::vector<int> non_end_links_;
   std::array<int, kNumLimbs> sole_plate_{};
   std::array<std::vector<int>, kNumLimbs> hook_geometries_{};
   mutable KinematicsData fk_;
   mutable std::unique_ptr<CollisionData> collision_data_;
+  mutable std::unique_ptr<CollisionData> obstacle_data_;
 };
 
 }  // namespace hmp::planner

@@ -109,8 +109,15 @@ const BipedRepresentation::CachedFoothold& BipedRepresentation::Foothold(int cx,
   CachedFoothold& f = footholds_.FindOrInsert(key, &inserted);
   if (inserted) {
     const double x = FromCell(cx), y = FromCell(cy), yaw = FromYawBin(yaw_bin);
-    if (auto check = terrain_.Foothold(x, y, yaw, geometry_.sole_half, geometry_.hook_ahead,
-                                       geometry_.heel_overhang)) {
+    auto check = terrain_.Foothold(x, y, yaw, geometry_.sole_half, geometry_.hook_ahead,
+                                   geometry_.heel_overhang);
+    if (!check) {
+      if (const double overhang = ShortTreadHeelOverhang(x, y);
+          overhang > geometry_.heel_overhang) {
+        check = terrain_.Foothold(x, y, yaw, geometry_.sole_half, geometry_.hook_ahead, overhang);
+      }
+    }
+    if (check) {
       f.ok = true;
       f.z = check->z;
       f.on_stair = check->on_stair;
@@ -300,7 +307,7 @@ std::optional<BipedState> BipedRepresentation::MakeState(const FootPose& left,
 
 std::optional<BipedState> BipedRepresentation::Apply(const BipedState& s, int moving,
                                                      const BipedPrimitive& p, ActionKind* kind,
-                                                     double* cost) {
+                                                     double* cost, bool allow_crawl_zone) {
   const int stay = 1 - moving;
   const double side = moving == kLeft ? 1.0 : -1.0;
   const YawTrig& trig = HalfBinTrig();
@@ -323,7 +330,7 @@ std::optional<BipedState> BipedRepresentation::Apply(const BipedState& s, int mo
   n.x[moving] = ToCell(target.x());
   n.y[moving] = ToCell(target.y());
   const CachedFoothold* h = &Foothold(n.x[moving], n.y[moving], n.yaw[moving]);
-  if (!h->ok) {
+  if (!h->ok && !(allow_crawl_zone && h->in_zone)) {
     // A step that changes level and misses the face's edge slides onto it (the shortest slide
     // along the step direction, 1 cm at a time): stair treads and ledges are met wherever the
     // lattice and the primitive lengths put the foot, not only where they line up with them.
@@ -386,6 +393,42 @@ std::optional<BipedState> BipedRepresentation::Apply(const BipedState& s, int mo
   const double nominal = walkable ? costs_.step_time : costs_.stair_step_time;
   *cost = std::max(nominal, LowerBoundTime(s.Reference(), n.Reference()));
   return n;
+}
+
+std::optional<BipedState> BipedRepresentation::StepOnSpot(const BipedState& s, int moving,
+                                                          const FootPose& target, ActionKind* kind,
+                                                          double* cost) {
+  BipedState n = s;
+  n.x[moving] = ToCell(target.x);
+  n.y[moving] = ToCell(target.y);
+  n.yaw[moving] = ToYawBin(target.yaw);
+  const CachedFoothold& h = Foothold(n.x[moving], n.y[moving], n.yaw[moving]);
+  if (!h.ok && !h.in_zone) return std::nullopt;
+  n.z[moving] = ToCell(h.z);
+  if (n.z[moving] != n.z[1 - moving] || terrain_.TreadAt(target.x, target.y)) return std::nullopt;
+  n.pivot = static_cast<std::int8_t>(1 - moving);
+  n.free_pivot = false;
+  n.special = BipedSpecial::kNone;
+  n.ladder = -1;
+  if (n == s || !IsValid(n, /*allow_crawl_zone=*/true)) return std::nullopt;
+  if (!LegsFree(n, &s, moving) || !SweepFree(s, n, 1 - moving, /*include_bars=*/true)) {
+    return std::nullopt;
+  }
+  *kind = ActionKind::kBipedTurn;
+  *cost = std::max(costs_.step_time, LowerBoundTime(s.Reference(), n.Reference()));
+  return n;
+}
+
+double BipedRepresentation::ShortTreadHeelOverhang(double x, double y) const {
+  const auto tread = terrain_.TreadAt(x, y);
+  if (!tread) return 0.0;
+  const double needed = 2.0 * geometry_.sole_half.x() - geometry_.heel_overhang +
+                        std::max(0.0, geometry_.hook_ahead - geometry_.sole_half.x());
+  const double lacking = needed - 2.0 * tread->half_step;
+  if (lacking <= 0.0) return 0.0;
+  constexpr double kLatticeRoom = 0.01;
+  return std::min(geometry_.short_tread_heel_overhang,
+                  geometry_.heel_overhang + lacking + kLatticeRoom);
 }
 
 bool BipedRepresentation::AlignWithTread(const Eigen::Vector2d& p, int* yaw_bin,

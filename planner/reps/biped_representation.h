@@ -120,8 +120,16 @@ class BipedRepresentation {
 
   // Successor of `s` when `moving` (kLeft/kRight) is placed by primitive p relative to the
   // other foot. nullopt if invalid. Sets *kind and *cost.
+  // allow_crawl_zone: footholds in crawl-only zones count (see StepOnSpot).
   std::optional<BipedState> Apply(const BipedState& s, int moving, const BipedPrimitive& p,
-                                  ActionKind* kind, double* cost);
+                                  ActionKind* kind, double* cost, bool allow_crawl_zone = false);
+
+  // A step that puts foot `moving` at `target` (sole centre and heading, world; z from the
+  // support), on level ground, with the walking body's sweep free of everything: a step of a turn
+  // on the spot. Footholds in crawl-only zones are allowed (the caller offers it only where the
+  // robot already stands in one: MultiRepGraph's start spot). nullopt if invalid; kind kBipedTurn.
+  std::optional<BipedState> StepOnSpot(const BipedState& s, int moving, const FootPose& target,
+                                       ActionKind* kind, double* cost);
 
   // The squared stance next to foot `stay`: the other foot beside it at the nominal separation.
   std::optional<BipedState> SquaredNextTo(const BipedState& s, int stay, double* cost);
@@ -146,6 +154,9 @@ class BipedRepresentation {
     bool on_stair = false;
   };
   const CachedFoothold& Foothold(int cx, int cy, int yaw_bin);
+  // The heel overhang a sole centred at (x, y) may have on a stair tread too shallow for the
+  // nominal one (RobotGeometry::short_tread_heel_overhang); 0 where none is needed.
+  double ShortTreadHeelOverhang(double x, double y) const;
   // The standing clearance of a state: standing box (no bars) and torso box over the midpoint.
   // `only`: the solids to test (Terrain::SolidsNear), all if null.
   bool BodyFree(const BipedState& s, const std::vector<int>* only = nullptr) const;

@@ -70,7 +70,10 @@ StateId MultiRepGraph::AddStart(double x, double y, double yaw, std::string* why
 StateId MultiRepGraph::AddStart(const FootPose& left, const FootPose& right, std::string* why) {
   const char* reason = nullptr;
   auto s = biped_.MakeState(left, right, Foot::kLeft, /*free_pivot=*/true, &reason);
-  if (s && biped_.IsValid(*s, /*allow_crawl_zone=*/true, &reason)) return AddBiped(*s);
+  if (s && biped_.IsValid(*s, /*allow_crawl_zone=*/true, &reason)) {
+    if (!biped_.IsValid(*s)) start_spot_ = s->Reference().head<2>();  // standing in a zone
+    return AddBiped(*s);
+  }
   if (why != nullptr) *why = reason != nullptr ? reason : "invalid stance";
   return kInvalidStateId;
 }
@@ -177,6 +180,7 @@ void MultiRepGraph::BipedSuccessors(const BipedState& s, std::vector<Successor>*
       }
     }
   }
+  if (start_spot_) StartSpotTurns(s, out);
   // Down to crawling near crawl-only zones (or when standing in one, e.g. the start).
   if (s.z[0] == s.z[1] && MayKneelAt(s)) {
     if (biped_.IsSquared(s)) {
@@ -195,6 +199,53 @@ void MultiRepGraph::BipedSuccessors(const BipedState& s, std::vector<Successor>*
   for (int l = 0; l < static_cast<int>(ladder_.ladders().size()); ++l) {
     if (auto n = transitions_.LadderStance(s, l, &cost)) {
       add(AddBiped(*n), cost, ActionKind::kLadderStance);
+    }
+  }
+}
+
+void MultiRepGraph::StartSpotTurns(const BipedState& s, std::vector<Successor>* out) {
+  // The feet midpoint stays this close to the start's: the standing body then sweeps no more
+  // than the footprint it already has there, grown by the walking margin (RobotGeometry).
+  constexpr double kSpotRadius = 0.1;
+  constexpr int kTurnBins = 3;  // 15 degrees per step, the paper's turning step
+  if (s.special != BipedSpecial::kNone || s.z[0] != s.z[1]) return;
+  auto on_spot = [this](const BipedState& n) {
+    return (n.Reference().head<2>() - *start_spot_).norm() <= kSpotRadius;
+  };
+  if (!on_spot(s)) return;
+  // Only until it can kneel: a stance that kneels turns no further (without this the spot's
+  // stances multiplied the states of starts that kneel where they stand, up to 100 times).
+  if (biped_.IsSquared(s)) {
+    BipedState squared = s;
+    squared.special = BipedSpecial::kSquared;
+    double unused = 0.0;
+    if (transitions_.Kneel(squared, &unused)) return;
+  }
+  auto add = [&](const std::optional<BipedState>& n, ActionKind kind, double cost) {
+    if (n && on_spot(*n)) out->push_back({AddBiped(*n), cost, static_cast<int>(kind)});
+  };
+  ActionKind kind;
+  double cost = 0.0;
+  // The biped's own steps (a step in from a wall before the weight goes onto that sole, ...).
+  const int movers[2] = {s.pivot, 1 - s.pivot};
+  for (int m = 0; m < (s.free_pivot ? 2 : 1); ++m) {
+    for (const BipedPrimitive& p : BipedRepresentation::Primitives()) {
+      auto n = biped_.Apply(s, movers[m], p, &kind, &cost, /*allow_crawl_zone=*/true);
+      if (n && kind != ActionKind::kBipedStairStep) add(n, kind, cost);
+    }
+  }
+  // And a turn about the feet midpoint: a foot level with the other, or one turning step ahead
+  // of it either way (the paper's turning step moves the midpoint 2 cm ahead each time).
+  const Eigen::Vector2d mid = s.Reference().head<2>();
+  const double half_separation = 0.5 * biped_.geometry().foot_separation;
+  for (int moving = 0; moving < 2; ++moving) {
+    const double side = moving == kLeft ? 1.0 : -1.0;
+    for (int k = -1; k <= 1; ++k) {
+      const double yaw = FromYawBin(WrapYawBin(s.yaw[1 - moving] + k * kTurnBins));
+      const Eigen::Vector2d at =
+          mid + Eigen::Rotation2Dd(yaw) * Eigen::Vector2d(0.0, side * half_separation);
+      auto n = biped_.StepOnSpot(s, moving, FootPose{at.x(), at.y(), 0.0, yaw}, &kind, &cost);
+      add(n, kind, cost);
     }
   }
 }

@@ -9,6 +9,7 @@
 // footholds. The Terrain it reads is immutable and may be shared.
 
 #include <memory>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -106,6 +107,10 @@ class MultiRepGraph final : public Graph {
   void CrawlSuccessors(const CrawlState& s, std::vector<Successor>* out);
   void LadderSuccessors(const LadderState& s, std::vector<Successor>* out);
   bool NearCrawlZone(const Eigen::Vector3d& p) const;
+  // A start standing in a crawl-only zone may turn on the spot before it kneels (it stands there
+  // already and does not walk): the steps of that turn, from a state whose feet midpoint is still
+  // on the start's and that cannot kneel yet.
+  void StartSpotTurns(const BipedState& s, std::vector<Successor>* out);
   // Where kneeling down is offered (options_'s two distances above).
   bool MayKneelAt(const BipedState& s) const;
 
@@ -117,6 +122,8 @@ class MultiRepGraph final : public Graph {
   CrawlRepresentation crawl_;
   LadderRepresentation ladder_;
   Transitions transitions_;
+  // The feet midpoint of a start inside a crawl-only zone (StartSpotTurns).
+  std::optional<Eigen::Vector2d> start_spot_;
 
   std::vector<Entry> entries_;
   std::vector<BipedState> biped_states_;

@@ -156,6 +156,10 @@ void ExpectStairsPlannedAndExecuted(const std::string& file, int full_body_segme
   EXPECT_TRUE(r.success) << r.reason << ": " << r.message << " (t=" << r.sim_time << " s)";
   EXPECT_GT(r.clearance_body.distance, 0.03)
       << r.clearance_body.robot_body << " / " << r.clearance_body.world_geom;
+  // Hands and feet too keep off the obstacles (the rails' posts): planned without the end links'
+  // obstacle clearance, a hand swung past a post on the first tread touched it.
+  EXPECT_GT(r.clearance_obstacle.distance, 0.03)
+      << r.clearance_obstacle.robot_body << " / " << r.clearance_obstacle.world_geom;
 }
 
 // Five risers of 0.15 m, treads of 0.35 m: phase 1 steps both feet onto every tread. The stepping
@@ -164,6 +168,13 @@ void ExpectStairsPlannedAndExecuted(const std::string& file, int full_body_segme
 // tracking_failed. Seeded from the stand posture the knees point where the feet do.
 TEST(PlannedWalkTest, ClimbsStairsWithLongTreads) {
   ExpectStairsPlannedAndExecuted("tests/data/worlds/stairs_long_treads.xml", 1);
+}
+
+// Building stairs: five risers of 0.18 m on 0.28 m treads, shorter than the foot with its hook
+// needs (0.285 m with the nominal heel overhang): no foothold on any tread until the heel could
+// overhang a short tread by what it lacks (4.5 cm here).
+TEST(PlannedWalkTest, ClimbsStairsWithShortTreads) {
+  ExpectStairsPlannedAndExecuted("tests/data/worlds/stairs_short_treads.xml", 1);
 }
 
 // Up five risers of 0.15 m, across a landing, down five to the floor beyond, no way round. Going

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "planner/adaptive/adaptive_planner.h"
 #include "planner/reps/multi_rep_graph.h"
@@ -362,6 +363,43 @@ TEST(BipedRepresentation, StairStepsAreNotExecutable) {
   EXPECT_FALSE(biped.Apply(*s, kRight, {0.06, 0.0, false}, &kind, &cost));
   // Too far from the tread's face to slide onto it.
   EXPECT_FALSE(biped.Apply(*s, kRight, {0.12, 0.0, false}, &kind, &cost));
+}
+
+// Where on a tread (from its back edge) a sole's centre may stand, with the other foot on the
+// floor.
+std::vector<double> FootholdsOnTread(double depth, const RobotGeometry& geometry) {
+  WorldModel w = testing::FlatWorld(-1, 2, -1, 1);
+  const double riser = 0.18, x0 = 0.5;
+  testing::AddStairTread(&w, "step_1", x0 + 0.5 * depth, 0.0, 0.5 * depth, 0.6, riser);
+  testing::AddStairTread(&w, "step_2", x0 + 1.5 * depth, 0.0, 0.5 * depth, 0.6, 2 * riser);
+  Terrain terrain(w);
+  BipedRepresentation biped(terrain, geometry, CostModel{});
+  std::vector<double> along;
+  for (int cm = 0; cm <= 100 * depth; ++cm) {
+    const double x = x0 + 0.01 * cm;
+    if (biped.MakeState({x, 0.11, 0, 0}, {0.2, -0.11, 0, 0}, Foot::kLeft, true)) {
+      along.push_back(0.01 * cm);
+    }
+  }
+  return along;
+}
+
+// A 0.28 m tread (building stairs: 18 cm risers) is shorter than the foot needs with the nominal
+// 3 cm heel overhang (sole 0.24 m less the overhang, plus the hook 7.5 cm ahead of it: 0.285 m),
+// so the heel may overhang by what is missing plus 1 cm; a 0.30 m tread keeps the nominal
+// footholds exactly.
+TEST(BipedRepresentation, ShortTreadsLetTheHeelOverhangMore) {
+  RobotGeometry nominal_only;
+  nominal_only.short_tread_heel_overhang = nominal_only.heel_overhang;
+  EXPECT_TRUE(FootholdsOnTread(0.28, nominal_only).empty());
+  const std::vector<double> short_tread = FootholdsOnTread(0.28, RobotGeometry{});
+  ASSERT_FALSE(short_tread.empty());
+  // The hook stays out of the riser ahead (centre <= 0.28 - 0.195) and the heel overhangs by
+  // at most 4.5 cm (centre >= 0.12 - 0.045).
+  EXPECT_GE(short_tread.front(), 0.075 - 1e-9);
+  EXPECT_LE(short_tread.back(), 0.085 + 1e-9);
+  EXPECT_EQ(FootholdsOnTread(0.30, RobotGeometry{}), FootholdsOnTread(0.30, nominal_only));
+  EXPECT_FALSE(FootholdsOnTread(0.30, RobotGeometry{}).empty());
 }
 
 // A step onto a tread lands aligned with it and does not turn the feet apart: the quasi-static

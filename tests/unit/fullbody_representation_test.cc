@@ -182,9 +182,10 @@ TEST(FullBodySearch, StepsAFootForwardByShiftingTheBodyFirst) {
   EXPECT_TRUE(motion.contacts.back().sole[1]);
 }
 
-// The same step with a post 9.5 cm outside the left hand: shifting the body over the left sole
-// carries the hanging hand into it, so the direct way (shift, lift, carry, set down) is refused
-// at its first move. The search takes the hands out of the way first (carried in front of the
+// The same step with a post 12.5 cm outside the left hand's centre (4 cm clear of its plate, the
+// end links' 3 cm obstacle clearance kept): shifting the body over the left sole carries the
+// hanging hand into it, so the direct way (shift, lift, carry, set down) is refused at its first
+// move. The search takes the hands out of the way first (carried in front of the
 // chest, or joint by joint), then shifts, lifts, carries and sets the foot down: tracking is a
 // search, not a fixed recipe.
 TEST(FullBodySearch, FindsAnotherWayWhereTheDirectOneIsBlocked) {
@@ -195,7 +196,7 @@ TEST(FullBodySearch, FindsAnotherWayWhereTheDirectOneIsBlocked) {
   KinematicsData fk(Robot());
   ForwardKinematics(Robot(), s0.pose.root, s0.pose.q, &fk);
   const Vector3d hand = fk.SolePose(Limb::kLeftArm).translation();
-  testing::AddObstacle(&world, "post", hand.x(), hand.y() + 0.095, hand.z() - 0.02, 0.08, 0.02,
+  testing::AddObstacle(&world, "post", hand.x(), hand.y() + 0.125, hand.z() - 0.02, 0.08, 0.02,
                        0.08);
   Isometry3d target = soles[1];
   target.translation().x() += 0.2;

@@ -77,6 +77,54 @@ TEST(FullBodyValidity, StandingOnTheFloorIsValidAndAWallThroughTheTorsoIsNot) {
   EXPECT_NE(r.message.find("pillar"), std::string::npos) << r.message;
 }
 
+// A hand or foot touches supports, treads and bars on purpose, never an obstacle: the end links
+// keep ValidityOptions::effector_clearance (3 cm) from obstacles. A post 2 cm beside the hanging
+// hand makes the stand invalid, 4.5 cm does not; a handrail 2 cm beside it is no obstacle.
+TEST(FullBodyValidity, HandsKeepClearOfObstaclesButMayTouchBars) {
+  WholeBody body(Robot());
+  const auto [left, right] = Stance({0, 0}, 0.0);
+  const auto stand = StandPostureAt(body, left, right);
+  ASSERT_TRUE(stand);
+  KinematicsData fk(Robot());
+  ForwardKinematics(Robot(), stand->root, stand->q, &fk);
+  const Eigen::Vector3d hand = fk.SolePose(Limb::kLeftArm).translation();
+  // An upright post (box 4 x 4 cm, 0.6 m tall at the hand's height) `y` to the left of the hand.
+  auto world_with = [&](double y, bool as_bar) {
+    WorldModel world = testing::FlatWorld(-5, 5, -5, 5);
+    if (as_bar) {
+      testing::AddHandrail(&world, "rail", hand + Eigen::Vector3d(0, y, -0.3),
+                           hand + Eigen::Vector3d(0, y, 0.3));
+    } else {
+      testing::AddObstacle(&world, "post", hand.x(), hand.y() + y, hand.z(), 0.02, 0.02, 0.3);
+    }
+    return world;
+  };
+  FullBodyValidity plain(Robot(), testing::FlatWorld(-5, 5, -5, 5));
+  EXPECT_TRUE(std::isinf(plain.EffectorClearance(*stand)));  // no obstacles at all
+  EXPECT_TRUE(plain.Check(*stand, LimbContacts::Feet()).ok);
+  // Where the post's face is a gap of d from the hand's geometry, it is d - 0.2 + gap further.
+  const double probe_y = 0.2;
+  const double d = FullBodyValidity(Robot(), world_with(probe_y, false)).EffectorClearance(*stand);
+  ASSERT_GT(d, 0.05);
+  {
+    FullBodyValidity v(Robot(), world_with(probe_y - d + 0.02, false));
+    EXPECT_NEAR(v.EffectorClearance(*stand), 0.02, 1e-3);
+    const ValidityReport r = v.Check(*stand, LimbContacts::Feet());
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.message.find("post"), std::string::npos) << r.message;
+  }
+  {
+    FullBodyValidity v(Robot(), world_with(probe_y - d + 0.045, false));
+    const ValidityReport r = v.Check(*stand, LimbContacts::Feet());
+    EXPECT_TRUE(r.ok) << r.message;
+  }
+  {
+    FullBodyValidity v(Robot(), world_with(probe_y - d + 0.02, true));
+    const ValidityReport r = v.Check(*stand, LimbContacts::Feet());
+    EXPECT_TRUE(r.ok) << r.message;
+  }
+}
+
 TEST(FullBodyValidity, StaticStabilityNeedsTheComOverTheSupport) {
   const WorldModel world = testing::FlatWorld(-5, 5, -5, 5);
   WholeBody body(Robot());
