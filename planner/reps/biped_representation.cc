@@ -112,9 +112,15 @@ const BipedRepresentation::CachedFoothold& BipedRepresentation::Foothold(int cx,
     auto check = terrain_.Foothold(x, y, yaw, geometry_.sole_half, geometry_.hook_ahead,
                                    geometry_.heel_overhang);
     if (!check) {
-      if (const double overhang = ShortTreadHeelOverhang(x, y);
-          overhang > geometry_.heel_overhang) {
-        check = terrain_.Foothold(x, y, yaw, geometry_.sole_half, geometry_.hook_ahead, overhang);
+      // A short tread: the heel further over the edge facing up it, the toe over the nose
+      // facing down (Overhangs).
+      const ShortTreadOverhangs o = ShortTreadOverhangsAt(x, y);
+      if (o.heel > geometry_.heel_overhang) {
+        check = terrain_.Foothold(x, y, yaw, geometry_.sole_half, geometry_.hook_ahead, o.heel);
+      }
+      if (!check && o.toe > 0.0) {
+        check = terrain_.Foothold(x, y, yaw, geometry_.sole_half, geometry_.hook_ahead,
+                                  geometry_.heel_overhang, o.toe);
       }
     }
     if (check) {
@@ -419,16 +425,26 @@ std::optional<BipedState> BipedRepresentation::StepOnSpot(const BipedState& s, i
   return n;
 }
 
-double BipedRepresentation::ShortTreadHeelOverhang(double x, double y) const {
+BipedRepresentation::ShortTreadOverhangs BipedRepresentation::ShortTreadOverhangsAt(
+    double x, double y) const {
+  ShortTreadOverhangs o;
   const auto tread = terrain_.TreadAt(x, y);
-  if (!tread) return 0.0;
-  const double needed = 2.0 * geometry_.sole_half.x() - geometry_.heel_overhang +
-                        std::max(0.0, geometry_.hook_ahead - geometry_.sole_half.x());
-  const double lacking = needed - 2.0 * tread->half_step;
-  if (lacking <= 0.0) return 0.0;
+  if (!tread) return o;
+  const double depth = 2.0 * tread->half_step, sole = 2.0 * geometry_.sole_half.x();
   constexpr double kLatticeRoom = 0.01;
-  return std::min(geometry_.short_tread_heel_overhang,
-                  geometry_.heel_overhang + lacking + kLatticeRoom);
+  auto overhang = [&](double needed, double nominal) {
+    const double lacking = needed - depth;
+    return lacking <= 0.0
+               ? 0.0
+               : std::min(geometry_.short_tread_overhang, nominal + lacking + kLatticeRoom);
+  };
+  // Facing up: the sole less its heel overhang, and the hook ahead of it, on the tread.
+  o.heel = overhang(sole - geometry_.heel_overhang +
+                        std::max(0.0, geometry_.hook_ahead - geometry_.sole_half.x()),
+                    geometry_.heel_overhang);
+  // Facing down: the sole and the leg's band behind the heel, clear of the riser behind.
+  o.toe = overhang(sole + Terrain::kLegBackMargin, 0.0);
+  return o;
 }
 
 bool BipedRepresentation::AlignWithTread(const Eigen::Vector2d& p, int* yaw_bin,

@@ -154,9 +154,13 @@ class BipedRepresentation {
     bool on_stair = false;
   };
   const CachedFoothold& Foothold(int cx, int cy, int yaw_bin);
-  // The heel overhang a sole centred at (x, y) may have on a stair tread too shallow for the
-  // nominal one (RobotGeometry::short_tread_heel_overhang); 0 where none is needed.
-  double ShortTreadHeelOverhang(double x, double y) const;
+  // The overhangs a sole centred at (x, y) may have on a stair tread too shallow for the nominal
+  // foothold (RobotGeometry::short_tread_overhang): the heel's facing up the flight, the toe's
+  // facing down it; 0 where none is needed.
+  struct ShortTreadOverhangs {
+    double heel = 0.0, toe = 0.0;
+  };
+  ShortTreadOverhangs ShortTreadOverhangsAt(double x, double y) const;
   // The standing clearance of a state: standing box (no bars) and torso box over the midpoint.
   // `only`: the solids to test (Terrain::SolidsNear), all if null.
   bool BodyFree(const BipedState& s, const std::vector<int>* only = nullptr) const;

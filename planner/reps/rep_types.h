@@ -89,11 +89,13 @@ struct RobotGeometry {
   // With the hook, a foot is 0.315 m long, more than a 0.30 m tread: the heel may overhang the
   // face's back edge by this much (the stairs_up fixture executes 20/20 with 3 cm).
   double heel_overhang = 0.03;  // m
-  // On a tread shallower than the foot needs with that overhang (sole, less the overhang, plus
-  // the hook ahead: 0.285 m), the heel may overhang by what the tread lacks plus 1 cm of room for
-  // the lattice, up to this: 4.5 cm on 0.28 m treads. Everywhere at 5 cm (tried before), the
-  // feet on 0.30 m treads moved back and two worlds that executed at 3 cm fell.
-  double short_tread_heel_overhang = 0.06;  // m
+  // On a tread shallower than the foot needs, a sole may overhang by what the tread lacks plus
+  // 1 cm of room for the lattice, up to this. Facing up the flight the heel (the sole less the
+  // nominal overhang, plus the hook ahead: 0.285 m; 4.5 cm on 0.28 m treads); facing down the
+  // toe, over the nose (the sole and the leg's 5 cm band behind the heel, clear of the riser
+  // behind: 0.29 m; 2 cm on 0.28 m treads). Everywhere at 5 cm (tried before), the feet on
+  // 0.30 m treads moved back and two worlds that executed at 3 cm fell.
+  double short_tread_overhang = 0.06;  // m
   // Upright boxes above the legs (stand_body_bottom above the lower foot to stand_body_top above
   // the higher), all in heading frames, x forward, y left.
   //

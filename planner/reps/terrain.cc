@@ -140,8 +140,8 @@ std::optional<double> Terrain::FlatPatchHeight(double x, double y, double yaw,
 }
 
 std::optional<FootholdCheck> Terrain::Foothold(double x, double y, double yaw,
-                                               const Eigen::Vector2d& sole_half,
-                                               double hook_ahead, double heel_overhang) const {
+                                               const Eigen::Vector2d& sole_half, double hook_ahead,
+                                               double heel_overhang, double toe_overhang) const {
   const double c = std::cos(yaw), s = std::sin(yaw);
   for (int i = 0; i < 5; ++i) {
     double lx = 0.0, ly = 0.0;
@@ -151,10 +151,11 @@ std::optional<FootholdCheck> Terrain::Foothold(double x, double y, double yaw,
     }
     if (world_.InCrawlZone(x + c * lx - s * ly, y + s * lx + c * ly)) return std::nullopt;
   }
-  // The supported part of the sole: all of it but the heel's overhang.
-  const double shift = 0.5 * heel_overhang;
-  const auto z = FlatPatchHeight(x + c * shift, y + s * shift, yaw,
-                                 {sole_half.x() - shift, sole_half.y()});
+  // The supported part of the sole: all of it but the heel's and the toe's overhangs.
+  const double shift = 0.5 * (heel_overhang - toe_overhang);
+  const auto z =
+      FlatPatchHeight(x + c * shift, y + s * shift, yaw,
+                      {sole_half.x() - 0.5 * (heel_overhang + toe_overhang), sole_half.y()});
   if (!z) return std::nullopt;
   if (!BoxFree({x, y}, yaw, -sole_half, sole_half, *z + 0.005, *z + 0.15, true)) {
     return std::nullopt;
@@ -166,7 +167,7 @@ std::optional<FootholdCheck> Terrain::Foothold(double x, double y, double yaw,
   // robot came down from) met the shin as the body moved over the lower foot (0.8 cm from the
   // landing with the heel at its riser; tracking keeps 3 cm). Not ahead: there the riser of the
   // tread above stands close on purpose (the hook's own check follows).
-  constexpr double kLegSideMargin = 0.04, kLegBackMargin = 0.05, kLegBandTop = 0.35;
+  constexpr double kLegSideMargin = 0.04, kLegBandTop = 0.35;
   if (!BoxFree({x, y}, yaw, {-sole_half.x() - kLegBackMargin, -sole_half.y() - kLegSideMargin},
                {sole_half.x(), sole_half.y() + kLegSideMargin}, *z + 0.02, *z + kLegBandTop,
                false)) {

@@ -32,12 +32,15 @@ class Terrain {
   // its centre and corners all see the same highest face, none is in a crawl-only zone, and
   // the sole's volume (5 mm to 15 cm above the face), and the hook's ahead of it up to
   // `hook_ahead` from the centre (5 to 80 mm above the face), are free of solids. The heel may
-  // overhang the face by `heel_overhang` (the support test then covers the rest of the sole).
-  // nullopt otherwise.
+  // overhang the face by `heel_overhang`, the toe by `toe_overhang` (the support test then
+  // covers the rest of the sole). nullopt otherwise.
   std::optional<FootholdCheck> Foothold(double x, double y, double yaw,
-                                        const Eigen::Vector2d& sole_half,
-                                        double hook_ahead = 0.0,
-                                        double heel_overhang = 0.0) const;
+                                        const Eigen::Vector2d& sole_half, double hook_ahead = 0.0,
+                                        double heel_overhang = 0.0,
+                                        double toe_overhang = 0.0) const;
+  // The lower leg's band checked behind the heel (see Foothold): a riser rising there meets the
+  // shin over the back of the plate.
+  static constexpr double kLegBackMargin = 0.05;  // m
 
   // Height of the face under (x, y) if a sole-sized patch there is flat (used for crawl limbs,
   // which may stand in crawl zones). nullopt if off support or not flat.

@@ -367,7 +367,8 @@ TEST(BipedRepresentation, StairStepsAreNotExecutable) {
 
 // Where on a tread (from its back edge) a sole's centre may stand, with the other foot on the
 // floor.
-std::vector<double> FootholdsOnTread(double depth, const RobotGeometry& geometry) {
+std::vector<double> FootholdsOnTread(double depth, const RobotGeometry& geometry,
+                                     double yaw = 0.0) {
   WorldModel w = testing::FlatWorld(-1, 2, -1, 1);
   const double riser = 0.18, x0 = 0.5;
   testing::AddStairTread(&w, "step_1", x0 + 0.5 * depth, 0.0, 0.5 * depth, 0.6, riser);
@@ -377,7 +378,7 @@ std::vector<double> FootholdsOnTread(double depth, const RobotGeometry& geometry
   std::vector<double> along;
   for (int cm = 0; cm <= 100 * depth; ++cm) {
     const double x = x0 + 0.01 * cm;
-    if (biped.MakeState({x, 0.11, 0, 0}, {0.2, -0.11, 0, 0}, Foot::kLeft, true)) {
+    if (biped.MakeState({x, 0.11, 0, yaw}, {0.2, -0.11, 0, yaw}, Foot::kLeft, true)) {
       along.push_back(0.01 * cm);
     }
   }
@@ -386,11 +387,12 @@ std::vector<double> FootholdsOnTread(double depth, const RobotGeometry& geometry
 
 // A 0.28 m tread (building stairs: 18 cm risers) is shorter than the foot needs with the nominal
 // 3 cm heel overhang (sole 0.24 m less the overhang, plus the hook 7.5 cm ahead of it: 0.285 m),
-// so the heel may overhang by what is missing plus 1 cm; a 0.30 m tread keeps the nominal
-// footholds exactly.
+// so the heel may overhang by what is missing plus 1 cm; facing down, the sole and the leg's band
+// behind the heel need 0.29 m, so the toe may overhang the nose. A 0.30 m tread keeps the
+// nominal footholds exactly.
 TEST(BipedRepresentation, ShortTreadsLetTheHeelOverhangMore) {
   RobotGeometry nominal_only;
-  nominal_only.short_tread_heel_overhang = nominal_only.heel_overhang;
+  nominal_only.short_tread_overhang = 0.0;
   EXPECT_TRUE(FootholdsOnTread(0.28, nominal_only).empty());
   const std::vector<double> short_tread = FootholdsOnTread(0.28, RobotGeometry{});
   ASSERT_FALSE(short_tread.empty());
@@ -398,7 +400,16 @@ TEST(BipedRepresentation, ShortTreadsLetTheHeelOverhangMore) {
   // at most 4.5 cm (centre >= 0.12 - 0.045).
   EXPECT_GE(short_tread.front(), 0.075 - 1e-9);
   EXPECT_LE(short_tread.back(), 0.085 + 1e-9);
+  EXPECT_TRUE(FootholdsOnTread(0.28, nominal_only, M_PI).empty());
+  const std::vector<double> facing_down = FootholdsOnTread(0.28, RobotGeometry{}, M_PI);
+  ASSERT_FALSE(facing_down.empty());
+  // The leg's band 5 cm behind the heel clear of the riser behind (centre <= 0.28 - 0.17) and
+  // the toe over the nose by at most 2 cm (centre >= 0.12 - 0.02).
+  EXPECT_GE(facing_down.front(), 0.10 - 1e-9);
+  EXPECT_LE(facing_down.back(), 0.11 + 1e-9);
   EXPECT_EQ(FootholdsOnTread(0.30, RobotGeometry{}), FootholdsOnTread(0.30, nominal_only));
+  EXPECT_EQ(FootholdsOnTread(0.30, RobotGeometry{}, M_PI),
+            FootholdsOnTread(0.30, nominal_only, M_PI));
   EXPECT_FALSE(FootholdsOnTread(0.30, RobotGeometry{}).empty());
 }
 
