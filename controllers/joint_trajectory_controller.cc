@@ -142,6 +142,30 @@ void JointTrajectoryController::AddWaypoints(const std::vector<FullBodyWaypoint>
   }
 }
 
+void JointTrajectoryController::PlanSupports(size_t from) {
+  if (model_ == nullptr) return;
+  // A sole that moves less than this between two knots stands still in that interval.
+  constexpr double kStill = 0.005;  // m
+  knot_soles_.resize(knots_.size());
+  for (size_t k = from; k < knots_.size(); ++k) {
+    planner::ForwardKinematics(
+        *model_, planner::MakePose(knots_[k].root_position, knots_[k].root_orientation),
+        knots_[k].q, fk_.get());
+    knot_soles_[k] = {fk_->SolePose(Limb::kLeftLeg).translation(),
+                      fk_->SolePose(Limb::kRightLeg).translation()};
+  }
+  const auto still = [&](size_t k) {  // both soles still from knot k - 1 to knot k
+    return (knot_soles_[k][0] - knot_soles_[k - 1][0]).norm() < kStill &&
+           (knot_soles_[k][1] - knot_soles_[k - 1][1]).norm() < kStill;
+  };
+  knot_double_.assign(knots_.size(), false);
+  knot_liftoff_.assign(knots_.size(), false);
+  for (size_t k = 0; k < knots_.size(); ++k) {
+    knot_double_[k] = (k > 0 && still(k)) || (k + 1 < knots_.size() && still(k + 1));
+    knot_liftoff_[k] = knot_double_[k] && k + 1 < knots_.size() && !still(k + 1);
+  }
+}
+
 ControllerResult JointTrajectoryController::Accept(const planner::Segment& segment,
                                                    const RobotState& state) {
   ControllerResult valid = Validate(segment);
@@ -160,7 +184,14 @@ ControllerResult JointTrajectoryController::Accept(const planner::Segment& segme
   knots_.push_back({state.q, state.torso_position, state.torso_orientation});
   knot_times_.push_back(0.0);
   AddWaypoints(list);
+  PlanSupports(0);
   started_ = false;
+  plan_time_ = 0.0;
+  plan_offset_ = 0.0;
+  end_reached_time_ = -1.0;
+  clock_ = Clock::kRunning;
+  capture_valid_ = false;
+  recoveries_ = 0;
   swing_correction_.setZero();
   legs_only_weight_ = ArmsFree(state) ? 1.0 : 0.0;
   return ControllerResult::Running();
@@ -172,7 +203,9 @@ ControllerResult JointTrajectoryController::Append(const planner::Segment& more)
   if (knots_.empty()) {
     return ControllerResult::Failed(reason::kInvalidSegment, "append before any segment");
   }
+  const size_t from = knots_.size();
   AddWaypoints(more.As<FullBodyWaypoint>());
+  PlanSupports(from > 0 ? from - 1 : 0);
   return ControllerResult::Running();
 }
 
@@ -229,7 +262,11 @@ JointVector JointTrajectoryController::SwingPlacement(const RobotState& s,
     const planner::IkResult ik =
         planner::SolveLimbPose(*model_, leg, measured_torso.inverse() * planned->sole_pose[swing],
                                planner::LimbSegment(q_ref, leg));
-    swing_correction_.setZero();
+    // The other leg (now supporting) keeps fading its correction out: a leg that touched down
+    // just as this one lifted (a body caught on its swing sole) must not lose it in one tick.
+    const double keep = std::max(0.0, 1.0 - dt / std::max(dt, config_.swing_release_time));
+    planner::LimbSegment(swing_correction_, kLegs[1 - swing]) *= keep;
+    planner::LimbSegment(swing_correction_, leg).setZero();
     if (ik.ok()) {
       planner::LimbSegment(swing_correction_, leg) =
           gait::ClampAbs(planner::LimbJoints(ik.q - planner::LimbSegment(q_ref, leg)),
@@ -328,6 +365,101 @@ JointVector JointTrajectoryController::SagFeedforward(const RobotState& s,
   return with_sag - q_ref;
 }
 
+void JointTrajectoryController::AdvancePlanTime(const RobotState& s, double dt) {
+  const double wall = s.time - start_time_;
+  const double end = knot_times_.back();
+  const bool on = config_.push_recovery && model_ != nullptr && capture_valid_ && ArmsFree(s);
+  if (!on && clock_ != Clock::kRunning) {
+    clock_ = Clock::kRunning;
+    spdlog::debug("joint_trajectory t={:.2f} plan time {:.2f} runs again (arms in contact)", wall,
+                  plan_time_);
+  }
+  const double error = capture_valid_ ? capture_error_.norm() : 0.0;
+  // Calm: the body near its planned COM and moving with it.
+  const bool calm =
+      capture_valid_ && com_error_ < config_.resume_error && velocity_error_ < config_.calm_speed;
+  if (!calm) calm_since_ = wall;
+  const bool settled = wall - calm_since_ >= config_.resume_hold;
+  const auto pause = [&](const char* why) {
+    clock_ = Clock::kPaused;
+    pause_start_ = wall;
+    spdlog::debug(
+        "joint_trajectory t={:.2f} plan time {:.2f} paused ({}): capture error {:.3f} m, COM "
+        "{:.3f} m, velocity {:.3f} m/s",
+        wall, plan_time_, why, error, com_error_, velocity_error_);
+  };
+  const std::array<bool, 2> down = LegsDown(s);
+  if (on && clock_ == Clock::kRunning && plan_time_ < end) {
+    const bool single = down[0] != down[1];
+    const int n = static_cast<int>(knots_.size());
+    // knot_times_[next - 1] <= plan time < knot_times_[next]
+    const int next_knot = static_cast<int>(
+        std::upper_bound(knot_times_.begin(), knot_times_.end(), plan_time_) - knot_times_.begin());
+    if (single && error > config_.recovery_trigger) {
+      // The double-support knots around the plan time: the swing sole's planned pose before its
+      // lift-off and after its landing.
+      const int swing = down[0] ? 1 : 0;
+      int previous = next_knot - 1, next = next_knot;
+      while (previous >= 0 && !knot_double_[previous]) --previous;
+      while (next < n && !knot_double_[next]) ++next;
+      if (previous >= 0 && next < n) {
+        const Eigen::Vector2d cp = capture_point_.head<2>();
+        const double to_previous = (knot_soles_[previous][swing].head<2>() - cp).norm();
+        const double to_next = (knot_soles_[next][swing].head<2>() - cp).norm();
+        const int target = to_previous <= to_next ? previous : next;
+        recovery_target_ = knot_times_[target];
+        recovery_swing_ = swing;
+        clock_ = Clock::kRecovering;
+        ++recoveries_;
+        spdlog::debug(
+            "joint_trajectory t={:.2f} push recovery: capture error {:.3f} m on one leg, plan time "
+            "{:.2f} -> {:.2f} (knot {}; swing sole {:.3f} m from the capture point, the other "
+            "knot's {:.3f})",
+            wall, error, plan_time_, recovery_target_, target, std::min(to_previous, to_next),
+            std::max(to_previous, to_next));
+      } else {
+        pause("one leg, no double support around");
+      }
+    } else if (!single && error > config_.pause_trigger) {
+      pause("both legs");
+    } else if (!settled && next_knot < n && knot_liftoff_[next_knot] &&
+               plan_time_ + dt >= knot_times_[next_knot]) {
+      // About to lift a sole off while the body still sways: wait at the lift-off.
+      // (the paused clock below adds this tick's dt to the offset: the plan time stays there)
+      plan_offset_ += plan_time_ - knot_times_[next_knot];
+      pause("lift-off");
+    }
+  }
+  switch (clock_) {
+    case Clock::kRunning:
+      break;
+    case Clock::kRecovering: {
+      const double step = config_.recovery_rate * dt;
+      const double to_go = recovery_target_ - plan_time_;
+      const double advance = std::abs(to_go) <= step ? to_go : std::copysign(step, to_go);
+      plan_offset_ += dt - advance;
+      // Caught: the swing sole is down (before the plan's knot, as the body fell towards it).
+      if (std::abs(to_go) <= step || down[recovery_swing_]) {
+        clock_ = Clock::kPaused;
+        pause_start_ = wall;
+      }
+      break;
+    }
+    case Clock::kPaused: {
+      plan_offset_ += dt;
+      if (settled || wall - pause_start_ > config_.max_pause) {
+        clock_ = Clock::kRunning;
+        spdlog::debug(
+            "joint_trajectory t={:.2f} plan time {:.2f} runs again after {:.2f} s: capture error "
+            "{:.3f} m, COM {:.3f} m, velocity {:.3f} m/s",
+            wall, wall - plan_offset_, wall - pause_start_, error, com_error_, velocity_error_);
+      }
+      break;
+    }
+  }
+  plan_time_ = wall - plan_offset_;
+}
+
 ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
   const RobotState& s = robot.State();
   if (knots_.empty()) {
@@ -339,10 +471,13 @@ ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
     next_log_time_ = 0.0;
     last_planned_com_.reset();
   }
-  const double t = s.time - start_time_;
+  const double dt = robot.ControlPeriod();
+  // The first tick is at plan time 0; from the second on the clock advances (push recovery).
+  if (s.time > start_time_) AdvancePlanTime(s, dt);
+  const double t = plan_time_;
+  const double wall = s.time - start_time_;
   const JointVector q_ref = ReferenceAt(t);
   const JointVector error = q_ref - s.q;
-  const double dt = robot.ControlPeriod();
   const JointVector proportional =
       gait::ClampAbs(JointVector(config_.error_gain * error), config_.max_correction);
   // The legs-only terms ramp with the arms' contact, so that a hand's touch-down or lift-off
@@ -366,6 +501,19 @@ ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
     last_planned_com_.reset();
   }
   const PlannedBody* body = planned ? &*planned : nullptr;
+  capture_valid_ = body != nullptr;
+  if (body != nullptr) {
+    // The capture error for the next tick's plan clock: the measured COM against the planned
+    // one, ahead by the velocity error (as the balance feedback's lead), horizontal.
+    gait::MeasureBody(*model_, s, fk_.get());
+    const Eigen::Vector3d ahead = config_.balance_com_lead * s.torso_linear_velocity;
+    capture_point_ = fk_->com + ahead;
+    capture_error_ =
+        fk_->com - body->com + config_.balance_com_lead * (-body->com_velocity) + ahead;
+    capture_error_.z() = 0.0;
+    com_error_ = (fk_->com - body->com).head<2>().norm();
+    velocity_error_ = (s.torso_linear_velocity - body->com_velocity).head<2>().norm();
+  }
   const JointVector sag_ff = SagFeedforward(s, sag ? body : nullptr, q_ref);
   const JointVector swing_fix = SwingPlacement(s, swing ? body : nullptr, q_ref, dt);
   robot.CommandJointPositions(q_ref + proportional +
@@ -375,25 +523,27 @@ ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
   // The root is checked against the interpolated waypoint roots, never commanded.
   const Eigen::Vector3d root_error = s.torso_position - RootPositionAt(t);
   last_root_error_ = root_error.norm();
-  if (t >= next_log_time_ && spdlog::should_log(spdlog::level::debug)) {
-    next_log_time_ = t + 0.25;
+  if (wall >= next_log_time_ && spdlog::should_log(spdlog::level::debug)) {
+    next_log_time_ = wall + 0.25;
     const auto knot = std::upper_bound(knot_times_.begin(), knot_times_.end(), t);
     spdlog::debug(
-        "joint_trajectory t={:.2f} knot {}/{} legs down {} {} root error ({:.3f} {:.3f} {:.3f}) "
-        "torso velocity ({:.3f} {:.3f} {:.3f})",
-        t, knot - knot_times_.begin(), knot_times_.size(), down[0], down[1], root_error.x(),
+        "joint_trajectory t={:.2f} plan {:.2f} knot {}/{} legs down {} {} root error ({:.3f} "
+        "{:.3f} {:.3f}) torso velocity ({:.3f} {:.3f} {:.3f}) capture error {:.3f}",
+        wall, t, knot - knot_times_.begin(), knot_times_.size(), down[0], down[1], root_error.x(),
         root_error.y(), root_error.z(), s.torso_linear_velocity.x(), s.torso_linear_velocity.y(),
-        s.torso_linear_velocity.z());
+        s.torso_linear_velocity.z(), capture_valid_ ? capture_error_.norm() : -1.0);
   }
   if (t > knot_times_.front() && last_root_error_ > config_.abort_root_distance) {
     std::ostringstream m;
-    m << "torso " << last_root_error_ << " m from the planned root at t=" << t
-      << " s into the segment (abort at " << config_.abort_root_distance << " m)";
+    m << "torso " << last_root_error_ << " m from the planned root at t=" << wall
+      << " s into the segment (plan time " << t << " s; abort at " << config_.abort_root_distance
+      << " m)";
     return ControllerResult::Failed(reason::kTrackingError, m.str());
   }
   const Knot& goal = knots_.back();
   last_joint_error_ = (goal.q - s.q).head<kNumLimbJoints>().cwiseAbs().maxCoeff();
   if (t < knot_times_.back()) return ControllerResult::Running();
+  if (end_reached_time_ < 0) end_reached_time_ = wall;
   const double root_position_error = (s.torso_position - goal.root_position).norm();
   const double root_orientation_error = AngleBetween(s.torso_orientation, goal.root_orientation);
   const bool at_rest =
@@ -404,7 +554,7 @@ ControllerResult JointTrajectoryController::Tick(RobotInterface& robot) {
       root_orientation_error <= config_.root_orientation_tolerance && at_rest) {
     return ControllerResult::Succeeded();
   }
-  if (t > knot_times_.back() + config_.settle_timeout) {
+  if (wall > end_reached_time_ + config_.settle_timeout) {
     std::ostringstream m;
     m << "last waypoint not reached " << config_.settle_timeout << " s after its time: joint error "
       << last_joint_error_ << " rad (tolerance " << config_.joint_tolerance << "), torso "

@@ -16,6 +16,22 @@
 // more than `abort_root_distance` from the interpolated waypoint root, and succeeds once the last
 // waypoint's joints are within `joint_tolerance` and the measured torso within
 // `root_position_tolerance` / `root_orientation_tolerance` of its root pose, at rest.
+//
+// Push recovery (`push_recovery`, needs the robot model, legs-only support): the trajectory runs
+// on its own clock, the plan time, which normally advances with the simulation. When the
+// measured capture error (COM against the planned COM, ahead by the velocity error times
+// `balance_com_lead`) passes `recovery_trigger` while one leg supports and the other is between
+// two planned double-support waypoints, the plan time runs at `recovery_rate` (forwards or
+// backwards) to whichever of the two puts the swing sole nearer the measured capture point: the
+// swing leg sets its sole down where the plan had it before lift-off or will have it after the
+// landing, along the planned motion, and stops there once that sole is down. The plan time also
+// stops in double support while the capture error exceeds `pause_trigger`, and at a waypoint
+// where a sole is about to lift off while the body is not calm (COM within `resume_error` of
+// the plan and its velocity within `calm_speed`, for `resume_hold`). A stopped plan time runs on
+// after `resume_hold` of calm, or after `max_pause`. Without a push the body is calm at every
+// lift-off and nothing changes. The root check and the final check above use the plan time
+// (the settle timeout counts from when the plan time reached the end); so does the harness's
+// tilt reference (SegmentTime).
 
 #include <array>
 #include <memory>
@@ -94,6 +110,17 @@ struct JointTrajectoryConfig {
   double abort_root_distance = 0.35;  // m, measured torso vs interpolated root: tracking error
   double max_root_step = 0.45;        // m, root translation between consecutive waypoints
   double limit_margin = 1e-3;         // rad, joint targets may exceed the range by this much
+  // Push recovery (above).
+  bool push_recovery = true;
+  double recovery_trigger = 0.05;  // m, capture error in single support
+  double recovery_rate = 2.0;      // plan s per s towards the double-support waypoint
+  double pause_trigger = 0.08;     // m, capture error in double support that stops the plan time
+  // Calm: the COM within resume_error of the plan and its velocity within calm_speed. The plan
+  // time runs again (and a sole lifts off) only after resume_hold of calm.
+  double resume_error = 0.04;  // m
+  double calm_speed = 0.05;    // m/s
+  double resume_hold = 0.5;    // s
+  double max_pause = 3.0;      // s, the plan time runs again after this whatever the error
 
   // The `joint_trajectory` section of a config file (controllers/config_schema.h, LoadConfigFile):
   // missing keys keep their defaults; throws ConfigError naming the file and every bad key.
@@ -126,9 +153,13 @@ class JointTrajectoryController : public SegmentController {
   // harness judges tilt against during transitions.
   Eigen::Vector3d PlannedRootPosition(double t) const { return RootPositionAt(t); }
   Eigen::Quaterniond PlannedRootOrientation(double t) const;
-  // Time since the segment's first tick, for the two above.
-  double SegmentTime(double now) const { return started_ ? now - start_time_ : 0.0; }
+  // The plan time at the last tick (the push recovery may hold or reverse it), for the two above.
+  double SegmentTime(double /*now*/) const { return started_ ? plan_time_ : 0.0; }
   const std::vector<double>& knot_times() const { return knot_times_; }
+  // Plan time (s since Accept on the trajectory's own clock) and simulated time since the first
+  // tick: equal unless the push recovery stopped, slowed or reversed the plan.
+  double plan_time() const { return plan_time_; }
+  int recoveries() const { return recoveries_; }
   double last_joint_error() const { return last_joint_error_; }
   double last_root_error() const { return last_root_error_; }
 
@@ -162,6 +193,10 @@ class JointTrajectoryController : public SegmentController {
   JointVector SwingPlacement(const RobotState& s, const PlannedBody* planned,
                              const JointVector& q_ref, double dt);
   void AddWaypoints(const std::vector<planner::FullBodyWaypoint>& waypoints);
+  // Planned sole positions of the knots from `from` on, and which knots stand on both soles.
+  void PlanSupports(size_t from);
+  // Advances plan_time_ by one tick of `dt` simulated seconds (push recovery above).
+  void AdvancePlanTime(const RobotState& s, double dt);
   Eigen::Vector3d RootPositionAt(double t) const;
 
   JointTrajectoryConfig config_;
@@ -180,6 +215,26 @@ class JointTrajectoryController : public SegmentController {
   double last_root_error_ = 0.0;
   double next_log_time_ = 0.0;                       // s since Accept, of the next debug line
   std::optional<Eigen::Vector3d> last_planned_com_;  // the previous tick's planned COM
+  // Push recovery.
+  enum class Clock { kRunning, kRecovering, kPaused };
+  std::vector<std::array<Eigen::Vector3d, 2>> knot_soles_;  // planned sole positions per knot
+  std::vector<bool> knot_double_;   // both soles still in the interval before or after the knot
+  std::vector<bool> knot_liftoff_;  // double support before, a sole moving after
+  double plan_time_ = 0.0;
+  double plan_offset_ = 0.0;        // simulated time since the first tick minus plan_time_
+  double end_reached_time_ = -1.0;  // simulated s since the first tick when the plan ended
+  Clock clock_ = Clock::kRunning;
+  double recovery_target_ = 0.0;  // plan time of the double-support knot recovered to
+  double pause_start_ = 0.0;      // s since the first tick
+  double calm_since_ = 0.0;       // s since the first tick: capture error below resume_error
+  int recoveries_ = 0;
+  int recovery_swing_ = 0;  // 0 left, 1 right leg: the swing leg when the recovery began
+  // The last tick's capture error (world frame, horizontal) and its validity.
+  Eigen::Vector3d capture_error_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d capture_point_ = Eigen::Vector3d::Zero();
+  bool capture_valid_ = false;
+  double com_error_ = 0.0;       // m, horizontal, measured COM vs planned
+  double velocity_error_ = 0.0;  // m/s, horizontal, torso vs planned COM
 };
 
 }  // namespace hmp::controllers

@@ -25,3 +25,11 @@ joint_trajectory:
   abort_root_distance: 0.35    # m, measured torso vs planned root: tracking_error
   max_root_step: 0.45          # m, root move between consecutive waypoints
   limit_margin: 0.001          # rad
+  push_recovery: true          # plan time to a double-support waypoint on a push (header)
+  recovery_trigger: 0.05       # m, capture error on one leg
+  recovery_rate: 2.0           # plan s per s
+  pause_trigger: 0.08          # m, capture error on both legs that stops the plan time
+  resume_error: 0.04           # m, calm: COM error below this
+  calm_speed: 0.05             # m/s, calm: COM velocity error below this
+  resume_hold: 0.5             # s of calm before the plan runs again or a sole lifts off
+  max_pause: 3.0               # s
