@@ -211,8 +211,6 @@ std::vector<ParamInfo> MakeSchema() {
       HMP_PARAM(joint_trajectory, recovery_trigger, 0.001, 1, "m",
                 "capture error on one leg that starts a recovery"),
       HMP_PARAM(joint_trajectory, recovery_rate, 0.1, 5, "", "plan s per s during a recovery"),
-      HMP_PARAM(joint_trajectory, pause_trigger, 0.001, 1, "m",
-                "capture error on both legs that stops the plan time"),
       HMP_PARAM(joint_trajectory, resume_error, 0.001, 1, "m",
                 "calm: COM error below this (and the velocity below calm_speed)"),
       HMP_PARAM(joint_trajectory, calm_speed, 0.001, 5, "m/s",

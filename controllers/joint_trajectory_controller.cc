@@ -420,8 +420,6 @@ void JointTrajectoryController::AdvancePlanTime(const RobotState& s, double dt) 
       } else {
         pause("one leg, no double support around");
       }
-    } else if (!single && error > config_.pause_trigger) {
-      pause("both legs");
     } else if (!settled && next_knot < n && knot_liftoff_[next_knot] &&
                plan_time_ + dt >= knot_times_[next_knot]) {
       // About to lift a sole off while the body still sways: wait at the lift-off.

@@ -25,12 +25,11 @@
 // backwards) to whichever of the two puts the swing sole nearer the measured capture point: the
 // swing leg sets its sole down where the plan had it before lift-off or will have it after the
 // landing, along the planned motion, and stops there once that sole is down. The plan time also
-// stops in double support while the capture error exceeds `pause_trigger`, and at a waypoint
-// where a sole is about to lift off while the body is not calm (COM within `resume_error` of
-// the plan and its velocity within `calm_speed`, for `resume_hold`). A stopped plan time runs on
-// after `resume_hold` of calm, or after `max_pause`. Without a push the body is calm at every
-// lift-off and nothing changes. The root check and the final check above use the plan time
-// (the settle timeout counts from when the plan time reached the end); so does the harness's
+// stops at a waypoint where a sole is about to lift off while the body is not calm (COM within
+// `resume_error` of the plan and its velocity within `calm_speed`, for `resume_hold`). A stopped
+// plan time runs on after `resume_hold` of calm, or after `max_pause`. Without a push the body is
+// calm at every lift-off and nothing changes. The root check and the final check above use the plan
+// time (the settle timeout counts from when the plan time reached the end); so does the harness's
 // tilt reference (SegmentTime).
 
 #include <array>
@@ -114,7 +113,6 @@ struct JointTrajectoryConfig {
   bool push_recovery = true;
   double recovery_trigger = 0.05;  // m, capture error in single support
   double recovery_rate = 2.0;      // plan s per s towards the double-support waypoint
-  double pause_trigger = 0.08;     // m, capture error in double support that stops the plan time
   // Calm: the COM within resume_error of the plan and its velocity within calm_speed. The plan
   // time runs again (and a sole lifts off) only after resume_hold of calm.
   double resume_error = 0.04;  // m

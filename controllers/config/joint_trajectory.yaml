@@ -28,7 +28,6 @@ joint_trajectory:
   push_recovery: true          # plan time to a double-support waypoint on a push (header)
   recovery_trigger: 0.05       # m, capture error on one leg
   recovery_rate: 2.0           # plan s per s
-  pause_trigger: 0.08          # m, capture error on both legs that stops the plan time
   resume_error: 0.04           # m, calm: COM error below this
   calm_speed: 0.05             # m/s, calm: COM velocity error below this
   resume_hold: 0.5             # s of calm before the plan runs again or a sole lifts off
