@@ -264,7 +264,10 @@ JointVector JointTrajectoryController::SwingPlacement(const RobotState& s,
                                planner::LimbSegment(q_ref, leg));
     // The other leg (now supporting) keeps fading its correction out: a leg that touched down
     // just as this one lifted (a body caught on its swing sole) must not lose it in one tick.
-    const double keep = std::max(0.0, 1.0 - dt / std::max(dt, config_.swing_release_time));
+    // (With push_recovery only: it changes the undisturbed stair runs by the faded remainder.)
+    const double keep = !config_.push_recovery
+                            ? 0.0
+                            : std::max(0.0, 1.0 - dt / std::max(dt, config_.swing_release_time));
     planner::LimbSegment(swing_correction_, kLegs[1 - swing]) *= keep;
     planner::LimbSegment(swing_correction_, leg).setZero();
     if (ik.ok()) {

@@ -110,7 +110,10 @@ struct JointTrajectoryConfig {
   double max_root_step = 0.45;        // m, root translation between consecutive waypoints
   double limit_margin = 1e-3;         // rad, joint targets may exceed the range by this much
   // Push recovery (above).
-  bool push_recovery = true;
+  // Off by default: on planned Table I paths (no push) the 5 cm trigger fired in the undisturbed
+  // single support of the stair steps, and three of 20 sample queries fell, a knee on a step
+  // edge as the retraced foot lifted again (README, "Joint-trajectory push recovery").
+  bool push_recovery = false;
   double recovery_trigger = 0.05;  // m, capture error in single support
   double recovery_rate = 2.0;      // plan s per s towards the double-support waypoint
   // Calm: the COM within resume_error of the plan and its velocity within calm_speed. The plan

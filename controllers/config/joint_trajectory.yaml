@@ -25,7 +25,7 @@ joint_trajectory:
   abort_root_distance: 0.35    # m, measured torso vs planned root: tracking_error
   max_root_step: 0.45          # m, root move between consecutive waypoints
   limit_margin: 0.001          # rad
-  push_recovery: true          # plan time to a double-support waypoint on a push (header)
+  push_recovery: false         # plan time to a double-support waypoint on a push (header; off: README)
   recovery_trigger: 0.05       # m, capture error on one leg
   recovery_rate: 2.0           # plan s per s
   resume_error: 0.04           # m, calm: COM error below this

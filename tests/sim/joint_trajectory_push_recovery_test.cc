@@ -1,8 +1,9 @@
 // Push recovery of the joint-trajectory controller (controllers/joint_trajectory_controller.h,
-// JointTrajectoryConfig::push_recovery): the robot stepping up the stairs on one leg, pushed by
-// a declared 150 N, 0.2 s push on the torso (sim/disturbance.h), sets its swing sole down where
-// the plan had it (before lift-off or after landing), waits until its body is calm, and climbs
-// on to the top. Each push is the push before the failure of a seeded `hmp bench-controllers
+// JointTrajectoryConfig::push_recovery, off by default, on through
+// controllers/config/joint_trajectory_push_recovery.yaml): the robot stepping up the stairs on one
+// leg, pushed by a declared 150 N, 0.2 s push on the torso (sim/disturbance.h), sets its swing sole
+// down where the plan had it (before lift-off or after landing), waits until its body is calm, and
+// climbs on to the top. Each push is the push before the failure of a seeded `hmp bench-controllers
 // --perturb pose,friction,gain,push150` run of stairs_up that ended in `tracking_error` without
 // the recovery (main at dd3dfc6: the torso 0.35 m off its plan 1.3-1.6 s after the push, tipping
 // over the stance sole), declared here alone with that seed's pose, friction and gain
@@ -40,8 +41,13 @@ TEST_P(JointTrajectoryPushRecoveryTest, ClimbsTheStairsAfterAPushOnOneLeg) {
   o.perturb = DefaultPerturbClasses();  // pose, friction, gain of that seed
   o.pushes = {ParsePush(c.push)};
   o.clearance_period = 0;
+  // The default controller (no recovery) aborts on this push, as main did.
+  const ExecuteResult without = RunExecute(o);
+  ASSERT_EQ(without.pushes.size(), 1u);  // declared and applied
+  EXPECT_EQ(without.reason, "tracking_error") << without.message;
+  o.controller_config = test::SourcePath("controllers/config/joint_trajectory_push_recovery.yaml");
   const ExecuteResult r = RunExecute(o);
-  ASSERT_EQ(r.pushes.size(), 1u);  // declared and applied
+  ASSERT_EQ(r.pushes.size(), 1u);
   EXPECT_TRUE(r.success) << r.reason << ": " << r.message;
   EXPECT_NE(r.reason, "tracking_error") << r.message;
   EXPECT_NE(r.reason, "fell") << r.message;
