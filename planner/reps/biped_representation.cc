@@ -113,7 +113,7 @@ const BipedRepresentation::CachedFoothold& BipedRepresentation::Foothold(int cx,
                                    geometry_.heel_overhang);
     if (!check) {
       // A short tread: the heel further over the edge facing up it, the toe over the nose
-      // facing down (Overhangs).
+      // facing down (ShortTreadOverhangsAt).
       const ShortTreadOverhangs o = ShortTreadOverhangsAt(x, y);
       if (o.heel > geometry_.heel_overhang) {
         check = terrain_.Foothold(x, y, yaw, geometry_.sole_half, geometry_.hook_ahead, o.heel);
