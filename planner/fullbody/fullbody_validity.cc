@@ -112,6 +112,10 @@ double InsideDistance(const std::vector<Vector2d>& hull, const Vector2d& q) {
 
 double FullBodyValidity::StabilityMargin(const BodyPose& pose, const LimbContacts& contacts) const {
   ForwardKinematics(model_, pose.root, pose.q, &fk_);
+  return StabilityMarginOfFk(contacts);
+}
+
+double FullBodyValidity::StabilityMarginOfFk(const LimbContacts& contacts) const {
   std::vector<Vector2d> points;
   // The sole plate's footprint about the sole frame (models/mhi_humanoid.urdf: 0.24 x 0.13 m).
   constexpr double kHalfLength = 0.12, kHalfWidth = 0.065;
@@ -131,6 +135,10 @@ double FullBodyValidity::StabilityMargin(const BodyPose& pose, const LimbContact
 
 double FullBodyValidity::BodyClearance(const BodyPose& pose, std::string* closest) const {
   ForwardKinematics(model_, pose.root, pose.q, &fk_);
+  return BodyClearanceOfFk(closest);
+}
+
+double FullBodyValidity::BodyClearanceOfFk(std::string* closest) const {
   CollisionQuery query;
   query.check_self = false;
   for (int l = 0; l < kNumLimbs; ++l) {
@@ -143,8 +151,12 @@ double FullBodyValidity::BodyClearance(const BodyPose& pose, std::string* closes
 }
 
 double FullBodyValidity::EffectorClearance(const BodyPose& pose, std::string* closest) const {
-  if (obstacle_checker_.world().empty()) return std::numeric_limits<double>::infinity();
   ForwardKinematics(model_, pose.root, pose.q, &fk_);
+  return EffectorClearanceOfFk(closest);
+}
+
+double FullBodyValidity::EffectorClearanceOfFk(std::string* closest) const {
+  if (obstacle_checker_.world().empty()) return std::numeric_limits<double>::infinity();
   CollisionQuery query;
   query.check_self = false;
   query.allowed_world_links = non_end_links_;
@@ -180,19 +192,19 @@ ValidityReport FullBodyValidity::Check(const BodyPose& pose, const LimbContacts&
     return {false, "collision: " + report.Describe()};
   }
   std::string closest;
-  const double clearance = BodyClearance(pose, &closest);
+  const double clearance = BodyClearanceOfFk(&closest);
   if (clearance < options_.body_clearance) {
     why << "too close to the world: " << closest << " at " << clearance << " m (less than "
         << options_.body_clearance << ")";
     return {false, why.str()};
   }
-  const double effector = EffectorClearance(pose, &closest);
+  const double effector = EffectorClearanceOfFk(&closest);
   if (effector < options_.effector_clearance) {
     why << "an end link too close to an obstacle: " << closest << " at " << effector
         << " m (less than " << options_.effector_clearance << ")";
     return {false, why.str()};
   }
-  const double margin = StabilityMargin(pose, contacts);
+  const double margin = StabilityMarginOfFk(contacts);
   if (margin < options_.stability_margin) {
     why << "statically unstable: the COM is " << margin
         << " m inside the support polygon, less than " << options_.stability_margin;

@@ -91,6 +91,11 @@ class FullBodyValidity {
   const ValidityOptions& options() const { return options_; }
 
  private:
+  // The same measures of the pose whose forward kinematics fk_ holds (Check computes it once).
+  double BodyClearanceOfFk(std::string* closest) const;
+  double EffectorClearanceOfFk(std::string* closest) const;
+  double StabilityMarginOfFk(const LimbContacts& contacts) const;
+
   const RobotModel& model_;
   ValidityOptions options_;
   CollisionChecker checker_;
